@@ -1,0 +1,1 @@
+"""ROS-free geometry: rotations and transforms, the pinhole camera, pose sampling, pose errors."""

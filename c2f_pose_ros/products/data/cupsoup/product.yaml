@@ -1,0 +1,25 @@
+name: cupsoup
+description: 'Cup soup: tapered cup 68/90 mm x 80 mm with a foil lid and a 110 deg label panel.'
+units: metres
+frame: origin at the bounding-box centre
+classes:
+- id: 1
+  name: lid
+  color: [240, 210, 40]
+- id: 2
+  name: bottom
+  color: [40, 180, 60]
+- id: 3
+  name: label
+  color: [230, 40, 40]
+- id: 4
+  name: side
+  color: [40, 80, 230]
+front_class: 3
+symmetries: []
+resting_classes: [2, 1]
+dimensions_m: [0.093911, 0.083, 0.093911]
+suction:
+  graspable_classes: [1, 2]
+  edge_margin_m: 0.01
+  mass_kg: 0.04

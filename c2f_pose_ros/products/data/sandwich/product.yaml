@@ -1,0 +1,31 @@
+name: sandwich
+description: Triangular sandwich pack (CSP-like), 170 x 85 x 62 mm, film flap on the ridge.
+units: metres
+frame: origin at the bounding-box centre
+classes:
+- id: 1
+  name: front
+  color: [230, 40, 40]
+- id: 2
+  name: back
+  color: [40, 80, 230]
+- id: 3
+  name: bottom
+  color: [40, 180, 60]
+- id: 4
+  name: left
+  color: [40, 200, 210]
+- id: 5
+  name: right
+  color: [200, 50, 200]
+- id: 6
+  name: flap
+  color: [240, 210, 40]
+front_class: 1
+symmetries: []
+resting_classes: [1, 2, 3, 4, 5]
+dimensions_m: [0.17, 0.099, 0.062]
+suction:
+  graspable_classes: [1, 2, 3, 4, 5]
+  edge_margin_m: 0.012
+  mass_kg: 0.18

@@ -1,0 +1,279 @@
+"""The product model: a labelled mesh and what the pipeline needs to know about it.
+
+A product is a folder of plain files (see ``README.md``, "Products"):
+
+* ``mesh.ply``: triangle mesh in **metres**, object frame at the centre of the
+  bounding box; face colours are the class display colours, so any viewer shows the
+  surface classes. Loads with plain ``trimesh.load("mesh.ply")``.
+* ``face_labels.txt``: one surface class id per face, in face order (0 is reserved for
+  background and never used by a face).
+* ``product.yaml``: classes (id, name, colour), the front class, symmetries, resting
+  faces, dimensions and grasp metadata.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+import trimesh
+import yaml
+
+from c2f_pose_ros.core.geometry import make_transform, rotation_about
+
+MESH_FILE = "mesh.ply"
+LABELS_FILE = "face_labels.txt"
+META_FILE = "product.yaml"
+
+
+@dataclass(frozen=True)
+class SurfaceClass:
+    """One surface class: id (1..), name and display colour (RGB 0..255)."""
+
+    id: int
+    name: str
+    color: tuple[int, int, int]
+
+
+@dataclass(frozen=True)
+class Symmetry:
+    """A symmetry of the product's labelled appearance about an object-frame axis through the origin.
+
+    ``kind == "discrete"``: rotations by multiples of ``angle_deg``.
+    ``kind == "continuous"``: any angle, discretised every ``angle_deg`` for the metrics.
+    """
+
+    kind: str
+    axis: tuple[float, float, float]
+    angle_deg: float
+
+    def __post_init__(self) -> None:
+        if self.kind not in ("discrete", "continuous"):
+            raise ValueError(f"symmetry kind must be 'discrete' or 'continuous', got {self.kind!r}")
+        if not 0 < self.angle_deg <= 360:
+            raise ValueError(f"symmetry angle_deg must be in (0, 360], got {self.angle_deg}")
+
+
+@dataclass(frozen=True)
+class SuctionSpec:
+    """Grasp metadata for a suction cup."""
+
+    graspable_classes: tuple[int, ...]
+    edge_margin_m: float = 0.012
+    mass_kg: float = 0.2
+
+
+@dataclass(frozen=True)
+class Product:
+    """A labelled product mesh and its metadata.
+
+    Attributes:
+        name: product id, e.g. ``"sandwich"``.
+        mesh: the trimesh (metres, object frame at the bounding-box centre).
+        face_labels: (F,) int surface class id per face (>= 1).
+        classes: surface classes, ids 1..C-1; class 0 is background.
+        front_class: class id of the front (label/barcode) face.
+        symmetries: symmetries of the labelled appearance.
+        resting_classes: classes the product can stably rest on.
+        suction: grasp metadata.
+        description: free text.
+        root: folder the product was loaded from (None when built in memory).
+    """
+
+    name: str
+    mesh: trimesh.Trimesh
+    face_labels: np.ndarray
+    classes: tuple[SurfaceClass, ...]
+    front_class: int
+    symmetries: tuple[Symmetry, ...] = ()
+    resting_classes: tuple[int, ...] = ()
+    suction: SuctionSpec = field(default_factory=lambda: SuctionSpec(graspable_classes=()))
+    description: str = ""
+    root: Path | None = None
+
+    def __post_init__(self) -> None:
+        labels = np.asarray(self.face_labels)
+        if labels.shape != (len(self.mesh.faces),):
+            raise ValueError(
+                f"product {self.name!r}: {labels.shape[0] if labels.ndim else 0} face labels for "
+                f"{len(self.mesh.faces)} faces"
+            )
+        ids = [c.id for c in self.classes]
+        if ids != list(range(1, len(ids) + 1)):
+            raise ValueError(f"product {self.name!r}: class ids must be 1..{len(ids)} in order, got {ids}")
+        if labels.min() < 1 or labels.max() > len(ids):
+            raise ValueError(f"product {self.name!r}: face labels must be in 1..{len(ids)}, got {labels.min()}..{labels.max()}")
+        for cid in (self.front_class, *self.resting_classes, *self.suction.graspable_classes):
+            if cid not in ids:
+                raise ValueError(f"product {self.name!r}: unknown class id {cid}")
+
+    # ------------------------------------------------------------------ classes
+    @property
+    def num_classes(self) -> int:
+        """Number of label classes including background (class 0)."""
+        return len(self.classes) + 1
+
+    @property
+    def class_names(self) -> list[str]:
+        """Names indexed by class id, ``"background"`` first."""
+        return ["background"] + [c.name for c in self.classes]
+
+    @cached_property
+    def palette(self) -> np.ndarray:
+        """(C, 3) uint8 display colour per class id; background black."""
+        return np.array([(0, 0, 0)] + [c.color for c in self.classes], dtype=np.uint8)
+
+    def class_id(self, name: str) -> int:
+        """Class id of a class name. Raises KeyError for an unknown name."""
+        for c in self.classes:
+            if c.name == name:
+                return c.id
+        raise KeyError(f"product {self.name!r} has no class {name!r}; it has {self.class_names[1:]}")
+
+    # ------------------------------------------------------------------ geometry
+    @cached_property
+    def diameter_m(self) -> float:
+        """Largest distance between two vertices (BOP's object diameter), metres."""
+        from scipy.spatial.distance import pdist
+
+        hull = self.mesh.convex_hull.vertices
+        return float(pdist(hull).max())
+
+    @cached_property
+    def extents_m(self) -> np.ndarray:
+        """(3,) bounding-box size along the object axes, metres."""
+        return np.asarray(self.mesh.extents, dtype=np.float64)
+
+    @cached_property
+    def class_normals(self) -> np.ndarray:
+        """(C, 3) area-weighted mean outward normal of each class (row 0 is zeros), object frame."""
+        out = np.zeros((self.num_classes, 3))
+        areas = self.mesh.area_faces
+        np.add.at(out, self.face_labels, self.mesh.face_normals * areas[:, None])
+        norms = np.linalg.norm(out, axis=1, keepdims=True)
+        return np.where(norms > 1e-12, out / np.maximum(norms, 1e-12), 0.0)
+
+    @cached_property
+    def class_areas_m2(self) -> np.ndarray:
+        """(C,) surface area per class id, m^2 (row 0 is 0)."""
+        out = np.zeros(self.num_classes)
+        np.add.at(out, self.face_labels, self.mesh.area_faces)
+        return out
+
+    def support_normal(self, class_id: int) -> np.ndarray:
+        """(3,) outward normal of the largest planar patch of a class, object frame.
+
+        Unlike the class mean, this is the normal of a real face: what touches a table
+        when the product rests on that class, or what a suction cup seals on.
+        """
+        sel = np.nonzero(self.face_labels == class_id)[0]
+        normals = self.mesh.face_normals[sel]
+        keys = np.round(normals, 4)
+        uniq, inv = np.unique(keys, axis=0, return_inverse=True)
+        area = np.bincount(inv.ravel(), weights=self.mesh.area_faces[sel])
+        n = normals[inv.ravel() == int(np.argmax(area))].mean(axis=0)
+        return n / np.linalg.norm(n)
+
+    @property
+    def resting_normals(self) -> np.ndarray:
+        """(K, 3) outward support normals of the resting classes, object frame."""
+        return np.array([self.support_normal(c) for c in self.resting_classes]).reshape(-1, 3)
+
+    def sample_points(self, n: int = 2000, seed: int = 0) -> np.ndarray:
+        """(n, 3) points on the surface (metres, object frame), for ADD/ADD-S; deterministic."""
+        pts, _ = trimesh.sample.sample_surface_even(self.mesh, n, seed=seed)
+        if len(pts) < n:  # sample_surface_even may return fewer; top up uniformly.
+            extra, _ = trimesh.sample.sample_surface(self.mesh, n - len(pts), seed=seed)
+            pts = np.concatenate([pts, extra])
+        return np.asarray(pts)
+
+    def symmetry_transforms(self, continuous_step_deg: float | None = None) -> np.ndarray:
+        """(K, 4, 4) object-frame symmetry transforms, identity first.
+
+        Discrete symmetries contribute their multiples; continuous ones are discretised
+        every ``continuous_step_deg`` (default: each symmetry's own ``angle_deg``).
+        Combinations of several symmetries are composed.
+        """
+        mats = [np.eye(3)]
+        for s in self.symmetries:
+            step = s.angle_deg if (s.kind == "discrete" or continuous_step_deg is None) else continuous_step_deg
+            k = max(1, int(round(360.0 / step)))
+            rots = [rotation_about(s.axis, np.radians(step * i)) for i in range(k)]
+            mats = [r @ m for m in mats for r in rots]
+        uniq: list[np.ndarray] = []
+        for m in mats:
+            if not any(np.allclose(m, u, atol=1e-9) for u in uniq):
+                uniq.append(m)
+        return make_transform(np.stack(uniq), np.zeros((len(uniq), 3)))
+
+    # ------------------------------------------------------------------ files
+    def metadata(self) -> dict:
+        """The ``product.yaml`` content of this product."""
+        return {
+            "name": self.name,
+            "description": self.description,
+            "units": "metres",
+            "frame": "origin at the bounding-box centre",
+            "classes": [{"id": c.id, "name": c.name, "color": list(c.color)} for c in self.classes],
+            "front_class": self.front_class,
+            "symmetries": [{"kind": s.kind, "axis": list(s.axis), "angle_deg": s.angle_deg} for s in self.symmetries],
+            "resting_classes": list(self.resting_classes),
+            "dimensions_m": [round(float(v), 6) for v in self.extents_m],
+            "suction": {
+                "graspable_classes": list(self.suction.graspable_classes),
+                "edge_margin_m": self.suction.edge_margin_m,
+                "mass_kg": self.suction.mass_kg,
+            },
+        }
+
+    def save(self, folder: str | Path) -> Path:
+        """Write ``mesh.ply``, ``face_labels.txt`` and ``product.yaml`` into ``folder``."""
+        folder = Path(folder)
+        folder.mkdir(parents=True, exist_ok=True)
+        mesh = self.mesh.copy()
+        colors = np.concatenate([self.palette[self.face_labels], np.full((len(mesh.faces), 1), 255, np.uint8)], axis=1)
+        mesh.visual = trimesh.visual.ColorVisuals(mesh, face_colors=colors)
+        mesh.export(folder / MESH_FILE, file_type="ply", encoding="binary")
+        np.savetxt(folder / LABELS_FILE, self.face_labels.astype(int), fmt="%d", header=f"surface class id per face of {MESH_FILE}")
+        with open(folder / META_FILE, "w", encoding="utf-8") as f:
+            yaml.safe_dump(self.metadata(), f, sort_keys=False, default_flow_style=None, width=100)
+        return folder
+
+
+def load_product_folder(folder: str | Path) -> Product:
+    """Load a product from its folder (``mesh.ply``, ``face_labels.txt``, ``product.yaml``).
+
+    Raises:
+        FileNotFoundError: a file is missing.
+        ValueError: the files disagree (face count, class ids).
+    """
+    folder = Path(folder)
+    for name in (MESH_FILE, LABELS_FILE, META_FILE):
+        if not (folder / name).is_file():
+            raise FileNotFoundError(f"product folder {folder} has no {name}")
+    # process=False keeps the face order that face_labels.txt refers to.
+    mesh = trimesh.load(folder / MESH_FILE, process=False, force="mesh")
+    labels = np.loadtxt(folder / LABELS_FILE, dtype=np.int64, ndmin=1)
+    with open(folder / META_FILE, encoding="utf-8") as f:
+        meta = yaml.safe_load(f)
+    classes = tuple(SurfaceClass(int(c["id"]), str(c["name"]), tuple(int(v) for v in c["color"])) for c in meta["classes"])
+    sym = tuple(Symmetry(s["kind"], tuple(float(v) for v in s["axis"]), float(s["angle_deg"])) for s in meta.get("symmetries", []))
+    suction = meta.get("suction", {})
+    return Product(
+        name=str(meta["name"]),
+        mesh=mesh,
+        face_labels=labels,
+        classes=classes,
+        front_class=int(meta["front_class"]),
+        symmetries=sym,
+        resting_classes=tuple(int(v) for v in meta.get("resting_classes", [])),
+        suction=SuctionSpec(
+            graspable_classes=tuple(int(v) for v in suction.get("graspable_classes", [])),
+            edge_margin_m=float(suction.get("edge_margin_m", 0.012)),
+            mass_kg=float(suction.get("mass_kg", 0.2)),
+        ),
+        description=str(meta.get("description", "")),
+        root=folder,
+    )

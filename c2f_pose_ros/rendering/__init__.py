@@ -1,0 +1,1 @@
+"""Rendering: surface labels and depth by ray casting, and synthetic RGB for the segmenter."""

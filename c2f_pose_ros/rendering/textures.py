@@ -1,0 +1,154 @@
+"""Procedural and image-based textures and backgrounds for synthetic RGB.
+
+Every generator takes a NumPy ``Generator`` and returns float32 RGB in [0, 1], shape
+(size, size, 3) for textures and (H, W, 3) for backgrounds. Styles are named so that a
+held-out evaluation can render with styles that training never used.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+TEXTURE_STYLES = ("solid", "gradient", "stripes", "checker", "noise", "label", "food", "dots")
+BACKGROUND_STYLES = ("wood", "shelf", "tray", "table", "noise", "clutter")
+
+
+def _color(rng: np.random.Generator, sat=(0.2, 1.0), val=(0.25, 1.0)) -> np.ndarray:
+    hsv = np.array([[[rng.uniform(0, 180), rng.uniform(*sat) * 255, rng.uniform(*val) * 255]]], dtype=np.uint8)
+    return cv2.cvtColor(hsv, cv2.COLOR_HSV2RGB)[0, 0].astype(np.float32) / 255.0
+
+
+def value_noise(rng: np.random.Generator, h: int, w: int, cells: int) -> np.ndarray:
+    """(h, w) float32 smooth noise in [0, 1]: a random grid of ``cells`` per side, bicubic-upsampled."""
+    grid = rng.random((cells + 3, cells + 3)).astype(np.float32)
+    up = cv2.resize(grid, (w + 2 * w // cells, h + 2 * h // cells), interpolation=cv2.INTER_CUBIC)
+    oy, ox = h // cells, w // cells
+    return np.clip(up[oy : oy + h, ox : ox + w], 0.0, 1.0)
+
+
+def procedural_texture(rng: np.random.Generator, style: str | None = None, size: int = 256, styles=TEXTURE_STYLES) -> np.ndarray:
+    """A (size, size, 3) float32 texture of ``style`` (random among ``styles`` if None)."""
+    style = style or str(rng.choice(styles))
+    c1, c2 = _color(rng), _color(rng)
+    yy, xx = np.mgrid[0:size, 0:size].astype(np.float32) / size
+    if style == "solid":
+        img = np.broadcast_to(c1, (size, size, 3)).copy()
+        img *= 0.9 + 0.1 * value_noise(rng, size, size, 8)[..., None]
+    elif style == "gradient":
+        a = rng.uniform(0, 2 * np.pi)
+        f = np.clip((np.cos(a) * xx + np.sin(a) * yy + 1) / 2, 0, 1)[..., None]
+        img = c1 * f + c2 * (1 - f)
+    elif style == "stripes":
+        a, period = rng.uniform(0, np.pi), rng.uniform(0.05, 0.3)
+        f = (np.sin((np.cos(a) * xx + np.sin(a) * yy) * 2 * np.pi / period) > rng.uniform(-0.5, 0.5))[..., None]
+        img = np.where(f, c1, c2)
+    elif style == "checker":
+        k = int(rng.integers(2, 12))
+        f = (((xx * k).astype(int) + (yy * k).astype(int)) % 2 == 0)[..., None]
+        img = np.where(f, c1, c2)
+    elif style == "noise":
+        n = value_noise(rng, size, size, int(rng.integers(3, 24)))[..., None]
+        img = c1 * n + c2 * (1 - n)
+    elif style == "label":
+        img = np.broadcast_to(c1, (size, size, 3)).copy()
+        for _ in range(int(rng.integers(2, 6))):  # printed panels
+            x0, y0 = rng.integers(0, size, 2)
+            x1, y1 = x0 + rng.integers(size // 8, size // 2), y0 + rng.integers(size // 10, size // 3)
+            cv2.rectangle(img, (int(x0), int(y0)), (int(x1), int(y1)), _color(rng).tolist(), -1)
+        for _ in range(int(rng.integers(3, 10))):  # text-like lines
+            y = int(rng.integers(0, size))
+            x0 = int(rng.integers(0, size // 2))
+            cv2.line(img, (x0, y), (x0 + int(rng.integers(size // 6, size // 2)), y), _color(rng, val=(0, 0.4)).tolist(), int(rng.integers(2, 6)))
+        if rng.random() < 0.6:  # barcode
+            x0, y0 = int(rng.integers(0, size * 2 // 3)), int(rng.integers(0, size * 2 // 3))
+            x = x0
+            while x < x0 + size // 4:
+                w = int(rng.integers(1, 4))
+                if rng.random() < 0.5:
+                    img[y0 : y0 + size // 8, x : x + w] = 0.05
+                x += w
+    elif style == "food":
+        img = np.broadcast_to(c1, (size, size, 3)).copy()
+        for _ in range(int(rng.integers(10, 40))):
+            cx, cy = rng.integers(0, size, 2)
+            ax = tuple(int(v) for v in rng.integers(size // 40 + 1, size // 8, 2))
+            cv2.ellipse(img, (int(cx), int(cy)), ax, float(rng.uniform(0, 180)), 0, 360, _color(rng).tolist(), -1)
+        img = cv2.GaussianBlur(img, (0, 0), rng.uniform(0.5, 3))
+    elif style == "dots":
+        img = np.broadcast_to(c1, (size, size, 3)).copy()
+        step = int(rng.integers(12, 48))
+        for y in range(0, size, step):
+            for x in range(0, size, step):
+                cv2.circle(img, (x + (y // step % 2) * step // 2, y), step // 4, c2.tolist(), -1)
+    else:
+        raise ValueError(f"unknown texture style {style!r}; known: {TEXTURE_STYLES}")
+    return np.clip(img, 0, 1).astype(np.float32)
+
+
+def background(rng: np.random.Generator, height: int, width: int, style: str | None = None, styles=BACKGROUND_STYLES) -> np.ndarray:
+    """A (height, width, 3) float32 background: a table, shelf, tray or clutter."""
+    style = style or str(rng.choice(styles))
+    yy, xx = np.mgrid[0:height, 0:width].astype(np.float32)
+    if style == "wood":
+        base = _color(rng, sat=(0.3, 0.7), val=(0.3, 0.8))
+        grain = np.sin((xx * rng.uniform(0.02, 0.08) + 8 * value_noise(rng, height, width, 4)) * rng.uniform(3, 8))
+        img = base * (0.8 + 0.2 * grain[..., None])
+    elif style == "shelf":
+        img = np.broadcast_to(_color(rng, sat=(0, 0.3)), (height, width, 3)).copy()
+        period = int(rng.integers(40, 160))
+        edge = (yy.astype(int) % period) < period // 6
+        img[edge] = _color(rng, sat=(0, 0.4))
+        img *= (0.85 + 0.15 * value_noise(rng, height, width, 6))[..., None]
+    elif style == "tray":
+        c = _color(rng)
+        r = np.hypot(xx / width - 0.5, yy / height - 0.5)
+        img = c * (1.0 - 0.5 * r[..., None])
+    elif style == "table":
+        img = np.broadcast_to(_color(rng, sat=(0, 0.5)), (height, width, 3)) * (0.9 + 0.1 * value_noise(rng, height, width, 30))[..., None]
+    elif style == "noise":
+        n = value_noise(rng, height, width, int(rng.integers(4, 40)))[..., None]
+        img = _color(rng) * n + _color(rng) * (1 - n)
+    elif style == "clutter":
+        img = np.broadcast_to(_color(rng), (height, width, 3)).copy()
+        for _ in range(int(rng.integers(5, 25))):
+            p0 = tuple(int(v) for v in (rng.integers(0, width), rng.integers(0, height)))
+            p1 = tuple(int(v) for v in (rng.integers(0, width), rng.integers(0, height)))
+            cv2.rectangle(img, p0, p1, _color(rng).tolist(), -1)
+        img = cv2.GaussianBlur(img, (0, 0), rng.uniform(0.5, 2.0))
+    else:
+        raise ValueError(f"unknown background style {style!r}; known: {BACKGROUND_STYLES}")
+    return np.clip(img, 0, 1).astype(np.float32)
+
+
+class ImageBank:
+    """Image files (PNG/JPEG) used as textures and backgrounds: a user's photos of real packaging.
+
+    Args:
+        folders: folders searched recursively for ``*.png``, ``*.jpg``, ``*.jpeg``.
+    """
+
+    def __init__(self, folders=()) -> None:
+        self.paths = sorted(p for f in folders for p in Path(f).rglob("*") if p.suffix.lower() in (".png", ".jpg", ".jpeg"))
+        self._cache: dict[Path, np.ndarray] = {}
+
+    def __len__(self) -> int:
+        return len(self.paths)
+
+    def sample(self, rng: np.random.Generator, height: int, width: int) -> np.ndarray:
+        """A random crop of a random image resized to (height, width, 3) float32."""
+        if not self.paths:
+            raise ValueError("the image bank is empty")
+        p = self.paths[int(rng.integers(len(self.paths)))]
+        if p not in self._cache:
+            bgr = cv2.imread(str(p), cv2.IMREAD_COLOR)
+            if bgr is None:
+                raise ValueError(f"cannot read image {p}")
+            self._cache[p] = cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB).astype(np.float32) / 255.0
+        img = self._cache[p]
+        h, w = img.shape[:2]
+        ch, cw = int(h * rng.uniform(0.4, 1.0)), int(w * rng.uniform(0.4, 1.0))
+        y0, x0 = int(rng.integers(0, h - ch + 1)), int(rng.integers(0, w - cw + 1))
+        return cv2.resize(img[y0 : y0 + ch, x0 : x0 + cw], (width, height), interpolation=cv2.INTER_AREA)

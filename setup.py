@@ -1,0 +1,34 @@
+"""ament_python package: colcon build on a Jazzy machine, or pip install into a virtual environment."""
+
+from glob import glob
+
+from setuptools import find_packages, setup
+
+package_name = "c2f_pose_ros"
+
+setup(
+    name=package_name,
+    version="0.1.0",
+    packages=find_packages(exclude=["test", "test.*"]),
+    package_data={package_name: ["products/data/*/*"]},
+    data_files=[
+        ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
+        ("share/" + package_name, ["package.xml"]),
+        ("share/" + package_name + "/config", glob("config/*")),
+    ],
+    install_requires=["setuptools"],
+    zip_safe=False,
+    maintainer="c2f_pose_ros developers",
+    maintainer_email="c2f-pose-ros@example.com",
+    description="RGB-only coarse-to-fine 6D pose estimation and suction grasping for store products",
+    license="Apache-2.0",
+    tests_require=["pytest"],
+    python_requires=">=3.10",
+    entry_points={
+        "console_scripts": [
+            "c2f_make_products = c2f_pose_ros.tools.make_products:main",
+            "c2f_add_product = c2f_pose_ros.tools.add_product:main",
+            "c2f_bench_render = c2f_pose_ros.tools.bench_render:main",
+        ],
+    },
+)

@@ -1,0 +1,119 @@
+"""Rendered labels and depth against projected geometry; synthetic RGB frames."""
+
+import cv2
+import numpy as np
+import pytest
+import trimesh
+
+from c2f_pose_ros.core.camera import PinholeCamera
+from c2f_pose_ros.core.geometry import make_transform, rotation_about, transform_points
+from c2f_pose_ros.core.sampling import PickingArea
+from c2f_pose_ros.products import SHIPPED, load_product
+from c2f_pose_ros.rendering.raycast import LabelRenderer, colorize, one_hot
+from c2f_pose_ros.rendering.rgb import RGBConfig, RGBSynthesizer
+
+
+def _rasterize(product, T, cam):
+    """Reference labels by projecting the camera-facing triangles, far to near (painter's algorithm)."""
+    V = transform_points(T, product.mesh.vertices)
+    tri = V[product.mesh.faces]
+    n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    facing = np.nonzero(np.sum(n * tri.mean(1), axis=1) < 0)[0]
+    order = facing[np.argsort(-tri[facing].mean(1)[:, 2])]
+    img = np.zeros((cam.height, cam.width), np.uint8)
+    for f in order:
+        uv = cam.project(tri[f])
+        cv2.fillPoly(img, [np.round(uv * 16).astype(np.int32)], int(product.face_labels[f]), shift=4)
+    return img
+
+
+@pytest.mark.parametrize("name", ["riceball", "cupsoup", "lunchbox", "sandwich"])
+def test_labels_match_projected_triangles(name, view320, rng):
+    """Away from class boundaries (+-1 px), ray-cast labels equal the projected triangles."""
+    p = load_product(name)
+    r = LabelRenderer(p)
+    for T in PickingArea().sample(6, rng, p.resting_normals):
+        ref = _rasterize(p, T, view320)
+        out = r.render_labels(T, view320)
+        edges = cv2.dilate((cv2.Laplacian(ref.astype(np.float32), cv2.CV_32F) != 0).astype(np.uint8), np.ones((3, 3), np.uint8)) > 0
+        inner = ~edges & ((ref > 0) | (out > 0))
+        agree = (ref[inner] == out[inner]).mean()
+        assert agree > 0.995, agree
+        assert abs(int((ref > 0).sum()) - int((out > 0).sum())) < 0.05 * (ref > 0).sum() + 20
+
+
+def test_depth_matches_exact_ray_intersections(view320, rng):
+    p = load_product("lunchbox")
+    T = PickingArea().sample_resting(1, rng, p.resting_normals)[0]
+    out = LabelRenderer(p).render(T, view320)
+    vs, us = np.nonzero(out.labels)
+    pick = rng.choice(len(us), 40, replace=False)
+    rays = view320.pixel_rays(us[pick].astype(float), vs[pick].astype(float))
+    mesh_cam = p.mesh.copy().apply_transform(T)
+    locs, idx, _ = mesh_cam.ray.intersects_location(np.zeros_like(rays), rays, multiple_hits=False)
+    z = np.zeros(len(pick))
+    z[idx] = locs[:, 2]
+    np.testing.assert_allclose(out.depth_m[vs[pick], us[pick]], z, atol=1e-5)
+    assert np.all(out.depth_m[out.labels == 0] == 0)
+
+
+def test_resolutions_agree_and_one_hot(native_camera):
+    p = load_product("sandwich")
+    r = LabelRenderer(p)
+    T = make_transform(rotation_about([1, 1, 0], 0.9), [0.0, 0.0, 0.45])
+    fractions = []
+    for size in (20, 40, 80, 160, 320):
+        lab = r.render_labels(T, native_camera.square_view(size))
+        assert lab.shape == (size, size) and lab.dtype == np.uint8
+        fractions.append((lab > 0).mean())
+        oh = one_hot(lab, p.num_classes)
+        assert oh.shape == (p.num_classes, size, size)
+        np.testing.assert_array_equal(oh.sum(0), 1.0)
+        np.testing.assert_array_equal(oh.argmax(0), lab)
+    # The silhouette covers the same share of the view at every resolution.
+    assert np.ptp(fractions[1:]) < 0.01
+    with pytest.raises(ValueError, match="labels must be in"):
+        one_hot(np.array([[7]]), 7)
+
+
+def test_out_of_view_and_bad_pose(view320):
+    r = LabelRenderer(load_product("riceball"))
+    behind = make_transform(np.eye(3), [0.0, 0.0, -0.5])
+    assert r.render_labels(behind, view320).max() == 0
+    aside = make_transform(np.eye(3), [5.0, 0.0, 0.5])
+    assert r.render_labels(aside, view320).max() == 0
+    with pytest.raises(ValueError, match="finite"):
+        r.render(np.full((4, 4), np.nan), view320)
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_rgb_frames_have_exact_labels(name, view320):
+    p = load_product(name)
+    others = tuple(load_product(n) for n in SHIPPED if n != name)
+    synth = RGBSynthesizer(p, RGBConfig(max_distractors=0))
+    rng = np.random.default_rng(3)
+    f = synth.sample(view320, rng, border_prob=0.0)
+    assert f.rgb.shape == (320, 320, 3) and f.rgb.dtype == np.uint8
+    np.testing.assert_array_equal(f.labels, LabelRenderer(p).render_labels(f.T_cam_obj, view320))
+    # Same seed, same frame.
+    g = synth.sample(view320, np.random.default_rng(3), border_prob=0.0)
+    np.testing.assert_array_equal(f.rgb, g.rgb)
+    # Distractors only ever remove target labels (occlusion), never add them.
+    occl = RGBSynthesizer(p, RGBConfig(max_distractors=3), distractors=others).render(f.T_cam_obj, view320, np.random.default_rng(9))
+    assert np.all((occl.labels == 0) | (occl.labels == f.labels))
+
+
+def test_rgb_texture_changes_image_not_labels(view320):
+    p = load_product("sandwich")
+    synth = RGBSynthesizer(p, RGBConfig(max_distractors=0))
+    T = make_transform(rotation_about([1, 0, 0], 0.6), [0, 0, 0.45])
+    a = synth.render(T, view320, np.random.default_rng(1))
+    b = synth.render(T, view320, np.random.default_rng(2))
+    np.testing.assert_array_equal(a.labels, b.labels)
+    assert np.abs(a.rgb.astype(int) - b.rgb.astype(int)).mean() > 10
+
+
+def test_colorize_uses_the_palette():
+    p = load_product("sandwich")
+    img = colorize(np.array([[0, 1], [6, 3]]), p.palette)
+    np.testing.assert_array_equal(img[1, 0], p.palette[6])
