@@ -29,6 +29,7 @@ setup(
             "c2f_make_products = c2f_pose_ros.tools.make_products:main",
             "c2f_add_product = c2f_pose_ros.tools.add_product:main",
             "c2f_bench_render = c2f_pose_ros.tools.bench_render:main",
+            "c2f_train_decoder = c2f_pose_ros.tools.train_decoder:main",
         ],
     },
 )

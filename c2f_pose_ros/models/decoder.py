@@ -1,0 +1,227 @@
+"""The pose decoder G(q, t): label images at the five levels 20/40/80/160/320 px from a pose.
+
+Two architectures behind one interface (:class:`PoseDecoder`):
+
+* ``"crop"`` (our default): the network learns only the *appearance* of the product as an
+  object-centred crop (8/16/32/64/128 px) from the allocentric rotation (as a flattened
+  rotation matrix, so ``q`` and ``-q`` give one image) and the distance; the exact warp
+  of :mod:`c2f_pose_ros.models.warp` places the crop into the square view. x, y and, above
+  all, depth come from geometry instead of from the network.
+* ``"paper"``: Fig. 3 and Sec. III-C of the paper: FC layers, reshape, conv blocks of four
+  3x3 convs (ReLU after the first three), unpooling, the first FC output concatenated to
+  each resolution's features, full-frame outputs at 20..320 px.
+
+Both output class *probabilities* (softmax over C classes, channel 0 = background) in the
+square view of the configured camera: ``G(q, t, level) -> (B, C, N, N)``. As in the paper,
+level l's image is the ground truth *downsampled* (area-averaged) from 320 px, so its
+argmax is compared with the area-downsampled label image (:func:`downsample_labels`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+
+import torch
+import torch.nn as nn
+import torch.nn.functional as F
+
+from c2f_pose_ros.core.camera import PinholeCamera
+from c2f_pose_ros.core.geometry import quat_to_matrix
+from c2f_pose_ros.models.warp import allocentric, warp_crops
+
+LEVELS_PX = (20, 40, 80, 160, 320)
+
+
+@dataclass(frozen=True)
+class DecoderConfig:
+    """Everything that shapes a decoder; saved beside its weights.
+
+    Attributes:
+        product: product name the decoder was trained for.
+        num_classes: label classes including background.
+        architecture: ``"crop"`` (default) or ``"paper"``.
+        diameter_m: product diameter (sets the crop camera).
+        camera: the native camera as ``[width, height, fx, fy, cx, cy]``; levels are its square views.
+        levels_px: output sides of the levels.
+        crop_px: crop side per level (crop architecture).
+        fill: share of the crop side the product diameter spans.
+        distance_range_m: (near, far) distances the decoder is trained for.
+        channels: conv channels per level (crop: 4x4 seed then one per level).
+        fc_dim: width of the FC layers.
+    """
+
+    product: str
+    num_classes: int
+    architecture: str = "crop"
+    diameter_m: float = 0.2
+    camera: tuple[float, ...] = (640, 480, 615.0, 615.0, 319.5, 239.5)
+    levels_px: tuple[int, ...] = LEVELS_PX
+    crop_px: tuple[int, ...] = (8, 16, 32, 64, 128)
+    fill: float = 0.95
+    distance_range_m: tuple[float, float] = (0.36, 0.58)
+    channels: tuple[int, ...] = (256, 128, 96, 64, 32, 16)
+    fc_dim: int = 512
+
+    def __post_init__(self) -> None:
+        if self.architecture not in ("crop", "paper"):
+            raise ValueError(f"architecture must be 'crop' or 'paper', got {self.architecture!r}")
+        if len(self.levels_px) != len(self.crop_px):
+            raise ValueError("levels_px and crop_px must have one entry per level")
+        if any(b != 2 * a for a, b in zip(self.crop_px, self.crop_px[1:])) or self.crop_px[0] % 2:
+            raise ValueError(f"crop_px must double from level to level from an even size, got {self.crop_px}")
+
+    @property
+    def native_camera(self) -> PinholeCamera:
+        w, h, fx, fy, cx, cy = self.camera
+        return PinholeCamera(int(w), int(h), fx, fy, cx, cy)
+
+    def level_camera(self, level: int) -> PinholeCamera:
+        """The square-view camera of a level (index into ``levels_px``)."""
+        return self.native_camera.square_view(self.levels_px[level])
+
+    def to_dict(self) -> dict:
+        return {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(self).items()}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "DecoderConfig":
+        return cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in d.items()})
+
+
+def downsample_labels(labels, num_classes: int, size: int):
+    """Area-downsample (..., H, W) integer labels to (..., size, size) by majority (argmax of pooled one-hot).
+
+    This is how a destination image (a segmenter's mask at 320 px) becomes level ``size``.
+    """
+    import numpy as np
+
+    from c2f_pose_ros.rendering.raycast import one_hot
+
+    lab = np.asarray(labels)
+    if lab.shape[-1] == size:
+        return lab
+    oh = torch.from_numpy(one_hot(lab, num_classes))
+    lead = oh.shape[:-3]
+    pooled = F.adaptive_avg_pool2d(oh.reshape(-1, *oh.shape[-3:]), size)
+    return pooled.argmax(-3).reshape(*lead, size, size).numpy().astype(lab.dtype)
+
+
+def _he_init(module: nn.Module) -> None:
+    for m in module.modules():
+        if isinstance(m, (nn.Conv2d, nn.Linear)):
+            nn.init.kaiming_normal_(m.weight, nonlinearity="relu")
+            nn.init.zeros_(m.bias)
+
+
+class CropDecoder(nn.Module):
+    """Object-centred crops (logits) at every level from (R_allo, distance)."""
+
+    def __init__(self, cfg: DecoderConfig) -> None:
+        super().__init__()
+        self.cfg = cfg
+        ch = cfg.channels
+        self.seed_px = cfg.crop_px[0] // 2
+        self.fc = nn.Sequential(nn.Linear(10, cfg.fc_dim), nn.ReLU(), nn.Linear(cfg.fc_dim, cfg.fc_dim), nn.ReLU(), nn.Linear(cfg.fc_dim, ch[0] * self.seed_px**2), nn.ReLU())
+        self.blocks = nn.ModuleList()
+        self.heads = nn.ModuleList()
+        for i, s in enumerate(cfg.crop_px):
+            cin, cout = ch[i], ch[i + 1]
+            self.blocks.append(nn.Sequential(nn.Conv2d(cin + 1, cout, 3, padding=1), nn.ReLU(), nn.Conv2d(cout, cout, 3, padding=1), nn.ReLU()))
+            self.heads.append(nn.Conv2d(cout, cfg.num_classes, 1))
+        _he_init(self)
+        for h in self.heads:  # start from "mostly background" so early training does not collapse
+            nn.init.normal_(h.weight, std=1e-3)
+            h.bias.data[0] = 2.0
+
+    def encode(self, R_allo: torch.Tensor, distance_m: torch.Tensor) -> torch.Tensor:
+        near, far = self.cfg.distance_range_m
+        d = (distance_m - (near + far) / 2) / ((far - near) / 2)
+        return torch.cat([R_allo.reshape(-1, 9), d.reshape(-1, 1)], dim=-1)
+
+    def forward(self, R_allo: torch.Tensor, distance_m: torch.Tensor, max_level: int | None = None) -> list[torch.Tensor]:
+        """Crop logits ``[(B, C, S_l, S_l) for l in 0..max_level]``."""
+        x = self.encode(R_allo, distance_m)
+        d = x[:, 9:10]
+        h = self.fc(x).view(-1, self.cfg.channels[0], self.seed_px, self.seed_px)
+        outs = []
+        last = len(self.blocks) - 1 if max_level is None else max_level
+        for i, (block, head) in enumerate(zip(self.blocks, self.heads)):
+            h = F.interpolate(h, scale_factor=2, mode="nearest")
+            h = block(torch.cat([h, d[:, :, None, None].expand(-1, 1, *h.shape[-2:]).to(h.dtype)], dim=1))
+            outs.append(head(h))
+            if i == last:
+                break
+        return outs
+
+
+class PaperDecoder(nn.Module):
+    """The paper's decoder (Fig. 3, Sec. III-C): full-frame class logits at 20..320 px from (q, t)."""
+
+    def __init__(self, cfg: DecoderConfig) -> None:
+        super().__init__()
+        self.cfg = cfg
+        ch = cfg.channels[1:]  # one width per level
+        self.fc1 = nn.Sequential(nn.Linear(7, 64), nn.ReLU())
+        self.fc2 = nn.Sequential(nn.Linear(64, cfg.fc_dim), nn.ReLU(), nn.Linear(cfg.fc_dim, 16 * 20 * 20), nn.ReLU())
+        self.blocks = nn.ModuleList()
+        cin = 16
+        for i in range(len(cfg.levels_px)):
+            f = ch[i]
+            self.blocks.append(
+                nn.ModuleList(
+                    [
+                        nn.Conv2d(cin + 64, f, 3, padding=1),
+                        nn.Conv2d(f, f, 3, padding=1),
+                        nn.Conv2d(f, f, 3, padding=1),
+                        nn.Conv2d(f, cfg.num_classes, 3, padding=1),  # the 4th conv: no ReLU, the level's image
+                    ]
+                )
+            )
+            cin = f
+        _he_init(self)
+
+    def forward(self, q: torch.Tensor, t: torch.Tensor, max_level: int | None = None) -> list[torch.Tensor]:
+        near, far = self.cfg.distance_range_m
+        t_n = torch.cat([t[:, :2] / 0.1, ((t[:, 2:] - (near + far) / 2) / ((far - near) / 2))], dim=1)
+        e = self.fc1(torch.cat([q, t_n], dim=1))
+        h = self.fc2(e).view(-1, 16, 20, 20)
+        outs = []
+        last = len(self.blocks) - 1 if max_level is None else max_level
+        for i, convs in enumerate(self.blocks):
+            if i > 0:
+                h = F.interpolate(h, scale_factor=2, mode="nearest")  # unpooling
+            h = torch.cat([h, e[:, :, None, None].expand(-1, -1, *h.shape[-2:]).to(h.dtype)], dim=1)
+            for conv in convs[:3]:
+                h = F.relu(conv(h))
+            outs.append(convs[3](h))
+            if i == last:
+                break
+        return outs
+
+
+class PoseDecoder(nn.Module):
+    """G(q, t): the paper's interface over either architecture.
+
+    ``forward(q, t, level)`` returns (B, C, N, N) class probabilities in the square view of
+    level ``level`` (N = ``levels_px[level]``), differentiable in ``q`` (B, 4) XYZW (any
+    norm; normalised inside) and ``t`` (B, 3) metres in the camera optical frame.
+    """
+
+    def __init__(self, cfg: DecoderConfig) -> None:
+        super().__init__()
+        self.cfg = cfg
+        self.net = CropDecoder(cfg) if cfg.architecture == "crop" else PaperDecoder(cfg)
+        self._cams = [cfg.level_camera(i) for i in range(len(cfg.levels_px))]
+
+    def forward(self, q: torch.Tensor, t: torch.Tensor, level: int) -> torch.Tensor:
+        if q.ndim != 2 or q.shape[-1] != 4 or t.shape != (q.shape[0], 3):
+            raise ValueError(f"q must be (B, 4) and t (B, 3), got {tuple(q.shape)} and {tuple(t.shape)}")
+        if self.cfg.architecture == "paper":
+            return torch.softmax(self.net(q, t, max_level=level)[level].float(), dim=1)
+        R = quat_to_matrix(q)
+        R_allo = allocentric(R, t)
+        # Below the top level, warp the next finer crop at twice the size and area-pool: the
+        # output is then the area-downsampled label image, as the paper's targets are.
+        src = min(level + 1, len(self._cams) - 1)
+        crop = torch.softmax(self.net(R_allo, t.norm(dim=-1), max_level=src)[src].float(), dim=1)
+        img = warp_crops(crop, t, self._cams[src], self.cfg.diameter_m, self.cfg.fill)
+        return F.avg_pool2d(img, 2) if src != level else img

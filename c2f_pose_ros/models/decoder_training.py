@@ -1,0 +1,287 @@
+"""Training data, loss, evaluation and the training loop of the pose decoder.
+
+Targets are rendered on the fly by the ray-cast renderer: for the crop architecture,
+object-centred crops from the virtual camera (finest level rendered, coarser levels by
+2x2 average pooling, i.e. soft area-coverage targets); for the paper architecture, the
+full square view at 320 px pooled down to 160..20, as in the paper.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import time
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat
+from c2f_pose_ros.core.sampling import PickingArea
+from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
+from c2f_pose_ros.models.decoder import DecoderConfig, PoseDecoder, downsample_labels
+from c2f_pose_ros.models.warp import allocentric, crop_camera
+from c2f_pose_ros.products import Product, load_product
+from c2f_pose_ros.rendering.raycast import LabelRenderer, one_hot
+
+
+def default_area(cfg: DecoderConfig) -> PickingArea:
+    """The picking area the decoder trains on: its distance range, laterally inside the view."""
+    near, far = cfg.distance_range_m
+    return PickingArea(x_range_m=(-0.06, 0.06), y_range_m=(-0.06, 0.06), z_range_m=(near + 0.01, far - 0.02))
+
+
+def crop_sizes_for(diameter_m: float, cfg: DecoderConfig) -> tuple[int, ...]:
+    """Crop sides per level so the finest crop is never coarser than the 320 px image at mid range.
+
+    The product spans ``D f / z`` px at the top level; the crop must hold that at ``fill``,
+    rounded up to a multiple of 32 (the crop doubles five times from a seed).
+    """
+    near, far = cfg.distance_range_m
+    f_top = cfg.native_camera.square_view(cfg.levels_px[-1]).fx
+    need = diameter_m * f_top / ((near + far) / 2) / cfg.fill
+    top = int(32 * max(2, math.ceil(need / 32)))
+    return tuple(top >> k for k in reversed(range(len(cfg.levels_px))))
+
+
+def decoder_config_for(product: Product, architecture: str = "crop", **overrides) -> DecoderConfig:
+    """The default :class:`DecoderConfig` of a product (crop sides from its diameter)."""
+    base = DecoderConfig(product=product.name, num_classes=product.num_classes, architecture=architecture, diameter_m=round(product.diameter_m, 6), **overrides)
+    if "crop_px" in overrides:
+        return base
+    return replace(base, crop_px=crop_sizes_for(base.diameter_m, base))
+
+
+class DecoderData:
+    """Renders (q, t, targets) batches for a decoder config."""
+
+    def __init__(self, product: Product, cfg: DecoderConfig, area: PickingArea | None = None) -> None:
+        self.product, self.cfg = product, cfg
+        self.area = area or default_area(cfg)
+        self.renderer = LabelRenderer(product)
+
+    def poses(self, n: int, rng: np.random.Generator) -> np.ndarray:
+        """(n, 4, 4) ``T_cam_obj``: half resting, half free, as the test sets."""
+        return self.area.sample(n, rng, self.product.resting_normals)
+
+    def targets(self, T: np.ndarray) -> list[np.ndarray]:
+        """Per-level soft targets ``[(n, C, N_l, N_l) float32]`` for poses ``T`` (n, 4, 4)."""
+        cfg = self.cfg
+        C = cfg.num_classes
+        finest = []
+        if cfg.architecture == "crop":
+            Tt = torch.as_tensor(T[:, :3, 3])
+            R_allo = allocentric(torch.as_tensor(T[:, :3, :3]), Tt).numpy()
+            dist = np.linalg.norm(T[:, :3, 3], axis=1)
+            for R, d in zip(R_allo, dist):
+                cam = crop_camera(d, cfg.crop_px[-1], cfg.diameter_m, cfg.fill)
+                finest.append(self.renderer.render_labels(make_transform(R, [0.0, 0.0, d]), cam))
+        else:
+            cam = cfg.level_camera(len(cfg.levels_px) - 1)
+            finest = [self.renderer.render_labels(Ti, cam) for Ti in T]
+        top = torch.from_numpy(one_hot(np.stack(finest), C))
+        levels = [top]
+        sizes = cfg.crop_px if cfg.architecture == "crop" else cfg.levels_px
+        for s in reversed(sizes[:-1]):
+            levels.insert(0, F.adaptive_avg_pool2d(levels[0], s) if levels[0].shape[-1] % s else F.avg_pool2d(levels[0], levels[0].shape[-1] // s))
+        return [lv.numpy() for lv in levels]
+
+    def batch(self, n: int, rng: np.random.Generator):
+        """``(q (n, 4), t (n, 3), R_allo (n, 3, 3), dist (n,), targets)`` as torch tensors."""
+        T = self.poses(n, rng)
+        q = torch.as_tensor(matrix_to_quat(T[:, :3, :3]), dtype=torch.float32)
+        t = torch.as_tensor(T[:, :3, 3], dtype=torch.float32)
+        R_allo = allocentric(torch.as_tensor(T[:, :3, :3], dtype=torch.float32), t)
+        tg = [torch.from_numpy(x) for x in self.targets(T)]
+        return q, t, R_allo, t.norm(dim=-1), tg
+
+
+def level_loss(logits: torch.Tensor, target: torch.Tensor, ce_weight: float = 0.1) -> torch.Tensor:
+    """Per-class MSE of the softmax (the paper's loss) plus ``ce_weight`` x soft cross-entropy.
+
+    The small CE term keeps the network from collapsing to "all background" (the product is
+    a few percent of the pixels). Args: (B, C, S, S) logits and soft targets.
+    """
+    logits = logits.float()
+    p = torch.softmax(logits, dim=1)
+    mse = ((p - target) ** 2).sum(dim=1).mean()
+    ce = -(target * F.log_softmax(logits, dim=1)).sum(dim=1).mean()
+    return mse + ce_weight * ce
+
+
+def model_outputs(model: PoseDecoder, q, t, R_allo, dist) -> list[torch.Tensor]:
+    """Per-level logits of the inner network for a training batch."""
+    if model.cfg.architecture == "crop":
+        return model.net(R_allo, dist)
+    return model.net(q, t)
+
+
+def iou_scores(pred: np.ndarray, gt: np.ndarray, num_classes: int) -> tuple[float, float]:
+    """``(silhouette IoU, mean face-class IoU)`` over a set of (n, N, N) label images.
+
+    Intersections and unions are summed over the set per class, then averaged over the
+    face classes that occur.
+    """
+    sil_i = np.logical_and(pred > 0, gt > 0).sum()
+    sil_u = np.logical_or(pred > 0, gt > 0).sum()
+    ious = []
+    for c in range(1, num_classes):
+        u = np.logical_or(pred == c, gt == c).sum()
+        if u:
+            ious.append(np.logical_and(pred == c, gt == c).sum() / u)
+    return float(sil_i / max(sil_u, 1)), float(np.mean(ious) if ious else 0.0)
+
+
+@torch.inference_mode()
+def evaluate_decoder(model: PoseDecoder, product: Product, n: int = 64, seed: int = 999, batch: int = 16) -> list[dict]:
+    """Held-out IoU of ``argmax G(q, t)`` against the rendered 320 px ground truth, area-downsampled per level."""
+    model.eval()
+    data = DecoderData(product, model.cfg)
+    T = data.poses(n, np.random.default_rng(seed))
+    q = torch.as_tensor(matrix_to_quat(T[:, :3, :3]), dtype=torch.float32)
+    t = torch.as_tensor(T[:, :3, 3], dtype=torch.float32)
+    out = []
+    top = np.stack([data.renderer.render_labels(Ti, model.cfg.level_camera(len(model.cfg.levels_px) - 1)) for Ti in T])
+    for level in range(len(model.cfg.levels_px)):
+        gt = downsample_labels(top, product.num_classes, model.cfg.levels_px[level])
+        pred = np.concatenate([model(q[i : i + batch], t[i : i + batch], level).argmax(1).numpy() for i in range(0, n, batch)])
+        sil, face = iou_scores(pred, gt, product.num_classes)
+        out.append({"level_px": model.cfg.levels_px[level], "silhouette_iou": sil, "face_iou": face})
+    return out
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Training hyper-parameters (saved in the checkpoint's YAML)."""
+
+    batch: int = 16
+    lr: float = 1e-3
+    weight_decay: float = 1e-5
+    optimizer: str = "adamw"  # or "sgd": the paper's Momentum SGD (lr 1e-4, momentum 0.9)
+    momentum: float = 0.9
+    ce_weight: float = 0.1
+    bf16: bool = True
+    seed: int = 0
+    eval_every_s: float = 300.0
+    checkpoint_every_s: float = 120.0
+    eval_poses: int = 48
+
+
+def build_decoder(cfg: DecoderConfig) -> PoseDecoder:
+    model = PoseDecoder(cfg)
+    return model.to(memory_format=torch.channels_last)
+
+
+def load_decoder(path: str | Path, device: str = "cpu") -> PoseDecoder:
+    """Load a trained decoder (frozen, eval mode) from ``<stem>.pt`` + ``<stem>.yaml``."""
+    weights, config, _ = load_checkpoint(path, device)
+    model = PoseDecoder(DecoderConfig.from_dict(config["decoder"]))
+    model.load_state_dict(weights)
+    model.eval()
+    for p in model.parameters():
+        p.requires_grad_(False)
+    return model.to(device)
+
+
+def train_decoder(
+    product_name: str,
+    out: Path,
+    architecture: str = "crop",
+    budget_s: float = 600.0,
+    resume: Path | None = None,
+    train: TrainConfig = TrainConfig(),
+    log=print,
+    progress: bool = True,
+    device: str = "cpu",
+) -> Path:
+    """Train (or resume) a decoder for ``budget_s`` seconds; returns the checkpoint path.
+
+    Writes ``out`` (.pt + .yaml, updated every ``checkpoint_every_s``) and ``out.csv`` (the log).
+    """
+    product = load_product(product_name)
+    state = {"step": 0, "elapsed_s": 0.0, "history": []}
+    if resume is not None:
+        weights, config, extra = load_checkpoint(resume, device)
+        cfg = DecoderConfig.from_dict(config["decoder"])
+        train = replace(TrainConfig(**config.get("train", {})), **{k: v for k, v in vars(train).items() if k in ("eval_every_s", "checkpoint_every_s")})
+        state.update({"step": int(config.get("step", 0)), "elapsed_s": float(config.get("train_time_s", 0.0)), "history": config.get("history", [])})
+    else:
+        cfg = decoder_config_for(product, architecture)
+    torch.manual_seed(train.seed + state["step"])
+    rng = np.random.default_rng([train.seed, state["step"]])
+    model = build_decoder(cfg).to(device)
+    if train.optimizer == "sgd":
+        opt = torch.optim.SGD(model.parameters(), lr=train.lr, momentum=train.momentum)
+    else:
+        opt = torch.optim.AdamW(model.parameters(), lr=train.lr, weight_decay=train.weight_decay)
+    if resume is not None:
+        model.load_state_dict(weights)
+        if "optimizer" in extra:
+            opt.load_state_dict(extra["optimizer"])
+    data = DecoderData(product, cfg)
+    use_bf16 = train.bf16 and (device != "cpu" or torch.backends.mkldnn.is_available())
+    out = Path(out)
+    csv_path = out.with_suffix(".csv")
+    new_csv = not csv_path.exists() or resume is None
+    csv_f = open(csv_path, "w" if new_csv else "a", newline="")
+    writer = csv.writer(csv_f)
+    if new_csv:
+        writer.writerow(["step", "elapsed_s", "loss", *[f"loss_{s}" for s in cfg.levels_px], "lr"])
+
+    def save(final: bool = False):
+        config = {
+            "decoder": cfg.to_dict(),
+            "train": vars(train),
+            "step": state["step"],
+            "train_time_s": round(state["elapsed_s"], 1),
+            "history": state["history"],
+        }
+        save_checkpoint(out, model.state_dict(), config, extra={"optimizer": opt.state_dict()} if not final else None, half=final)
+
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=int(budget_s), unit="s", desc=f"{product_name}/{cfg.architecture}", leave=False)
+    t_start = time.monotonic()
+    last_ckpt = last_eval = t_start
+    model.train()
+    while True:
+        now = time.monotonic()
+        if now - t_start >= budget_s:
+            break
+        q, t, R_allo, dist, tg = data.batch(train.batch, rng)
+        with torch.autocast(device_type="cpu" if device == "cpu" else "cuda", dtype=torch.bfloat16, enabled=use_bf16):
+            outs = model_outputs(model, q.to(device), t.to(device), R_allo.to(device), dist.to(device))
+        losses = [level_loss(o, g.to(device), train.ce_weight) for o, g in zip(outs, tg)]
+        loss = torch.stack(losses).mean()  # the paper: (L1 + ... + L5) / 5
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        state["step"] += 1
+        dt = time.monotonic() - now
+        state["elapsed_s"] += dt
+        if not math.isfinite(loss.item()):
+            raise FloatingPointError(f"loss became {loss.item()} at step {state['step']}")
+        if state["step"] % 10 == 0:
+            writer.writerow([state["step"], round(state["elapsed_s"], 1), round(loss.item(), 5), *[round(x.item(), 5) for x in losses], train.lr])
+            csv_f.flush()
+        if bar is not None:
+            bar.update(int(time.monotonic() - t_start) - bar.n)
+            bar.set_postfix(step=state["step"], loss=f"{loss.item():.4f}")
+        if time.monotonic() - last_eval >= train.eval_every_s:
+            scores = evaluate_decoder(model, product, n=train.eval_poses)
+            model.train()
+            state["history"].append({"step": state["step"], "train_time_s": round(state["elapsed_s"], 1), "eval": scores})
+            log(f"step {state['step']} ({state['elapsed_s']:.0f} s): " + ", ".join(f"{s['level_px']}px {s['face_iou']:.3f}" for s in scores))
+            last_eval = time.monotonic()
+        if time.monotonic() - last_ckpt >= train.checkpoint_every_s:
+            save()
+            last_ckpt = time.monotonic()
+    if bar is not None:
+        bar.close()
+    csv_f.close()
+    save()
+    return out

@@ -1,0 +1,101 @@
+"""The exact geometry of the crop decoder: viewing rays, allocentric rotations, the crop warp.
+
+A virtual camera at the real camera's centre is turned onto the ray through the object
+centre (``R_ray``) and given a focal length proportional to the distance, so the object
+appears at one size, centred, in every crop. In that camera the object's pose is
+``(R_allo, (0, 0, |t|))`` with the allocentric rotation ``R_allo = R_ray^T R``: the
+crop depends on ``R_allo`` and ``|t|`` only. Placing the crop into the real image is the
+homography ``K R_ray K_v^-1``; this module samples it backwards with ``grid_sample``,
+differentiably in ``q`` and ``t``.
+
+Shapes: B = batch, C = classes, S = crop side, N = output side.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from c2f_pose_ros.core.camera import PinholeCamera
+
+
+def ray_rotation(t: torch.Tensor, eps: float = 1e-9) -> torch.Tensor:
+    """The minimal rotation ``R_ray`` (B, 3, 3) taking the optical axis (0, 0, 1) onto ``t / |t|``.
+
+    Closed-form Rodrigues: ``I + [k]x + [k]x^2 / (1 + r_z)`` with ``k = z x r``; smooth for
+    every ray in front of the camera (r_z > -1).
+
+    Args:
+        t: (B, 3) object centres in the camera frame, metres (z > 0).
+    """
+    r = t / t.norm(dim=-1, keepdim=True).clamp_min(eps)
+    rx, ry, rz = r[..., 0], r[..., 1], r[..., 2]
+    a = 1.0 / (1.0 + rz).clamp_min(eps)
+    row0 = torch.stack([1 - rx * rx * a, -rx * ry * a, rx], dim=-1)
+    row1 = torch.stack([-rx * ry * a, 1 - ry * ry * a, ry], dim=-1)
+    row2 = torch.stack([-rx, -ry, rz], dim=-1)
+    return torch.stack([row0, row1, row2], dim=-2)
+
+
+def allocentric(R: torch.Tensor, t: torch.Tensor) -> torch.Tensor:
+    """``R_allo = R_ray(t)^T R`` (B, 3, 3): the rotation as seen along the viewing ray."""
+    return ray_rotation(t).transpose(-1, -2) @ R
+
+
+def egocentric(R_allo: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Inverse of :func:`allocentric` in NumPy: ``R = R_ray(t) R_allo`` (B, 3, 3)."""
+    Rr = ray_rotation(torch.as_tensor(np.asarray(t, dtype=np.float64).reshape(-1, 3))).numpy()
+    return Rr @ np.asarray(R_allo, dtype=np.float64).reshape(-1, 3, 3)
+
+
+def crop_focal_px(distance_m, crop_px: int, diameter_m: float, fill: float):
+    """Focal length (px) of the virtual crop camera: the object's diameter spans ``fill * crop_px``."""
+    return fill * crop_px * distance_m / diameter_m
+
+
+def crop_camera(distance_m: float, crop_px: int, diameter_m: float, fill: float) -> PinholeCamera:
+    """The virtual crop camera (centred principal point) for a distance, as a :class:`PinholeCamera`."""
+    f = float(crop_focal_px(distance_m, crop_px, diameter_m, fill))
+    c = (crop_px - 1) / 2.0
+    return PinholeCamera(crop_px, crop_px, f, f, c, c)
+
+
+def warp_crops(crops: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, diameter_m: float, fill: float) -> torch.Tensor:
+    """Place object-centred class-probability crops into full images of ``camera``.
+
+    Every output pixel's ray is turned into the virtual camera (``R_ray^T``), projected
+    with the virtual intrinsics, and the crop is sampled bilinearly there. Outside the
+    crop the foreground classes are 0 and the background takes the rest (channel 0 =
+    1 - sum of the others), so the output is again a probability image.
+
+    Args:
+        crops: (B, C, S, S) class probabilities, channel 0 = background.
+        t: (B, 3) object centres in the camera frame, metres.
+        camera: the output camera (e.g. the 80x80 square view); N = camera.width = camera.height.
+        diameter_m: product diameter used by the decoder's virtual camera.
+        fill: the decoder's crop fill factor.
+
+    Returns:
+        (B, C, H, W) class probabilities in ``camera``.
+    """
+    B, C, S, _ = crops.shape
+    dtype, dev = crops.dtype, crops.device
+    tt = t.to(torch.float32)
+    Rr = ray_rotation(tt)  # (B, 3, 3)
+    v, u = torch.meshgrid(
+        torch.arange(camera.height, dtype=torch.float32, device=dev),
+        torch.arange(camera.width, dtype=torch.float32, device=dev),
+        indexing="ij",
+    )
+    rays = torch.stack([(u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, torch.ones_like(u)], dim=-1)  # (H, W, 3)
+    d_v = torch.einsum("bji,hwj->bhwi", Rr, rays)  # R_ray^T applied to every ray
+    f_v = crop_focal_px(tt.norm(dim=-1), S, diameter_m, fill)[:, None, None]  # (B, 1, 1)
+    z = d_v[..., 2].clamp_min(1e-6)
+    c_v = (S - 1) / 2.0
+    x = (f_v * d_v[..., 0] / z + c_v) / (S - 1) * 2 - 1
+    y = (f_v * d_v[..., 1] / z + c_v) / (S - 1) * 2 - 1
+    grid = torch.stack([x, y], dim=-1)  # (B, H, W, 2), align_corners=True convention
+    fg = F.grid_sample(crops[:, 1:].float(), grid, mode="bilinear", padding_mode="zeros", align_corners=True)
+    bg = (1.0 - fg.sum(dim=1, keepdim=True)).clamp_min(0.0)
+    return torch.cat([bg, fg], dim=1).to(dtype)

@@ -1,0 +1,68 @@
+"""Train the pose decoder G(q, t) of a product (``c2f_train_decoder``).
+
+Renders training targets on the fly, shows a progress bar, evaluates on held-out poses
+every ``--eval-every-s``, checkpoints every ``--checkpoint-every-s`` (weights + YAML config
+side by side, plus a CSV log), stops at ``--budget-min`` and resumes with ``--resume``.
+``--export`` writes the fp16 weights that ship in the package.
+
+Examples:
+    c2f_train_decoder --product sandwich --out runs/sandwich_crop --budget-min 30
+    c2f_train_decoder --product sandwich --out runs/sandwich_crop --resume runs/sandwich_crop.pt --budget-min 30
+    c2f_train_decoder --export runs/sandwich_crop.pt --out c2f_pose_ros/models/weights/sandwich_crop
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import torch
+
+from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
+from c2f_pose_ros.models.decoder_training import TrainConfig, train_decoder
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--product", help="product name or folder")
+    ap.add_argument("--out", type=Path, required=True, help="checkpoint stem: writes OUT.pt, OUT.yaml, OUT.csv")
+    ap.add_argument("--architecture", choices=("crop", "paper"), default="crop")
+    ap.add_argument("--budget-min", type=float, default=10.0, help="training time of this run, minutes")
+    ap.add_argument("--resume", type=Path, default=None, help="checkpoint (.pt) to continue from")
+    ap.add_argument("--export", type=Path, default=None, help="write CHECKPOINT's weights as fp16 to OUT and exit")
+    ap.add_argument("--batch", type=int, default=TrainConfig.batch)
+    ap.add_argument("--lr", type=float, default=None, help="default 1e-3 (adamw) or 1e-4 (sgd, the paper)")
+    ap.add_argument("--optimizer", choices=("adamw", "sgd"), default="adamw")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--no-bf16", action="store_true", help="train in float32")
+    ap.add_argument("--eval-every-s", type=float, default=300.0)
+    ap.add_argument("--checkpoint-every-s", type=float, default=120.0)
+    ap.add_argument("--threads", type=int, default=0, help="torch CPU threads (0: all cores)")
+    ap.add_argument("--device", default="cuda" if torch.cuda.is_available() else "cpu")
+    args = ap.parse_args(argv)
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    out = args.out.with_suffix("") if args.out.suffix == ".pt" else args.out
+    if args.export is not None:
+        weights, config, _ = load_checkpoint(args.export)
+        save_checkpoint(out.with_suffix(".pt"), weights, config, half=True)
+        print(f"exported {args.export} -> {out.with_suffix('.pt')} (fp16) + {out.with_suffix('.yaml')}")
+        return 0
+    if not args.product and args.resume is None:
+        ap.error("--product is required unless --resume or --export is given")
+    lr = args.lr if args.lr is not None else (1e-4 if args.optimizer == "sgd" else 1e-3)
+    train = TrainConfig(batch=args.batch, lr=lr, optimizer=args.optimizer, seed=args.seed, bf16=not args.no_bf16,
+                        eval_every_s=args.eval_every_s, checkpoint_every_s=args.checkpoint_every_s)
+    product = args.product
+    if product is None:
+        product = load_checkpoint(args.resume)[1]["decoder"]["product"]
+    path = train_decoder(product, out.with_suffix(".pt"), args.architecture, budget_s=args.budget_min * 60, resume=args.resume,
+                         train=train, progress=sys.stderr.isatty(), device=args.device,
+                         log=lambda m: print(m, flush=True))
+    print(f"saved {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

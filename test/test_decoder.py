@@ -1,0 +1,147 @@
+"""The pose decoder: shapes, gradients, the exact warp, checkpoints, resume, and learning."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+import torch
+
+from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat, rotation_about
+from c2f_pose_ros.models.decoder import DecoderConfig, PoseDecoder, downsample_labels
+from c2f_pose_ros.models.decoder_training import (
+    DecoderData,
+    TrainConfig,
+    decoder_config_for,
+    iou_scores,
+    level_loss,
+    load_decoder,
+    model_outputs,
+    train_decoder,
+)
+from c2f_pose_ros.models.warp import allocentric, crop_camera, egocentric, ray_rotation, warp_crops
+from c2f_pose_ros.products import load_product
+from c2f_pose_ros.rendering.raycast import LabelRenderer, one_hot
+
+TINY = {"channels": (32, 16, 16, 8, 8, 4), "fc_dim": 64}
+
+
+def _tiny(product, architecture="crop"):
+    return decoder_config_for(product, architecture, **TINY)
+
+
+@pytest.mark.parametrize("architecture", ["crop", "paper"])
+def test_output_shapes_ranges_and_gradients(architecture):
+    p = load_product("sandwich")
+    model = PoseDecoder(_tiny(p, architecture))
+    q = torch.tensor([[0.1, 0.2, 0.3, 0.9], [0.0, 0.0, 0.0, -1.0]], requires_grad=True)
+    t = torch.tensor([[0.01, -0.02, 0.45], [0.0, 0.0, 0.5]], requires_grad=True)
+    for level, n in enumerate(model.cfg.levels_px):
+        out = model(q, t, level)
+        assert out.shape == (2, p.num_classes, n, n)
+        assert out.min() >= 0 and torch.allclose(out.sum(1), torch.ones(2, n, n), atol=1e-4)
+        gq, gt = torch.autograd.grad(out[:, 1:].sum(), (q, t))
+        assert torch.isfinite(gq).all() and torch.isfinite(gt).all()
+        assert gq.abs().sum() > 0 and gt.abs().sum() > 0
+    with pytest.raises(ValueError, match=r"\(B, 4\)"):
+        model(q[0], t, 0)
+
+
+def test_q_and_minus_q_give_one_image():
+    model = PoseDecoder(_tiny(load_product("riceball")))
+    q = torch.tensor([[0.3, -0.2, 0.5, 0.78]])
+    t = torch.tensor([[0.02, 0.01, 0.44]])
+    torch.testing.assert_close(model(q, t, 2), model(-q, t, 2))
+
+
+def test_ray_rotation_and_allocentric_roundtrip(rng):
+    t = torch.tensor(np.column_stack([rng.uniform(-0.2, 0.2, 20), rng.uniform(-0.2, 0.2, 20), rng.uniform(0.3, 0.8, 20)]))
+    Rr = ray_rotation(t)
+    torch.testing.assert_close(Rr @ torch.tensor([0.0, 0.0, 1.0], dtype=torch.float64), t / t.norm(dim=-1, keepdim=True))
+    torch.testing.assert_close(Rr.transpose(-1, -2) @ Rr, torch.eye(3, dtype=torch.float64).expand(20, 3, 3))
+    R = torch.tensor(np.stack([rotation_about(rng.normal(size=3), rng.uniform(0, 3)) for _ in range(20)]))
+    np.testing.assert_allclose(egocentric(allocentric(R, t).numpy(), t.numpy()), R.numpy(), atol=1e-12)
+
+
+@pytest.mark.parametrize("name", ["sandwich", "lunchbox"])
+def test_warp_is_exact_against_the_renderer_for_translations(name):
+    """One rendered crop at fixed allocentric rotation, warped to several translations, matches rendering there."""
+    p = load_product(name)
+    cfg = decoder_config_for(p)
+    r = LabelRenderer(p)
+    R_allo = rotation_about([0.4, 1.0, 0.2], 1.1)
+    for t in ([0.0, 0.0, 0.45], [0.05, -0.04, 0.40], [-0.06, 0.05, 0.55]):
+        t = np.array(t)
+        d = np.linalg.norm(t)
+        crop = r.render_labels(make_transform(R_allo, [0, 0, d]), crop_camera(d, 4 * cfg.crop_px[-1], cfg.diameter_m, cfg.fill))
+        crop_oh = torch.nn.functional.avg_pool2d(torch.from_numpy(one_hot(crop, p.num_classes))[None], 4)
+        R = egocentric(R_allo, t)[0]
+        cam = cfg.level_camera(4)
+        warped = warp_crops(crop_oh, torch.tensor(t[None], dtype=torch.float32), cam, cfg.diameter_m, cfg.fill).argmax(1)[0].numpy()
+        truth = r.render_labels(make_transform(R, t), cam)
+        sil, face = iou_scores(warped[None], truth[None], p.num_classes)
+        assert sil > 0.985 and face > 0.97, (t, sil, face)
+
+
+def test_downsample_labels_is_area_majority():
+    lab = np.zeros((4, 4), np.uint8)
+    lab[:2, :2] = 3
+    lab[0, 2] = 2  # a minority pixel in its 2x2 block
+    np.testing.assert_array_equal(downsample_labels(lab, 4, 2), [[3, 0], [0, 0]])
+
+
+def test_tiny_training_lowers_the_loss():
+    torch.manual_seed(0)
+    p = load_product("riceball")
+    cfg = _tiny(p)
+    model = PoseDecoder(cfg)
+    data = DecoderData(p, cfg)
+    batch = data.batch(8, np.random.default_rng(0))
+    opt = torch.optim.AdamW(model.parameters(), lr=3e-3)
+    losses = []
+    for _ in range(40):
+        outs = model_outputs(model, *batch[:4])
+        loss = torch.stack([level_loss(o, g) for o, g in zip(outs, batch[4])]).mean()
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        losses.append(loss.item())
+    assert losses[-1] < 0.6 * losses[0], losses[::10]
+
+
+def test_checkpoint_roundtrip_resume_and_export(tmp_path, monkeypatch):
+    import c2f_pose_ros.models.decoder_training as dt
+
+    monkeypatch.setattr(dt, "decoder_config_for", lambda product, architecture="crop": _tiny(product, architecture))
+    train = TrainConfig(batch=4, eval_every_s=1e9, checkpoint_every_s=1e9, eval_poses=4)
+    ck = train_decoder("riceball", tmp_path / "dec.pt", budget_s=2.0, train=train, progress=False)
+    first = load_decoder(ck)
+    import yaml
+
+    steps1 = yaml.safe_load(open(tmp_path / "dec.yaml"))["step"]
+    assert steps1 > 0
+    train_decoder("riceball", tmp_path / "dec.pt", budget_s=2.0, resume=ck, train=train, progress=False)
+    meta = yaml.safe_load(open(tmp_path / "dec.yaml"))
+    assert meta["step"] > steps1 and meta["train_time_s"] > 0
+    assert (tmp_path / "dec.csv").read_text().count("\n") >= 1
+    # The frozen, loaded decoder reproduces itself and has no trainable parameters.
+    q, t = torch.tensor([[0.0, 0.0, 0.0, 1.0]]), torch.tensor([[0.0, 0.0, 0.45]])
+    again = load_decoder(ck)
+    torch.testing.assert_close(again(q, t, 3), again(q, t, 3))
+    assert not any(p.requires_grad for p in again.parameters())
+    assert not torch.equal(first(q, t, 3), again(q, t, 3))  # resumed training changed the weights
+    from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
+
+    w, c, _ = load_checkpoint(ck)
+    save_checkpoint(tmp_path / "half.pt", w, c, half=True)
+    half = load_decoder(tmp_path / "half.pt")
+    torch.testing.assert_close(half(q, t, 3), again(q, t, 3), atol=2e-3, rtol=0)
+
+
+def test_config_validation():
+    with pytest.raises(ValueError, match="architecture"):
+        DecoderConfig(product="x", num_classes=3, architecture="gan")
+    with pytest.raises(ValueError, match="double"):
+        DecoderConfig(product="x", num_classes=3, crop_px=(8, 16, 30, 64, 128))
+    cfg = decoder_config_for(load_product("lunchbox"))
+    assert DecoderConfig.from_dict(cfg.to_dict()) == cfg
+    assert cfg.crop_px[-1] >= 0.246 * 410 / 0.47 / 0.95  # the top crop holds the product at mid range
