@@ -10,7 +10,7 @@ setup(
     name=package_name,
     version="0.1.0",
     packages=find_packages(exclude=["test", "test.*"]),
-    package_data={package_name: ["products/data/*/*"]},
+    package_data={package_name: ["products/data/*/*", "models/weights/*"]},
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
@@ -30,6 +30,8 @@ setup(
             "c2f_add_product = c2f_pose_ros.tools.add_product:main",
             "c2f_bench_render = c2f_pose_ros.tools.bench_render:main",
             "c2f_train_decoder = c2f_pose_ros.tools.train_decoder:main",
+            "c2f_bench_decoder = c2f_pose_ros.tools.bench_decoder:main",
+            "c2f_evaluate = c2f_pose_ros.tools.evaluate:main",
         ],
     },
 )

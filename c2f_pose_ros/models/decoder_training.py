@@ -167,6 +167,8 @@ class TrainConfig:
     eval_every_s: float = 300.0
     checkpoint_every_s: float = 120.0
     eval_poses: int = 48
+    lr_schedule: str = "cosine"  # "cosine": decay to lr_final over the run's budget; "constant"
+    lr_final: float = 5e-5
 
 
 def build_decoder(cfg: DecoderConfig) -> PoseDecoder:
@@ -205,7 +207,9 @@ def train_decoder(
     if resume is not None:
         weights, config, extra = load_checkpoint(resume, device)
         cfg = DecoderConfig.from_dict(config["decoder"])
-        train = replace(TrainConfig(**config.get("train", {})), **{k: v for k, v in vars(train).items() if k in ("eval_every_s", "checkpoint_every_s")})
+        # Keep the run's own hyper-parameters; take this run's schedule, rates and cadence.
+        keep = ("eval_every_s", "checkpoint_every_s", "lr", "lr_final", "lr_schedule")
+        train = replace(TrainConfig(**config.get("train", {})), **{k: v for k, v in vars(train).items() if k in keep})
         state.update({"step": int(config.get("step", 0)), "elapsed_s": float(config.get("train_time_s", 0.0)), "history": config.get("history", [])})
     else:
         cfg = decoder_config_for(product, architecture)
@@ -252,6 +256,10 @@ def train_decoder(
         now = time.monotonic()
         if now - t_start >= budget_s:
             break
+        if train.lr_schedule == "cosine":
+            frac = min((now - t_start) / budget_s, 1.0)
+            for g in opt.param_groups:
+                g["lr"] = train.lr_final + (train.lr - train.lr_final) * 0.5 * (1.0 + math.cos(math.pi * frac))
         q, t, R_allo, dist, tg = data.batch(train.batch, rng)
         with torch.autocast(device_type="cpu" if device == "cpu" else "cuda", dtype=torch.bfloat16, enabled=use_bf16):
             outs = model_outputs(model, q.to(device), t.to(device), R_allo.to(device), dist.to(device))
@@ -266,7 +274,7 @@ def train_decoder(
         if not math.isfinite(loss.item()):
             raise FloatingPointError(f"loss became {loss.item()} at step {state['step']}")
         if state["step"] % 10 == 0:
-            writer.writerow([state["step"], round(state["elapsed_s"], 1), round(loss.item(), 5), *[round(x.item(), 5) for x in losses], train.lr])
+            writer.writerow([state["step"], round(state["elapsed_s"], 1), round(loss.item(), 5), *[round(x.item(), 5) for x in losses], f"{opt.param_groups[0]['lr']:.2e}"])
             csv_f.flush()
         if bar is not None:
             bar.update(int(time.monotonic() - t_start) - bar.n)

@@ -29,6 +29,16 @@ RED, BLUE, GREEN, CYAN, MAGENTA, YELLOW, ORANGE = (
 )
 
 
+# The classes of a product extruded from a triangle: its two caps and its three sides.
+PRISM_CLASSES = (
+    SurfaceClass(1, "front", RED),
+    SurfaceClass(2, "back", BLUE),
+    SurfaceClass(3, "bottom", GREEN),
+    SurfaceClass(4, "left", CYAN),
+    SurfaceClass(5, "right", MAGENTA),
+)
+
+
 class _MeshBuilder:
     """Accumulates convex pieces as triangles with a per-face role tag."""
 
@@ -145,14 +155,7 @@ def build_sandwich() -> Product:
         name="sandwich",
         mesh=mesh,
         face_labels=np.array(tags),
-        classes=(
-            SurfaceClass(1, "front", RED),
-            SurfaceClass(2, "back", BLUE),
-            SurfaceClass(3, "bottom", GREEN),
-            SurfaceClass(4, "left", CYAN),
-            SurfaceClass(5, "right", MAGENTA),
-            SurfaceClass(6, "flap", YELLOW),
-        ),
+        classes=(*PRISM_CLASSES, SurfaceClass(6, "flap", YELLOW)),
         front_class=1,
         resting_classes=(1, 2, 3, 4, 5),
         suction=SuctionSpec(graspable_classes=(1, 2, 3, 4, 5), edge_margin_m=0.012, mass_kg=0.18),
@@ -176,13 +179,7 @@ def build_riceball() -> Product:
         name="riceball",
         mesh=mesh,
         face_labels=np.array(tags),
-        classes=(
-            SurfaceClass(1, "front", RED),
-            SurfaceClass(2, "back", BLUE),
-            SurfaceClass(3, "bottom", GREEN),
-            SurfaceClass(4, "left", CYAN),
-            SurfaceClass(5, "right", MAGENTA),
-        ),
+        classes=PRISM_CLASSES,
         front_class=1,
         resting_classes=(1, 2, 3),
         suction=SuctionSpec(graspable_classes=(1, 2), edge_margin_m=0.012, mass_kg=0.11),

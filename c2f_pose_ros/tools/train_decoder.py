@@ -34,6 +34,8 @@ def main(argv=None) -> int:
     ap.add_argument("--batch", type=int, default=TrainConfig.batch)
     ap.add_argument("--lr", type=float, default=None, help="default 1e-3 (adamw) or 1e-4 (sgd, the paper)")
     ap.add_argument("--optimizer", choices=("adamw", "sgd"), default="adamw")
+    ap.add_argument("--lr-schedule", choices=("cosine", "constant"), default="cosine", help="cosine: decay to --lr-final over this run")
+    ap.add_argument("--lr-final", type=float, default=5e-5)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--no-bf16", action="store_true", help="train in float32")
     ap.add_argument("--eval-every-s", type=float, default=300.0)
@@ -53,6 +55,7 @@ def main(argv=None) -> int:
         ap.error("--product is required unless --resume or --export is given")
     lr = args.lr if args.lr is not None else (1e-4 if args.optimizer == "sgd" else 1e-3)
     train = TrainConfig(batch=args.batch, lr=lr, optimizer=args.optimizer, seed=args.seed, bf16=not args.no_bf16,
+                        lr_schedule=args.lr_schedule, lr_final=args.lr_final,
                         eval_every_s=args.eval_every_s, checkpoint_every_s=args.checkpoint_every_s)
     product = args.product
     if product is None:

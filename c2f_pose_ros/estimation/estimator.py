@@ -1,0 +1,474 @@
+"""The coarse-to-fine estimator: (q, t) by back-propagating the label error through a frozen G.
+
+Two presets behind one :class:`EstimatorConfig`:
+
+* ``preset="paper"`` reproduces Sec. III-B/D: Eq. 1 (per-pixel squared error of the class
+  probabilities, background/background pixels excluded, divided by the number of valid
+  pixels), Eq. 2 (the gradients of that loss w.r.t. q and t), Eq. 3 (plain steps with Table I's
+  rates, chosen by level and by the Eq. 1 value above/below 0.2 at 80..320 px), the best of 20
+  random initial poses by Eq. 1, Table II's thresholds on the gradient magnitudes: a parameter
+  whose gradient falls below the threshold is frozen while the others update, and the level
+  ends when all are frozen; q is renormalised after every step.
+* ``preset="ours"`` (the default): the translation initialised from the mask (centroid and
+  area), all starts optimised together as one batch with Adam on well-scaled parameters
+  (q, x/z, y/z, log z), each start stopping on its own criterion, pruned to the few best
+  distinct hypotheses after the coarse levels, an early exit, and a tracking mode that
+  warm-starts from the previous pose at the fine levels only.
+
+Conventions: poses are ``T_cam_obj`` in the native camera; q is XYZW; t in metres. The mask is
+the segmenter's class-id image at the camera's native size (or already the 320 px square view).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+import torch
+
+from c2f_pose_ros.core.camera import PinholeCamera, square_view_image
+from c2f_pose_ros.core.geometry import geodesic_angle, make_transform, matrix_to_quat, quat_normalize, quat_to_matrix, random_rotations
+from c2f_pose_ros.core.sampling import PickingArea
+from c2f_pose_ros.models.decoder import PoseDecoder, downsample_labels
+from c2f_pose_ros.rendering.raycast import one_hot
+
+# The paper's Table I (update rates) and Table II (thresholds), per level 20/40/80/160/320.
+PAPER_ETA_Q = ((0.01, 0.01), (0.01, 0.01), (0.03, 0.005), (0.03, 0.005), (0.03, 0.005))  # (loss >= 0.2, < 0.2)
+PAPER_ETA_T = ((1e-4, 1e-4), (1e-4, 1e-4), (5e-4, 1e-4), (5e-4, 1e-4), (5e-4, 1e-4))
+PAPER_THRESH = (0.001, 0.001, 0.00005, 0.00005, 0.00005)
+
+
+@dataclass(frozen=True)
+class EstimatorConfig:
+    """Estimator settings (one source of defaults; the pose node declares its parameters from it).
+
+    Attributes:
+        preset: ``"ours"`` or ``"paper"``.
+        num_starts: random initial rotations (the paper: 20).
+        levels: decoder levels used, coarse to fine (indices into 20/40/80/160/320).
+        max_iters: most iterations per level (ours) / safety cap per level (paper).
+        beam: hypotheses optimised together at each level, pruned to the best distinct ones (ours).
+        codebook_size: allocentric rotations whose level-20 crops are precomputed once; the starts
+            are the best of them by Eq. 1 against the mask (ours; 0: ``num_starts`` random rotations).
+        lr_rot: Adam step on q per level (ours).
+        lr_trans: Adam step on (x/z, y/z, log z) per level (ours).
+        rel_tol: a start stops at a level when its loss has not improved by this fraction ...
+        patience: ... for this many iterations (ours; early exit).
+        min_mask_px: fewer foreground pixels in the 320 px view than this: no estimate.
+        confidence_min: results with a lower confidence are flagged as failures.
+        runner_up_ratio: a distinct hypothesis (> 30 deg away) within this loss ratio is reported.
+        track_levels: levels a tracking update runs (ours).
+        track_iters: iterations per tracking level.
+        seed: random seed of the initial rotations (None: fresh every call).
+        bf16: run G under bfloat16 autocast (ours; the loss stays float32).
+        area: picking area for the paper's random initial translations.
+    """
+
+    preset: str = "ours"
+    num_starts: int = 20
+    levels: tuple[int, ...] = (0, 1, 2, 3, 4)
+    max_iters: tuple[int, ...] = (30, 15, 10, 6, 6)
+    beam: tuple[int, ...] = (8, 3, 3, 1, 1)
+    codebook_size: int = 1000
+    lr_rot: tuple[float, ...] = (0.06, 0.03, 0.015, 0.006, 0.003)
+    lr_trans: tuple[float, ...] = (0.02, 0.01, 0.005, 0.002, 0.001)
+    rel_tol: float = 0.003
+    patience: int = 3
+    min_mask_px: int = 150
+    confidence_min: float = 0.6
+    runner_up_ratio: float = 1.5
+    track_levels: tuple[int, ...] = (3,)
+    track_iters: int = 6
+    seed: int | None = 0
+    bf16: bool = True
+    area: PickingArea = field(default_factory=PickingArea)
+
+    def __post_init__(self) -> None:
+        if self.preset not in ("ours", "paper"):
+            raise ValueError(f"preset must be 'ours' or 'paper', got {self.preset!r}")
+        if self.num_starts < 1:
+            raise ValueError(f"num_starts must be >= 1, got {self.num_starts}")
+        if any(len(x) != 5 for x in (self.max_iters, self.lr_rot, self.lr_trans, self.beam)):
+            raise ValueError("max_iters, beam, lr_rot and lr_trans need one entry per decoder level (5)")
+
+    @classmethod
+    def paper(cls, **overrides) -> "EstimatorConfig":
+        """The paper's preset (Tables I and II), with a 150-iteration safety cap per level."""
+        return cls(preset="paper", max_iters=(150, 150, 150, 150, 150), **overrides)
+
+
+@dataclass
+class EstimateResult:
+    """What one estimate returns.
+
+    Attributes:
+        T_cam_obj: (4, 4) pose in the native camera, metres.
+        loss: final Eq. 1 value at the finest level used.
+        iou: silhouette IoU of argmax G vs the destination image at that level.
+        face_iou: mean face-class IoU at that level.
+        confidence: in [0, 1]; low means "do not trust".
+        failed: True when no reliable pose came out (empty mask, low confidence).
+        reason: why it failed ("" if not).
+        runner_up: (4, 4) a distinct hypothesis with a close loss (the face-flip ambiguity), or None.
+        runner_up_loss: its loss.
+        iterations: iterations per level run.
+        time_s: wall time.
+        loss_history: [(level_px, iteration, loss of the best hypothesis)].
+        pose_history: [(level_px, iteration, q (4,), t (3,))] of the best hypothesis (Fig. 7).
+    """
+
+    T_cam_obj: np.ndarray
+    loss: float
+    iou: float
+    face_iou: float
+    confidence: float
+    failed: bool
+    reason: str = ""
+    runner_up: np.ndarray | None = None
+    runner_up_loss: float | None = None
+    iterations: dict = field(default_factory=dict)
+    time_s: float = 0.0
+    loss_history: list = field(default_factory=list)
+    pose_history: list = field(default_factory=list)
+
+
+def eq1_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """Eq. 1 averaged over valid pixels, per hypothesis.
+
+    Args:
+        pred: (B, C, N, N) class probabilities G(q, t).
+        target: (C, N, N) one-hot destination image.
+
+    Returns:
+        (B,) loss: sum over classes of squared errors, summed over the pixels where the target
+        or the argmax prediction is not background, divided by the number of those pixels.
+    """
+    err = ((pred - target[None]) ** 2).sum(dim=1)  # (B, N, N)
+    valid = (target[None, 0] < 0.5) | (pred.argmax(dim=1) != 0)
+    return (err * valid).sum(dim=(1, 2)) / valid.sum(dim=(1, 2)).clamp_min(1)
+
+
+def _ious(pred_labels: np.ndarray, target_labels: np.ndarray, num_classes: int) -> tuple[float, float]:
+    from c2f_pose_ros.models.decoder_training import iou_scores
+
+    return iou_scores(pred_labels[None], target_labels[None], num_classes)
+
+
+class CoarseToFineEstimator:
+    """Estimates ``T_cam_obj`` from a surface-label mask with a frozen :class:`PoseDecoder`."""
+
+    def __init__(self, decoder: PoseDecoder, config: EstimatorConfig = EstimatorConfig()) -> None:
+        self.G = decoder.eval()
+        for p in self.G.parameters():
+            p.requires_grad_(False)
+        self.cfg = config
+        self.dcfg = decoder.cfg
+        self.num_classes = decoder.cfg.num_classes
+        self._last: np.ndarray | None = None
+        # Mean projected area of the product at unit distance (Cauchy: surface area / 4 for a convex body).
+        from c2f_pose_ros.products import load_product
+
+        self._mean_area_m2 = load_product(decoder.cfg.product).mesh.area / 4.0
+        self._codebook = self._build_codebook() if (config.preset == "ours" and config.codebook_size) else None
+
+    @torch.inference_mode()
+    def _build_codebook(self) -> tuple[torch.Tensor, torch.Tensor]:
+        """``(R_allo (K, 3, 3), crops (K, C, S, S))``: G's crops for the first level at mid range."""
+        rng = np.random.default_rng(12345)
+        R = torch.tensor(random_rotations(self.cfg.codebook_size, rng), dtype=torch.float32)
+        near, far = self.dcfg.distance_range_m
+        d = torch.full((len(R),), (near + far) / 2)
+        src = min(self.cfg.levels[0] + 1, len(self.dcfg.levels_px) - 1)
+        crops = []
+        for i in range(0, len(R), 250):
+            with torch.autocast("cpu", dtype=torch.bfloat16):
+                logits = self.G.net(R[i : i + 250], d[i : i + 250], max_level=src)[src]
+            crops.append(torch.softmax(logits.float(), dim=1))
+        return R, torch.cat(crops)
+
+    @torch.inference_mode()
+    def _codebook_starts(self, t_init: np.ndarray, target: torch.Tensor, n: int) -> np.ndarray:
+        """(n, 4) quaternions: the codebook rotations with the lowest Eq. 1 at the first level."""
+        from c2f_pose_ros.models.warp import ray_rotation, warp_crops
+
+        R_allo, crops = self._codebook
+        lv = self.cfg.levels[0]
+        src = min(lv + 1, len(self.dcfg.levels_px) - 1)
+        t = torch.tensor(t_init[None], dtype=torch.float32)
+        losses = []
+        for i in range(0, len(crops), 250):
+            c = crops[i : i + 250]
+            img = warp_crops(c, t.expand(len(c), 3), self.dcfg.level_camera(src), self.dcfg.diameter_m, self.dcfg.fill)
+            if src != lv:
+                img = torch.nn.functional.avg_pool2d(img, 2)
+            losses.append(eq1_loss(img, target))
+        loss = torch.cat(losses)
+        R = (ray_rotation(t) @ R_allo).double().numpy()
+        chosen: list[int] = []
+        for i in torch.argsort(loss).tolist():
+            if all(np.degrees(geodesic_angle(R[i], R[j])) > 15.0 for j in chosen):
+                chosen.append(i)
+            if len(chosen) == n:
+                break
+        return matrix_to_quat(R[chosen])
+
+    # ------------------------------------------------------------------ inputs
+    def prepare_target(self, mask: np.ndarray, camera: PinholeCamera) -> np.ndarray:
+        """The destination image at 320 px in the decoder's square view of ``camera``.
+
+        Raises:
+            ValueError: wrong mask shape/values, or a camera whose square view is not the decoder's.
+        """
+        mask = np.asarray(mask)
+        if mask.ndim != 2 or not np.issubdtype(mask.dtype, np.integer):
+            raise ValueError(f"mask must be an (H, W) integer class-id image, got {mask.shape} {mask.dtype}")
+        if mask.size and mask.max() >= self.num_classes:
+            raise ValueError(f"mask has class id {int(mask.max())} but the product has {self.num_classes} classes")
+        top = self.dcfg.levels_px[-1]
+        if (mask.shape[1], mask.shape[0]) != (camera.width, camera.height):
+            raise ValueError(f"mask is {mask.shape[1]}x{mask.shape[0]} but camera_info says {camera.width}x{camera.height}")
+        view = camera.square_view(top)
+        ref = self.dcfg.level_camera(len(self.dcfg.levels_px) - 1)
+        if not np.allclose([view.fx, view.fy, view.cx, view.cy], [ref.fx, ref.fy, ref.cx, ref.cy], rtol=0.02, atol=1.0):
+            raise ValueError(
+                f"the camera's {top}px square view (f={view.fx:.1f}, c=({view.cx:.1f},{view.cy:.1f})) differs from the decoder's "
+                f"(f={ref.fx:.1f}, c=({ref.cx:.1f},{ref.cy:.1f})); retrain the decoder for this camera"
+            )
+        return square_view_image(mask.astype(np.uint8), top, "nearest")
+
+    def _targets(self, target320: np.ndarray) -> dict[int, tuple[torch.Tensor, np.ndarray]]:
+        out = {}
+        for lv in sorted(set(self.cfg.levels) | set(self.cfg.track_levels)):
+            lab = downsample_labels(target320, self.num_classes, self.dcfg.levels_px[lv])
+            out[lv] = (torch.from_numpy(one_hot(lab, self.num_classes)), lab)
+        return out
+
+    def _init_translation(self, target320: np.ndarray) -> np.ndarray:
+        """Translation (3,) from the mask: centroid ray, depth from the area vs the product's mean area."""
+        cam = self.dcfg.level_camera(len(self.dcfg.levels_px) - 1)
+        v, u = np.nonzero(target320)
+        ray = cam.pixel_rays(u.mean(), v.mean())
+        z = np.sqrt(self._mean_area_m2 * cam.fx * cam.fy / max(len(u), 1))
+        near, far = self.dcfg.distance_range_m
+        return ray * np.clip(z, near, far)
+
+    def _initial_rotations(self, n: int, rng: np.random.Generator) -> np.ndarray:
+        """(n, 4) well-spread rotations: farthest-point choice among 8n uniform ones."""
+        pool = random_rotations(8 * n, rng)
+        chosen = [0]
+        d = geodesic_angle(pool, np.broadcast_to(pool[0], pool.shape))
+        for _ in range(n - 1):
+            k = int(np.argmax(d))
+            chosen.append(k)
+            d = np.minimum(d, geodesic_angle(pool, np.broadcast_to(pool[k], pool.shape)))
+        return matrix_to_quat(pool[chosen])
+
+    # ------------------------------------------------------------------ public
+    def estimate(self, mask: np.ndarray, camera: PinholeCamera, track: bool = False, init: np.ndarray | None = None) -> EstimateResult:
+        """Estimate the pose from a surface-label mask seen by ``camera``.
+
+        Args:
+            mask: (H, W) integer class ids at the camera's size (0 = background).
+            camera: the camera of the mask.
+            track: warm-start from the previous successful result (ours only; a full estimate
+                when there is none).
+            init: (4, 4) ``T_cam_obj`` to warm-start from instead (ours only), e.g. a prior.
+        """
+        t0 = time.perf_counter()
+        target320 = self.prepare_target(mask, camera)
+        n_fg = int((target320 > 0).sum())
+        if n_fg < self.cfg.min_mask_px:
+            return EstimateResult(np.eye(4), float("inf"), 0.0, 0.0, 0.0, True, f"mask has {n_fg} px (< {self.cfg.min_mask_px})", time_s=time.perf_counter() - t0)
+        targets = self._targets(target320)
+        if self.cfg.preset == "paper":
+            res = self._estimate_paper(targets, target320)
+        elif init is not None:
+            res = self._estimate_ours(targets, target320, warm=np.asarray(init, dtype=np.float64))
+        elif track and self._last is not None:
+            res = self._estimate_ours(targets, target320, warm=self._last)
+        else:
+            res = self._estimate_ours(targets, target320)
+        res.time_s = time.perf_counter() - t0
+        self._last = None if res.failed else res.T_cam_obj.copy()
+        return res
+
+    def reset_tracking(self) -> None:
+        """Forget the previous pose (the next ``track=True`` call estimates from scratch)."""
+        self._last = None
+
+    # ------------------------------------------------------------------ ours
+    def _estimate_ours(self, targets, target320, warm: np.ndarray | None = None) -> EstimateResult:
+        cfg = self.cfg
+        rng = np.random.default_rng(cfg.seed)
+        if warm is not None:
+            q0 = matrix_to_quat(warm[:3, :3])[None]
+            t0 = warm[:3, 3][None]
+            levels = list(cfg.track_levels)
+            iters = {lv: cfg.track_iters for lv in levels}
+        else:
+            t_init = self._init_translation(target320)
+            if self._codebook is not None:
+                q0 = self._codebook_starts(t_init, targets[cfg.levels[0]][0], cfg.num_starts)
+            else:
+                q0 = self._initial_rotations(cfg.num_starts, rng)
+            t0 = np.repeat(t_init[None], len(q0), axis=0)
+            levels = list(cfg.levels)
+            iters = {lv: cfg.max_iters[lv] for lv in levels}
+        q = torch.tensor(q0, dtype=torch.float32)
+        s = torch.tensor(np.column_stack([t0[:, 0] / t0[:, 2], t0[:, 1] / t0[:, 2], np.log(t0[:, 2])]), dtype=torch.float32)
+        history, poses, done_iters = [], [], {}
+        loss = None
+        for li, lv in enumerate(levels):
+            tgt, _ = targets[lv]
+            if loss is not None and q.shape[0] > cfg.beam[lv]:
+                q, s, loss = self._prune(q.detach(), s.detach(), loss.detach(), cfg.beam[lv])
+            elif loss is None and q.shape[0] > cfg.beam[lv] and warm is None:
+                q, s = q[: cfg.beam[lv]], s[: cfg.beam[lv]]  # the starts come best first
+            q = q.detach().requires_grad_(True)
+            s = s.detach().requires_grad_(True)
+            opt = torch.optim.Adam([{"params": [q], "lr": cfg.lr_rot[lv]}, {"params": [s], "lr": cfg.lr_trans[lv]}])
+            active = torch.ones(q.shape[0], dtype=torch.bool)
+            best = torch.full((q.shape[0],), float("inf"))
+            stall = torch.zeros(q.shape[0], dtype=torch.long)
+            n_it = 0
+            for it in range(iters[lv]):
+                z = torch.exp(s[:, 2:3])
+                t = torch.cat([s[:, :2] * z, z], dim=1)
+                with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.bf16):
+                    pred = self.G(q, t, lv)
+                loss = eq1_loss(pred.float(), tgt)
+                opt.zero_grad(set_to_none=True)
+                loss.sum().backward()
+                with torch.no_grad():
+                    q.grad[~active] = 0
+                    s.grad[~active] = 0
+                    q_prev, s_prev = q.detach().clone(), s.detach().clone()
+                opt.step()
+                with torch.no_grad():
+                    q[~active] = q_prev[~active]
+                    s[~active] = s_prev[~active]
+                    q.copy_(quat_normalize(q))
+                    # Each start stops on its own: no relative improvement of its loss for `patience` iterations.
+                    improved = loss.detach() < best * (1.0 - cfg.rel_tol)
+                    best = torch.minimum(best, loss.detach())
+                    stall = torch.where(improved, torch.zeros_like(stall), stall + 1)
+                    active &= stall < cfg.patience
+                b = int(torch.argmin(loss))
+                history.append((self.dcfg.levels_px[lv], it, float(loss[b].detach())))
+                poses.append((self.dcfg.levels_px[lv], it, q[b].detach().numpy().copy(), t[b].detach().numpy().copy()))
+                n_it += 1
+                if not active.any():
+                    break
+            done_iters[self.dcfg.levels_px[lv]] = n_it
+        return self._finish(q.detach(), s.detach(), levels[-1], targets, history, poses, done_iters)
+
+    def _prune(self, q, s, loss, keep):
+        """The ``keep`` lowest-loss hypotheses that are > 20 deg apart (fewer if not enough distinct)."""
+        order = torch.argsort(loss)
+        R = quat_to_matrix(q.double()).numpy()
+        chosen = []
+        for i in order.tolist():
+            if all(np.degrees(geodesic_angle(R[i], R[j])) > 20.0 for j in chosen):
+                chosen.append(i)
+            if len(chosen) == keep:
+                break
+        idx = torch.tensor(chosen)
+        return q[idx], s[idx], loss[idx]
+
+    def _finish(self, q, s, lv, targets, history, poses, done_iters) -> EstimateResult:
+        with torch.no_grad():
+            z = torch.exp(s[:, 2:3])
+            t = torch.cat([s[:, :2] * z, z], dim=1)
+            pred = self.G(q, t, lv)
+            loss = eq1_loss(pred, targets[lv][0])
+        return self._result(q, t, loss, pred, lv, targets, history, poses, done_iters)
+
+    def _result(self, q, t, loss, pred, lv, targets, history, poses, done_iters) -> EstimateResult:
+        order = torch.argsort(loss).tolist()
+        b = order[0]
+        T = make_transform(quat_to_matrix(q[b].double()).numpy(), t[b].double().numpy())
+        labels = pred[b].argmax(0).numpy()
+        sil, face = _ious(labels, targets[lv][1], self.num_classes)
+        confidence = float(np.clip(face, 0.0, 1.0))
+        runner, runner_loss = None, None
+        for i in order[1:]:
+            Ti = make_transform(quat_to_matrix(q[i].double()).numpy(), t[i].double().numpy())
+            if np.degrees(geodesic_angle(T[:3, :3], Ti[:3, :3])) > 30.0 and float(loss[i]) <= self.cfg.runner_up_ratio * float(loss[b]):
+                runner, runner_loss = Ti, float(loss[i])
+                break
+        failed = confidence < self.cfg.confidence_min
+        return EstimateResult(
+            T_cam_obj=T,
+            loss=float(loss[b]),
+            iou=sil,
+            face_iou=face,
+            confidence=confidence,
+            failed=failed,
+            reason=f"confidence {confidence:.2f} < {self.cfg.confidence_min}" if failed else "",
+            runner_up=runner,
+            runner_up_loss=runner_loss,
+            iterations=done_iters,
+            loss_history=history,
+            pose_history=poses,
+        )
+
+    # ------------------------------------------------------------------ the paper
+    def _estimate_paper(self, targets, target320) -> EstimateResult:
+        cfg = self.cfg
+        rng = np.random.default_rng(cfg.seed)
+        # The best of num_starts random poses in the picking area, by Eq. 1 at the first level.
+        T0 = cfg.area.sample_free(cfg.num_starts, rng)
+        q = torch.tensor(matrix_to_quat(T0[:, :3, :3]), dtype=torch.float32)
+        t = torch.tensor(T0[:, :3, 3], dtype=torch.float32)
+        lv0 = cfg.levels[0]
+        with torch.no_grad():
+            b = int(torch.argmin(eq1_loss(self.G(q, t, lv0), targets[lv0][0])))
+        q, t = q[b : b + 1].clone(), t[b : b + 1].clone()
+        history, poses, done_iters = [], [], {}
+        for lv in cfg.levels:
+            tgt, _ = targets[lv]
+            frozen_q = torch.zeros(4, dtype=torch.bool)
+            frozen_t = torch.zeros(3, dtype=torch.bool)
+            n_it = 0
+            for it in range(cfg.max_iters[lv]):
+                q.requires_grad_(True)
+                t.requires_grad_(True)
+                loss = eq1_loss(self.G(q, t, lv), tgt)
+                gq, gt = torch.autograd.grad(loss.sum(), (q, t))  # Eq. 2
+                with torch.no_grad():
+                    q, t, fq, ft = paper_update(q, t, gq, gt, lv, float(loss), frozen_q[None], frozen_t[None])  # Eq. 3
+                    frozen_q, frozen_t = fq[0], ft[0]
+                history.append((self.dcfg.levels_px[lv], it, float(loss)))
+                poses.append((self.dcfg.levels_px[lv], it, q[0].numpy().copy(), t[0].numpy().copy()))
+                n_it += 1
+                if bool(frozen_q.all() and frozen_t.all()):
+                    break
+            done_iters[self.dcfg.levels_px[lv]] = n_it
+        lv = cfg.levels[-1]
+        with torch.no_grad():
+            pred = self.G(q, t, lv)
+            loss = eq1_loss(pred, targets[lv][0])
+        return self._result(q, t, loss, pred, lv, targets, history, poses, done_iters)
+
+
+def paper_update(q, t, grad_q, grad_t, level: int, loss: float, frozen_q, frozen_t):
+    """One step of the paper's rule (Eq. 3 with Tables I-II); NumPy arrays or torch tensors.
+
+    Args:
+        q: (B, 4) XYZW; t: (B, 3) metres; grad_q, grad_t: their Eq. 2 gradients.
+        level: level index (0..4 for 20..320 px); loss: the current Eq. 1 value.
+        frozen_q: (B, 4) bool, frozen_t: (B, 3) bool: parameters already frozen.
+
+    Returns:
+        ``(q, t, frozen_q, frozen_t)``: a parameter whose gradient magnitude is below Table II's
+        threshold is frozen from now on; the others step by Table I's rate; q is renormalised.
+    """
+    hi = loss >= 0.2
+    eta_q = PAPER_ETA_Q[level][0 if hi else 1]
+    eta_t = PAPER_ETA_T[level][0 if hi else 1]
+    frozen_q = frozen_q | (abs(grad_q) < PAPER_THRESH[level])
+    frozen_t = frozen_t | (abs(grad_t) < PAPER_THRESH[level])
+    q = quat_normalize(q - eta_q * grad_q * ~frozen_q)
+    t = t - eta_t * grad_t * ~frozen_t
+    return q, t, frozen_q, frozen_t

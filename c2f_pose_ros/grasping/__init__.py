@@ -1,0 +1,1 @@
+"""Grasp planning: face analysis, the pick-and-place plan, safety limits and robot backends."""

@@ -1,0 +1,101 @@
+"""Evaluate the estimator like the paper's Tables III and IV (``c2f_evaluate``).
+
+For each product with shipped decoder weights: a 51-frame test set (half resting, half free),
+destination masks from rendered labels (``gt``) and/or corrupted labels (``corrupted``), the
+estimator with our defaults and/or the paper's preset, then per-axis errors (mean and std),
+BOP recalls, failures, iterations and time, next to the paper's Table III row. Writes
+``report.md``, one CSV per run and the convergence plots (Fig. 7 and Fig. 8 of the paper).
+
+Example:
+    c2f_evaluate --products sandwich --cases gt corrupted --presets ours paper --out docs/eval
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig
+from c2f_pose_ros.estimation.evaluation import AXES, PAPER_TABLE3, evaluate, make_test_set, summarize, write_csv
+from c2f_pose_ros.models.decoder_training import load_decoder
+from c2f_pose_ros.products import SHIPPED, load_product
+from c2f_pose_ros.tools.bench_decoder import WEIGHTS_DIR
+
+
+def _plots(rows: list[dict], out: Path, title: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    res = rows[0]["_result"]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 3.6))
+    loss = [h[2] for h in res.loss_history]
+    axes[0].plot(loss)
+    edges = [i for i in range(1, len(res.loss_history)) if res.loss_history[i][0] != res.loss_history[i - 1][0]]
+    for e in edges:
+        axes[0].axvline(e, color="grey", lw=0.5)
+    axes[0].set(xlabel="iteration", ylabel="Eq. 1 loss", title=f"loss across levels (Fig. 8), {title}")
+    t = np.array([p[3] for p in res.pose_history]) * 1000
+    for k, name in enumerate("xyz"):
+        axes[1].plot(t[:, k] - t[-1, k], label=f"t{name} - final (mm)")
+    axes[1].set(xlabel="iteration", title="pose transition (Fig. 7)")
+    axes[1].legend()
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--products", nargs="*", default=list(SHIPPED))
+    ap.add_argument("--cases", nargs="*", default=["gt", "corrupted"], choices=["gt", "corrupted"])
+    ap.add_argument("--presets", nargs="*", default=["ours"], choices=["ours", "paper"])
+    ap.add_argument("--frames", type=int, default=51)
+    ap.add_argument("--weights-dir", type=Path, default=WEIGHTS_DIR)
+    ap.add_argument("--out", type=Path, default=Path("eval_report"))
+    ap.add_argument("--threads", type=int, default=0)
+    args = ap.parse_args(argv)
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    args.out.mkdir(parents=True, exist_ok=True)
+    lines = ["# Estimator evaluation", "", f"Command: `c2f_evaluate {' '.join(argv or [])}`" if argv else "", ""]
+    lines += ["| product | case | method | Rx | Ry | Rz | tx | ty | tz | fail >30° | ADD-S@10% | MSSD | MSPD | iters | median s |", "|" + "---|" * 15]
+    for name in args.products:
+        path = args.weights_dir / f"{name}_crop.pt"
+        if not path.is_file():
+            print(f"{name}: no decoder weights at {path}, skipped")
+            continue
+        product = load_product(name)
+        G = load_decoder(path)
+        camera = G.cfg.native_camera
+        paper = PAPER_TABLE3[name] if name in PAPER_TABLE3 else None
+        if paper:
+            lines.append(f"| {name} | real images | paper (Table III) | " + " | ".join(f"{v:.2f}" for v in paper) + " | | | | | | |")
+        for case in args.cases:
+            frames = make_test_set(product, camera, n=args.frames, case=case)
+            for preset in args.presets:
+                cfg = EstimatorConfig() if preset == "ours" else EstimatorConfig.paper()
+                est = CoarseToFineEstimator(G, cfg)
+                rows = evaluate(est, product, frames, camera, keep_histories=True)
+                write_csv(args.out / f"{name}_{case}_{preset}.csv", rows)
+                _plots(rows, args.out / f"{name}_{case}_{preset}.png", f"{name} {case} {preset}")
+                s = summarize(rows, product.diameter_m)
+                cells = " | ".join(f"{s[k + '_mean']:.2f} ({s[k + '_std']:.2f})" for k in AXES)
+                lines.append(
+                    f"| {name} | {case} | {preset} | {cells} | {100 * s['failure_rate_30deg']:.0f}% | {s['adds_recall_10pct']:.2f} | "
+                    f"{s['mssd_recall']:.2f} | {s['mspd_recall']:.2f} | {s['iterations_mean']:.0f} | {s['time_s_median']:.2f} |"
+                )
+                print(lines[-1], flush=True)
+    lines += ["", "Errors: mean (std) per axis, degrees and millimetres, symmetric products scored with their symmetries.",
+              "Poses: 51 per product in the picking area, half resting on a stable face, half free."]
+    (args.out / "report.md").write_text("\n".join(lines) + "\n")
+    print(f"wrote {args.out / 'report.md'}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,79 @@
+"""The estimator with the shipped sandwich decoder on rendered targets."""
+
+import numpy as np
+import pytest
+import torch
+
+from c2f_pose_ros.core.geometry import make_transform, rotation_about
+from c2f_pose_ros.core.metrics import per_axis_errors, rotation_error_deg
+from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig
+from c2f_pose_ros.models.decoder_training import load_decoder
+from c2f_pose_ros.products import load_product
+from c2f_pose_ros.rendering.raycast import LabelRenderer
+from c2f_pose_ros.tools.bench_decoder import WEIGHTS_DIR
+
+WEIGHTS = WEIGHTS_DIR / "sandwich_crop.pt"
+
+
+@pytest.fixture(scope="module")
+def decoder():
+    torch.manual_seed(0)
+    return load_decoder(WEIGHTS)
+
+
+@pytest.fixture(scope="module")
+def scene():
+    p = load_product("sandwich")
+    T = make_transform(rotation_about([0.3, 1.0, 0.2], 0.9), [0.015, -0.01, 0.45])
+    return p, T
+
+
+def test_converges_from_a_nearby_pose(decoder, scene, native_camera):
+    p, T = scene
+    mask = LabelRenderer(p).render_labels(T, native_camera)
+    start = make_transform(rotation_about([1.0, 0.0, 0.5], np.radians(8.0)) @ T[:3, :3], T[:3, 3] + [0.006, -0.004, 0.015])
+    cfg = EstimatorConfig(track_levels=(1, 2, 3), track_iters=15, codebook_size=0)
+    res = CoarseToFineEstimator(decoder, cfg).estimate(mask, native_camera, init=start)
+    before = rotation_error_deg(start, T)
+    after = rotation_error_deg(res.T_cam_obj, T)
+    e = per_axis_errors(res.T_cam_obj, T)
+    assert after < 0.5 * before, (before, after)
+    assert e["tx_mm"] < 3 and e["ty_mm"] < 3 and e["tz_mm"] < 10, e
+    assert not res.failed and res.confidence > 0.7
+    assert res.loss_history[-1][2] < res.loss_history[0][2]
+
+
+def test_empty_mask_fails_cleanly(decoder, native_camera):
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0))
+    res = est.estimate(np.zeros((480, 640), np.uint8), native_camera)
+    assert res.failed and res.confidence == 0.0 and "mask" in res.reason
+
+
+def test_another_products_mask_gives_low_confidence(decoder, native_camera):
+    """A lunchbox's labels (same class ids, other shape) cannot be explained by the sandwich decoder."""
+    other = load_product("lunchbox")
+    T = make_transform(rotation_about([1.0, 0.0, 0.0], 0.5), [0.0, 0.0, 0.42])
+    mask = LabelRenderer(other).render_labels(T, native_camera)
+    res = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=200, max_iters=(10, 5, 4, 3, 3))).estimate(mask, native_camera)
+    assert res.confidence < 0.6 and res.failed
+
+
+def test_bad_inputs_raise_clear_errors(decoder, native_camera):
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0))
+    with pytest.raises(ValueError, match="integer class-id"):
+        est.estimate(np.zeros((480, 640), np.float32), native_camera)
+    with pytest.raises(ValueError, match="camera_info says"):
+        est.estimate(np.zeros((240, 320), np.uint8), native_camera)
+    with pytest.raises(ValueError, match="class id 9"):
+        est.estimate(np.full((480, 640), 9, np.uint8), native_camera)
+    with pytest.raises(ValueError, match="retrain the decoder"):
+        est.estimate(np.zeros((480, 640), np.uint8), native_camera.resized(640, 480).cropped(100, 0, 640, 480))
+
+
+def test_paper_preset_runs_and_records_its_levels(decoder, scene, native_camera):
+    p, T = scene
+    mask = LabelRenderer(p).render_labels(T, native_camera)
+    cfg = EstimatorConfig.paper(levels=(0, 1), max_iters=(8, 8, 8, 8, 8))
+    res = CoarseToFineEstimator(decoder, cfg).estimate(mask, native_camera)
+    assert set(res.iterations) == {20, 40} and all(0 < n <= 8 for n in res.iterations.values())
+    assert np.isfinite(res.loss) and res.T_cam_obj.shape == (4, 4)

@@ -1,0 +1,77 @@
+"""Face analysis: visible faces, the widest graspable one, the suction point, rejections with reasons."""
+
+import numpy as np
+import pytest
+
+from c2f_pose_ros.core.camera import PinholeCamera
+from c2f_pose_ros.core.geometry import look_at_rotation, make_transform, rotation_about
+from c2f_pose_ros.grasping.faces import analyze_faces, planar_faces, suction_point, widest_graspable_face
+from c2f_pose_ros.products import load_product
+
+CAM = PinholeCamera.realsense_d435_color()
+UP = np.array([0.0, 0.0, -1.0])  # camera looking straight down at the table
+
+
+def _resting(product, class_id, yaw=0.3, t=(0.0, 0.0, 0.45)):
+    """``T_cam_obj`` with ``class_id``'s face on the table under a downward-looking camera."""
+    n = product.support_normal(class_id)
+    R_rest_obj = look_at_rotation(-n).T  # the resting normal to -z of the table frame
+    R_cam_table = look_at_rotation(UP)
+    return make_transform(R_cam_table @ rotation_about([0, 0, 1], yaw) @ R_rest_obj, t)
+
+
+@pytest.mark.parametrize(
+    "name,rest_on,expected_face",
+    [
+        ("sandwich", "back", "front"),
+        ("sandwich", "front", "back"),
+        ("sandwich", "bottom", None),  # standing on its long side: the two slopes are 45 deg, the ridge flap is not graspable
+        ("riceball", "back", "front"),
+        ("lunchbox", "bottom", "lid"),
+        ("lunchbox", "lid", "bottom"),
+        ("cupsoup", "bottom", "lid"),
+    ],
+)
+def test_widest_graspable_face_table(name, rest_on, expected_face):
+    p = load_product(name)
+    cands = analyze_faces(p, _resting(p, p.class_id(rest_on)), CAM, UP)
+    best = widest_graspable_face(cands)
+    if expected_face is None:
+        assert best is None or p.class_names[best.face.class_id] in ("left", "right")
+    else:
+        assert best is not None and p.class_names[best.face.class_id] == expected_face
+        assert best.tilt_deg < 1.0
+        # Visible faces come first by projected area; the one on the table is rejected as such.
+        down = [c for c in cands if p.class_names[c.face.class_id] == rest_on and c.face.area_m2 > 1e-3]
+        assert down and all(c.reason in ("facing the table", "hidden", "too steep") for c in down)
+
+
+def test_rejection_reasons():
+    p = load_product("sandwich")
+    cands = analyze_faces(p, _resting(p, p.class_id("back")), CAM, UP)
+    reasons = {(p.class_names[c.face.class_id], c.reason) for c in cands}
+    assert ("flap", "not graspable") in reasons
+    assert ("back", "facing the table") in reasons
+    assert any(r == "too steep" for _, r in reasons)
+    tiny = analyze_faces(p, _resting(p, p.class_id("back")), CAM, UP, cup_radius_m=0.08)
+    assert all(c.reason for c in tiny) and any(c.reason == "too small" for c in tiny)
+
+
+def test_suction_point_is_inset_and_near_the_centre_of_mass():
+    p = load_product("lunchbox")
+    lid = next(f for f in planar_faces(p) if f.class_id == p.class_id("lid"))
+    # The centre of mass projects inside: the point is the projection itself.
+    pt = suction_point(lid, np.zeros(3), inset_m=0.02)
+    np.testing.assert_allclose(pt[[0, 2]], 0.0, atol=1e-9)
+    np.testing.assert_allclose(pt @ lid.normal_obj, lid.origin_obj @ lid.normal_obj, atol=1e-9)
+    # A centre of mass far to one side is clamped to the inset outline.
+    pt = suction_point(lid, np.array([0.5, 0.0, 0.0]), inset_m=0.02)
+    assert pt[0] == pytest.approx(0.196 / 2 - 0.02, abs=1e-6)
+    assert suction_point(lid, np.zeros(3), inset_m=0.2) is None
+
+
+def test_projected_area_matches_the_face_size_seen_head_on():
+    p = load_product("lunchbox")
+    cands = analyze_faces(p, _resting(p, p.class_id("bottom"), t=(0.0, 0.0, 0.5)), CAM, UP)
+    lid = widest_graspable_face(cands)
+    assert lid.projected_area_m2 == pytest.approx(0.196 * 0.146, rel=0.03)
