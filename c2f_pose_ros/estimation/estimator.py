@@ -95,7 +95,7 @@ class EstimatorConfig:
     @classmethod
     def paper(cls, **overrides) -> "EstimatorConfig":
         """The paper's preset (Tables I and II), with a 150-iteration safety cap per level."""
-        return cls(preset="paper", max_iters=(150, 150, 150, 150, 150), **overrides)
+        return cls(**{"preset": "paper", "max_iters": (150, 150, 150, 150, 150), **overrides})
 
 
 @dataclass
@@ -439,7 +439,7 @@ class CoarseToFineEstimator:
                 with torch.no_grad():
                     q, t, fq, ft = paper_update(q, t, gq, gt, lv, float(loss), frozen_q[None], frozen_t[None])  # Eq. 3
                     frozen_q, frozen_t = fq[0], ft[0]
-                history.append((self.dcfg.levels_px[lv], it, float(loss)))
+                history.append((self.dcfg.levels_px[lv], it, float(loss.detach())))
                 poses.append((self.dcfg.levels_px[lv], it, q[0].numpy().copy(), t[0].numpy().copy()))
                 n_it += 1
                 if bool(frozen_q.all() and frozen_t.all()):

@@ -51,7 +51,14 @@ def decoder_config_for(product: Product, architecture: str = "crop", **overrides
     base = DecoderConfig(product=product.name, num_classes=product.num_classes, architecture=architecture, diameter_m=round(product.diameter_m, 6), **overrides)
     if "crop_px" in overrides:
         return base
-    return replace(base, crop_px=crop_sizes_for(base.diameter_m, base))
+    crops = crop_sizes_for(base.diameter_m, base)
+    # Keep the FC layer's output (seed channels x seed area) at most that of a 6x6 seed of 256
+    # channels, so large products do not get a larger (slower, heavier) FC layer.
+    seed = crops[0] // 2
+    ch = base.channels
+    if "channels" not in overrides and seed > 6:
+        ch = (int(ch[0] * 36 / seed**2), *ch[1:])
+    return replace(base, crop_px=crops, channels=ch)
 
 
 class DecoderData:
@@ -197,20 +204,23 @@ def train_decoder(
     log=print,
     progress: bool = True,
     device: str = "cpu",
+    command: str | None = None,
 ) -> Path:
     """Train (or resume) a decoder for ``budget_s`` seconds; returns the checkpoint path.
 
-    Writes ``out`` (.pt + .yaml, updated every ``checkpoint_every_s``) and ``out.csv`` (the log).
+    Writes ``out`` (.pt + .yaml, updated every ``checkpoint_every_s``) and ``out.csv`` (the log);
+    ``command`` is recorded in the YAML's ``commands`` (one entry per run) for reproduction.
     """
     product = load_product(product_name)
-    state = {"step": 0, "elapsed_s": 0.0, "history": []}
+    state = {"step": 0, "elapsed_s": 0.0, "history": [], "commands": []}
     if resume is not None:
         weights, config, extra = load_checkpoint(resume, device)
         cfg = DecoderConfig.from_dict(config["decoder"])
         # Keep the run's own hyper-parameters; take this run's schedule, rates and cadence.
         keep = ("eval_every_s", "checkpoint_every_s", "lr", "lr_final", "lr_schedule")
         train = replace(TrainConfig(**config.get("train", {})), **{k: v for k, v in vars(train).items() if k in keep})
-        state.update({"step": int(config.get("step", 0)), "elapsed_s": float(config.get("train_time_s", 0.0)), "history": config.get("history", [])})
+        state.update({"step": int(config.get("step", 0)), "elapsed_s": float(config.get("train_time_s", 0.0)),
+                      "history": config.get("history", []), "commands": config.get("commands", [])})
     else:
         cfg = decoder_config_for(product, architecture)
     torch.manual_seed(train.seed + state["step"])
@@ -234,60 +244,67 @@ def train_decoder(
     if new_csv:
         writer.writerow(["step", "elapsed_s", "loss", *[f"loss_{s}" for s in cfg.levels_px], "lr"])
 
-    def save(final: bool = False):
+    def save() -> None:
         config = {
             "decoder": cfg.to_dict(),
             "train": vars(train),
             "step": state["step"],
             "train_time_s": round(state["elapsed_s"], 1),
+            "commands": state["commands"] + ([command] if command else []),
             "history": state["history"],
         }
-        save_checkpoint(out, model.state_dict(), config, extra={"optimizer": opt.state_dict()} if not final else None, half=final)
+        save_checkpoint(out, model.state_dict(), config, extra={"optimizer": opt.state_dict()})
 
     bar = None
     if progress:
         from tqdm import tqdm
 
         bar = tqdm(total=int(budget_s), unit="s", desc=f"{product_name}/{cfg.architecture}", leave=False)
+    def run() -> None:
+        last_ckpt = last_eval = t_start
+        while True:
+            now = time.monotonic()
+            if now - t_start >= budget_s:
+                break
+            if train.lr_schedule == "cosine":
+                frac = min((now - t_start) / budget_s, 1.0)
+                for g in opt.param_groups:
+                    g["lr"] = train.lr_final + (train.lr - train.lr_final) * 0.5 * (1.0 + math.cos(math.pi * frac))
+            q, t, R_allo, dist, tg = data.batch(train.batch, rng)
+            with torch.autocast(device_type="cpu" if device == "cpu" else "cuda", dtype=torch.bfloat16, enabled=use_bf16):
+                outs = model_outputs(model, q.to(device), t.to(device), R_allo.to(device), dist.to(device))
+            losses = [level_loss(o, g.to(device), train.ce_weight) for o, g in zip(outs, tg)]
+            loss = torch.stack(losses).mean()  # the paper: (L1 + ... + L5) / 5
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            opt.step()
+            state["step"] += 1
+            dt = time.monotonic() - now
+            state["elapsed_s"] += dt
+            if not math.isfinite(loss.item()):
+                raise FloatingPointError(f"loss became {loss.item()} at step {state['step']}")
+            if state["step"] % 10 == 0:
+                writer.writerow([state["step"], round(state["elapsed_s"], 1), round(loss.item(), 5), *[round(x.item(), 5) for x in losses], f"{opt.param_groups[0]['lr']:.2e}"])
+                csv_f.flush()
+            if bar is not None:
+                bar.update(int(time.monotonic() - t_start) - bar.n)
+                bar.set_postfix(step=state["step"], loss=f"{loss.item():.4f}")
+            if time.monotonic() - last_eval >= train.eval_every_s:
+                scores = evaluate_decoder(model, product, n=train.eval_poses)
+                model.train()
+                state["history"].append({"step": state["step"], "train_time_s": round(state["elapsed_s"], 1), "eval": scores})
+                log(f"step {state['step']} ({state['elapsed_s']:.0f} s): " + ", ".join(f"{s['level_px']}px {s['face_iou']:.3f}" for s in scores))
+                last_eval = time.monotonic()
+            if time.monotonic() - last_ckpt >= train.checkpoint_every_s:
+                save()
+                last_ckpt = time.monotonic()
+
     t_start = time.monotonic()
-    last_ckpt = last_eval = t_start
     model.train()
-    while True:
-        now = time.monotonic()
-        if now - t_start >= budget_s:
-            break
-        if train.lr_schedule == "cosine":
-            frac = min((now - t_start) / budget_s, 1.0)
-            for g in opt.param_groups:
-                g["lr"] = train.lr_final + (train.lr - train.lr_final) * 0.5 * (1.0 + math.cos(math.pi * frac))
-        q, t, R_allo, dist, tg = data.batch(train.batch, rng)
-        with torch.autocast(device_type="cpu" if device == "cpu" else "cuda", dtype=torch.bfloat16, enabled=use_bf16):
-            outs = model_outputs(model, q.to(device), t.to(device), R_allo.to(device), dist.to(device))
-        losses = [level_loss(o, g.to(device), train.ce_weight) for o, g in zip(outs, tg)]
-        loss = torch.stack(losses).mean()  # the paper: (L1 + ... + L5) / 5
-        opt.zero_grad(set_to_none=True)
-        loss.backward()
-        opt.step()
-        state["step"] += 1
-        dt = time.monotonic() - now
-        state["elapsed_s"] += dt
-        if not math.isfinite(loss.item()):
-            raise FloatingPointError(f"loss became {loss.item()} at step {state['step']}")
-        if state["step"] % 10 == 0:
-            writer.writerow([state["step"], round(state["elapsed_s"], 1), round(loss.item(), 5), *[round(x.item(), 5) for x in losses], f"{opt.param_groups[0]['lr']:.2e}"])
-            csv_f.flush()
-        if bar is not None:
-            bar.update(int(time.monotonic() - t_start) - bar.n)
-            bar.set_postfix(step=state["step"], loss=f"{loss.item():.4f}")
-        if time.monotonic() - last_eval >= train.eval_every_s:
-            scores = evaluate_decoder(model, product, n=train.eval_poses)
-            model.train()
-            state["history"].append({"step": state["step"], "train_time_s": round(state["elapsed_s"], 1), "eval": scores})
-            log(f"step {state['step']} ({state['elapsed_s']:.0f} s): " + ", ".join(f"{s['level_px']}px {s['face_iou']:.3f}" for s in scores))
-            last_eval = time.monotonic()
-        if time.monotonic() - last_ckpt >= train.checkpoint_every_s:
-            save()
-            last_ckpt = time.monotonic()
+    try:
+        run()
+    except KeyboardInterrupt:
+        log(f"interrupted at step {state['step']}: saving {out}")
     if bar is not None:
         bar.close()
     csv_f.close()

@@ -14,6 +14,7 @@ Examples:
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from pathlib import Path
 
@@ -43,6 +44,8 @@ def main(argv=None) -> int:
     ap.add_argument("--threads", type=int, default=0, help="torch CPU threads (0: all cores)")
     ap.add_argument("--device", default="cuda" if torch.cuda.is_available() else "cpu")
     args = ap.parse_args(argv)
+    # SIGTERM (kill, a session ending) saves a checkpoint like Ctrl-C does.
+    signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
     if args.threads:
         torch.set_num_threads(args.threads)
     out = args.out.with_suffix("") if args.out.suffix == ".pt" else args.out
@@ -62,6 +65,7 @@ def main(argv=None) -> int:
         product = load_checkpoint(args.resume)[1]["decoder"]["product"]
     path = train_decoder(product, out.with_suffix(".pt"), args.architecture, budget_s=args.budget_min * 60, resume=args.resume,
                          train=train, progress=sys.stderr.isatty(), device=args.device,
+                         command="c2f_train_decoder " + " ".join(sys.argv[1:] if argv is None else argv),
                          log=lambda m: print(m, flush=True))
     print(f"saved {path}")
     return 0
