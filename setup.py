@@ -28,7 +28,9 @@ setup(
         "console_scripts": [
             "c2f_make_products = c2f_pose_ros.tools.make_products:main",
             "c2f_add_product = c2f_pose_ros.tools.add_product:main",
+            "pose_node = c2f_pose_ros.nodes.pose_node:main",
             "c2f_bench_render = c2f_pose_ros.tools.bench_render:main",
+            "c2f_write_config = c2f_pose_ros.tools.write_config:main",
             "c2f_train_decoder = c2f_pose_ros.tools.train_decoder:main",
             "c2f_bench_decoder = c2f_pose_ros.tools.bench_decoder:main",
             "c2f_evaluate = c2f_pose_ros.tools.evaluate:main",

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from c2f_pose_ros.core.camera import PinholeCamera, square_view_image
+from c2f_pose_ros.core.geometry import make_transform, rotation_about
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.rendering.raycast import LabelRenderer
-from c2f_pose_ros.core.geometry import make_transform, rotation_about
 
 
 def _pixel_after_crop_resize(uv, x0, y0, side, size):

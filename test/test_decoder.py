@@ -1,12 +1,11 @@
 """The pose decoder: shapes, gradients, the exact warp, checkpoints, resume, and learning."""
 
-import dataclasses
 
 import numpy as np
 import pytest
 import torch
 
-from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat, rotation_about
+from c2f_pose_ros.core.geometry import make_transform, rotation_about
 from c2f_pose_ros.models.decoder import DecoderConfig, PoseDecoder, downsample_labels
 from c2f_pose_ros.models.decoder_training import (
     DecoderData,

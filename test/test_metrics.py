@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from c2f_pose_ros.core.geometry import make_transform, rotation_about
-from c2f_pose_ros.core.metrics import add, add_s, mssd, mspd, per_axis_errors, rotation_error_deg, score_pose
+from c2f_pose_ros.core.metrics import add, add_s, mspd, mssd, per_axis_errors, rotation_error_deg, score_pose
 from c2f_pose_ros.products import load_product
 
 T_GT = make_transform(rotation_about([0.2, 1.0, 0.3], 0.7), [0.01, -0.02, 0.45])

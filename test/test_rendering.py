@@ -3,9 +3,7 @@
 import cv2
 import numpy as np
 import pytest
-import trimesh
 
-from c2f_pose_ros.core.camera import PinholeCamera
 from c2f_pose_ros.core.geometry import make_transform, rotation_about, transform_points
 from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.products import SHIPPED, load_product

@@ -49,7 +49,7 @@ class PinholeCamera:
 
     # ------------------------------------------------------------------ construction
     @classmethod
-    def from_K(cls, K, width: int, height: int) -> "PinholeCamera":
+    def from_K(cls, K, width: int, height: int) -> PinholeCamera:
         """Build from a 3x3 intrinsic matrix (row-major sequence of 9 or a 3x3 array)."""
         K = np.asarray(K, dtype=np.float64).reshape(3, 3)
         if abs(K[0, 1]) > 1e-9:
@@ -57,7 +57,7 @@ class PinholeCamera:
         return cls(int(width), int(height), float(K[0, 0]), float(K[1, 1]), float(K[0, 2]), float(K[1, 2]))
 
     @classmethod
-    def from_camera_info(cls, info, distortion_tol: float = 1e-6) -> "PinholeCamera":
+    def from_camera_info(cls, info, distortion_tol: float = 1e-6) -> PinholeCamera:
         """Build from a ``sensor_msgs/CameraInfo`` (or anything with its fields).
 
         Uses ``k`` (the raw camera). A non-zero distortion ``d`` is refused: the pipeline
@@ -79,7 +79,7 @@ class PinholeCamera:
         return cls.from_K(k, int(info.width), int(info.height))
 
     @classmethod
-    def realsense_d435_color(cls, width: int = 640, height: int = 480) -> "PinholeCamera":
+    def realsense_d435_color(cls, width: int = 640, height: int = 480) -> PinholeCamera:
         """Nominal intrinsics of a RealSense D435(i) colour stream (69 x 42 deg FOV at 16:9).
 
         The 640x480 mode's typical factory calibration is ``fx = fy ~ 615``; other sizes are
@@ -97,7 +97,7 @@ class PinholeCamera:
         """(3, 3) intrinsic matrix."""
         return np.array([[self.fx, 0.0, self.cx], [0.0, self.fy, self.cy], [0.0, 0.0, 1.0]])
 
-    def resized(self, width: int, height: int) -> "PinholeCamera":
+    def resized(self, width: int, height: int) -> PinholeCamera:
         """The camera of this image resized to ``width`` x ``height`` (per-axis scale)."""
         sx = width / self.width
         sy = height / self.height
@@ -110,7 +110,7 @@ class PinholeCamera:
             sy * (self.cy + 0.5) - 0.5,
         )
 
-    def cropped(self, x0: int, y0: int, width: int, height: int) -> "PinholeCamera":
+    def cropped(self, x0: int, y0: int, width: int, height: int) -> PinholeCamera:
         """The camera of the sub-image ``[y0:y0+height, x0:x0+width]`` (may extend past the border)."""
         return PinholeCamera(int(width), int(height), self.fx, self.fy, self.cx - x0, self.cy - y0)
 
@@ -119,7 +119,7 @@ class PinholeCamera:
         side = min(self.width, self.height)
         return (self.width - side) // 2, (self.height - side) // 2, side
 
-    def square_view(self, size: int) -> "PinholeCamera":
+    def square_view(self, size: int) -> PinholeCamera:
         """The camera of the centred square crop resized to ``size`` x ``size``.
 
         This is the view the decoder levels (20..320 px) and the segmenter work in; the
@@ -154,7 +154,7 @@ class PinholeCamera:
         v = np.asarray(v, dtype=np.float64)
         return np.stack([(u - self.cx) / self.fx, (v - self.cy) / self.fy, np.ones_like(u)], axis=-1)
 
-    def with_size(self, width: int, height: int) -> "PinholeCamera":
+    def with_size(self, width: int, height: int) -> PinholeCamera:
         """Same intrinsics, another canvas size (no rescale); used for padded canvases."""
         return replace(self, width=int(width), height=int(height))
 

@@ -22,7 +22,7 @@ the segmenter's class-id image at the camera's native size (or already the 320 p
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 import torch
@@ -93,7 +93,7 @@ class EstimatorConfig:
             raise ValueError("max_iters, beam, lr_rot and lr_trans need one entry per decoder level (5)")
 
     @classmethod
-    def paper(cls, **overrides) -> "EstimatorConfig":
+    def paper(cls, **overrides) -> EstimatorConfig:
         """The paper's preset (Tables I and II), with a 150-iteration safety cap per level."""
         return cls(**{"preset": "paper", "max_iters": (150, 150, 150, 150, 150), **overrides})
 
@@ -319,7 +319,7 @@ class CoarseToFineEstimator:
         s = torch.tensor(np.column_stack([t0[:, 0] / t0[:, 2], t0[:, 1] / t0[:, 2], np.log(t0[:, 2])]), dtype=torch.float32)
         history, poses, done_iters = [], [], {}
         loss = None
-        for li, lv in enumerate(levels):
+        for lv in levels:
             tgt, _ = targets[lv]
             if loss is not None and q.shape[0] > cfg.beam[lv]:
                 q, s, loss = self._prune(q.detach(), s.detach(), loss.detach(), cfg.beam[lv])

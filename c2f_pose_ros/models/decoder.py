@@ -19,7 +19,7 @@ argmax is compared with the area-downsampled label image (:func:`downsample_labe
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 
 import torch
 import torch.nn as nn
@@ -83,7 +83,7 @@ class DecoderConfig:
         return {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(self).items()}
 
     @classmethod
-    def from_dict(cls, d: dict) -> "DecoderConfig":
+    def from_dict(cls, d: dict) -> DecoderConfig:
         return cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in d.items()})
 
 
@@ -123,7 +123,7 @@ class CropDecoder(nn.Module):
         self.fc = nn.Sequential(nn.Linear(10, cfg.fc_dim), nn.ReLU(), nn.Linear(cfg.fc_dim, cfg.fc_dim), nn.ReLU(), nn.Linear(cfg.fc_dim, ch[0] * self.seed_px**2), nn.ReLU())
         self.blocks = nn.ModuleList()
         self.heads = nn.ModuleList()
-        for i, s in enumerate(cfg.crop_px):
+        for i in range(len(cfg.crop_px)):
             cin, cout = ch[i], ch[i + 1]
             self.blocks.append(nn.Sequential(nn.Conv2d(cin + 1, cout, 3, padding=1), nn.ReLU(), nn.Conv2d(cout, cout, 3, padding=1), nn.ReLU()))
             self.heads.append(nn.Conv2d(cout, cfg.num_classes, 1))

@@ -41,10 +41,10 @@ def main(argv=None) -> int:
         product = load_product(name)
         r = LabelRenderer(product)
         poses = PickingArea().sample(args.poses, rng, product.resting_normals)
-        fast = _median_ms(lambda T: r.render(T, cam), poses)
+        fast = _median_ms(lambda T, r=r: r.render(T, cam), poses)
         box = r.caster.pixel_box
         r.caster.pixel_box = lambda T, c, margin_px=1: (0, 0, c.width, c.height)
-        full = _median_ms(lambda T: r.render(T, cam), poses)
+        full = _median_ms(lambda T, r=r: r.render(T, cam), poses)
         r.caster.pixel_box = box
         print(f"{name:10s} {fast:10.2f} {full:14.2f} {full / fast:8.1f}x")
     return 0

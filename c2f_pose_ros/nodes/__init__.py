@@ -1,0 +1,1 @@
+"""The ROS 2 nodes: thin layers that convert messages, call the core and publish."""

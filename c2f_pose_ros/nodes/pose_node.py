@@ -1,0 +1,309 @@
+"""pose_node: surface labels -> the product's 6D pose, by coarse-to-fine back-propagation through G.
+
+Subscribes ``surface_mask`` (sensor_msgs/Image, mono8 class ids) and ``camera_info``, paired
+by stamp; publishes ``pose`` (geometry_msgs/PoseStamped of the product in the camera optical
+frame, stamp and frame_id of the mask's image), ``pose/marker`` (the product mesh at the
+estimate) and ``/diagnostics``; serves ``~/estimate`` (std_srvs/Trigger). Modes:
+
+* ``continuous``: estimate on every mask (the newest; a backlog is dropped, never queued);
+* ``on_demand``: estimate only on the next mask after a ``~/estimate`` call, answered with the result;
+* ``tracking``: like continuous, warm-started from the last pose while confidence holds.
+
+Inference runs on a worker thread, so the executor keeps taking messages and service calls.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import threading
+from collections import deque
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import rclpy
+import torch
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import PoseStamped
+from rcl_interfaces.msg import SetParametersResult
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import CameraInfo, Image
+from std_srvs.srv import Trigger
+from visualization_msgs.msg import Marker
+
+from c2f_pose_ros.core.geometry import matrix_to_quat
+from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimateResult, EstimatorConfig
+from c2f_pose_ros.models.decoder_training import load_decoder
+from c2f_pose_ros.products import load_product
+from c2f_pose_ros.ros.conversions import camera_from_info, mask_from_image, pose_stamped, product_marker, stamp_seconds
+from c2f_pose_ros.ros.params import ParamSpec, declare_from_config
+
+WEIGHTS_DIR = Path(__file__).resolve().parent.parent / "models" / "weights"
+MODES = ("continuous", "on_demand", "tracking")
+RUNTIME_PARAMS = ("product", "mode", "min_confidence", "stamp_tolerance_s", "estimate_timeout_s")
+
+
+@dataclass(frozen=True)
+class PoseNodeConfig:
+    """pose_node's own settings (the estimator's are :class:`EstimatorConfig`)."""
+
+    product: str = "sandwich"
+    weights_dir: str = ""
+    mode: str = "continuous"
+    stamp_tolerance_s: float = 0.02
+    min_confidence: float = 0.6
+    estimate_timeout_s: float = 30.0
+    mask_reliability: str = "best_effort"
+    qos_depth: int = 1
+    torch_threads: int = 0
+
+
+NODE_SPECS = {
+    "product": ParamSpec("Product to estimate (a catalogue name or folder); may change at run time."),
+    "weights_dir": ParamSpec("Folder of <product>_crop.pt decoder weights; empty: the shipped ones.", read_only=True),
+    "mode": ParamSpec("When to estimate.", choices=MODES),
+    "stamp_tolerance_s": ParamSpec("Most stamp difference between a mask and its camera_info, s.", (0.0, 10.0)),
+    "min_confidence": ParamSpec("Estimates below this confidence are not published as poses.", (0.0, 1.0)),
+    "estimate_timeout_s": ParamSpec("How long ~/estimate waits for a mask and its estimate, s.", (0.1, 600.0)),
+    "mask_reliability": ParamSpec("QoS reliability of the surface_mask and camera_info subscriptions.", read_only=True, choices=("best_effort", "reliable")),
+    "qos_depth": ParamSpec("QoS history depth of the subscriptions (1: always the newest).", (1, 100), read_only=True),
+    "torch_threads": ParamSpec("CPU threads for inference (0: torch's default).", (0, 256), read_only=True),
+}
+ESTIMATOR_SPECS = {
+    "preset": ParamSpec("Estimator preset: ours (default) or the paper's.", read_only=True, choices=("ours", "paper")),
+    "num_starts": ParamSpec("Initial rotations (codebook picks or random).", (1, 200), read_only=True),
+    "codebook_size": ParamSpec("Precomputed allocentric rotations for the starts (0: random starts).", (0, 20000), read_only=True),
+    "max_iters": ParamSpec("Most iterations per level 20/40/80/160/320 px.", read_only=True),
+    "beam": ParamSpec("Hypotheses per level 20/40/80/160/320 px.", read_only=True),
+    "confidence_min": ParamSpec("Estimator's own failure threshold (face IoU).", (0.0, 1.0), read_only=True),
+    "min_mask_px": ParamSpec("Fewer mask pixels in the 320 px view: no estimate.", (1, 100000), read_only=True),
+    "track_iters": ParamSpec("Iterations of a tracking update.", (1, 200), read_only=True),
+    "bf16": ParamSpec("Run the decoder under bfloat16 autocast.", read_only=True),
+}
+
+
+class _Slot:
+    """A one-item mailbox: a new item replaces an unread one (the backlog is dropped)."""
+
+    def __init__(self) -> None:
+        self._cv = threading.Condition()
+        self._item = None
+        self.dropped = 0
+
+    def put(self, item) -> None:
+        with self._cv:
+            if self._item is not None:
+                self.dropped += 1
+            self._item = item
+            self._cv.notify()
+
+    def take(self, timeout: float):
+        with self._cv:
+            if self._item is None:
+                self._cv.wait(timeout)
+            item, self._item = self._item, None
+            return item
+
+
+class PoseNode(Node):
+    """Thin ROS layer over :class:`CoarseToFineEstimator`."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__("pose_node", **kwargs)
+        self.cfg = declare_from_config(self, PoseNodeConfig(), NODE_SPECS)
+        self.est_cfg = declare_from_config(self, EstimatorConfig(), ESTIMATOR_SPECS, prefix="estimator.")
+        if self.cfg.torch_threads:
+            torch.set_num_threads(self.cfg.torch_threads)
+        self._lock = threading.Lock()
+        self._load(self.cfg.product)
+        self._infos: deque[CameraInfo] = deque(maxlen=50)
+        self._pending_mask: Image | None = None
+        self._slot = _Slot()
+        self._request: dict | None = None
+        self._running = True
+
+        qos = QoSProfile(
+            depth=self.cfg.qos_depth,
+            history=HistoryPolicy.KEEP_LAST,
+            reliability=ReliabilityPolicy.BEST_EFFORT if self.cfg.mask_reliability == "best_effort" else ReliabilityPolicy.RELIABLE,
+            durability=DurabilityPolicy.VOLATILE,
+        )
+        inputs = MutuallyExclusiveCallbackGroup()
+        self.create_subscription(Image, "surface_mask", self._on_mask, qos, callback_group=inputs)
+        self.create_subscription(CameraInfo, "camera_info", self._on_info, qos, callback_group=inputs)
+        self.pose_pub = self.create_publisher(PoseStamped, "pose", 10)
+        self.marker_pub = self.create_publisher(Marker, "pose/marker", 10)
+        self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        self.create_service(Trigger, "~/estimate", self._on_estimate, callback_group=ReentrantCallbackGroup())
+        self.add_on_set_parameters_callback(self._on_params)
+        self._worker = threading.Thread(target=self._work, name="pose_estimation", daemon=True)
+        self._worker.start()
+        self.get_logger().info(f"pose_node ready: product={self.cfg.product}, mode={self.cfg.mode}, preset={self.est_cfg.preset}")
+
+    # ------------------------------------------------------------------ model
+    def _weights(self, product: str) -> Path:
+        folder = Path(self.cfg.weights_dir) if self.cfg.weights_dir else WEIGHTS_DIR
+        return folder / f"{load_product(product).name}_crop.pt"
+
+    def _load(self, product: str) -> None:
+        """Load product, decoder and estimator (raises on a missing product or weights)."""
+        p = load_product(product)
+        path = self._weights(product)
+        decoder = load_decoder(path)
+        if decoder.cfg.product != p.name:
+            raise ValueError(f"{path} was trained for {decoder.cfg.product!r}, not {p.name!r}")
+        est = CoarseToFineEstimator(decoder, self.est_cfg)
+        tris = p.mesh.triangles
+        colors = p.palette[p.face_labels]
+        with self._lock:
+            self.product, self.estimator, self._mesh = p, est, (tris, colors)
+
+    def _on_params(self, params) -> SetParametersResult:
+        updates = {}
+        for prm in params:
+            if prm.name == "product" and prm.value != self.product.name:
+                try:
+                    self._load(prm.value)
+                except (KeyError, FileNotFoundError, ValueError) as exc:
+                    return SetParametersResult(successful=False, reason=str(exc))
+                self.get_logger().info(f"product changed to {prm.value}")
+            elif prm.name == "mode":
+                if prm.value not in MODES:
+                    return SetParametersResult(successful=False, reason=f"mode must be one of {MODES}")
+                self.estimator.reset_tracking()
+            if prm.name in RUNTIME_PARAMS:
+                updates[prm.name] = prm.value
+        self.cfg = dataclasses.replace(self.cfg, **updates)
+        return SetParametersResult(successful=True)
+
+    # ------------------------------------------------------------------ inputs
+    def _match_info(self, stamp: float) -> CameraInfo | None:
+        best, best_dt = None, None
+        for info in self._infos:
+            dt = abs(stamp_seconds(info.header) - stamp)
+            if best_dt is None or dt < best_dt:
+                best, best_dt = info, dt
+        if best is not None and best_dt <= self.cfg.stamp_tolerance_s:
+            return best
+        return None
+
+    def _on_info(self, msg: CameraInfo) -> None:
+        self._infos.append(msg)
+        if self._pending_mask is not None:
+            info = self._match_info(stamp_seconds(self._pending_mask.header))
+            if info is not None:
+                self._slot.put((self._pending_mask, info))
+                self._pending_mask = None
+
+    def _on_mask(self, msg: Image) -> None:
+        if self.cfg.mode == "on_demand" and self._request is None:
+            return
+        info = self._match_info(stamp_seconds(msg.header))
+        if info is None:
+            self._pending_mask = msg  # wait for its camera_info (only the newest mask waits)
+            return
+        self._slot.put((msg, info))
+
+    def _on_estimate(self, request, response):
+        """Estimate on the next mask (in every mode) and answer with the result."""
+        done = threading.Event()
+        req = {"event": done, "result": None}
+        self._request = req
+        if not done.wait(self.cfg.estimate_timeout_s):
+            self._request = None
+            response.success = False
+            response.message = f"no surface_mask with a matching camera_info within {self.cfg.estimate_timeout_s:.1f} s"
+            return response
+        res, msg = req["result"]
+        response.success = res is not None and not res.failed and res.confidence >= self.cfg.min_confidence
+        response.message = self._describe(res, msg)
+        return response
+
+    # ------------------------------------------------------------------ work
+    def _work(self) -> None:
+        while self._running:
+            item = self._slot.take(timeout=0.2)
+            if item is None:
+                continue
+            msg, info = item
+            result = None
+            try:
+                result = self._process(msg, info)
+            except Exception as exc:  # a bad frame must never stop the node
+                self.get_logger().warning(f"frame dropped: {exc}", throttle_duration_sec=2.0)
+                self._diagnose(None, msg.header, DiagnosticStatus.ERROR, f"rejected input: {exc}")
+            req = self._request
+            if req is not None:
+                self._request = None
+                req["result"] = (result, str(msg.header.frame_id))
+                req["event"].set()
+
+    def _process(self, msg: Image, info: CameraInfo) -> EstimateResult | None:
+        mask = mask_from_image(msg)
+        camera = camera_from_info(info)
+        if not (info.header.frame_id == msg.header.frame_id or not info.header.frame_id or not msg.header.frame_id):
+            raise ValueError(f"mask frame {msg.header.frame_id!r} differs from camera_info frame {info.header.frame_id!r}")
+        with self._lock:
+            est, product, (tris, colors) = self.estimator, self.product, self._mesh
+        res = est.estimate(mask, camera, track=self.cfg.mode == "tracking")
+        ok = not res.failed and res.confidence >= self.cfg.min_confidence and np.all(np.isfinite(res.T_cam_obj))
+        if ok:
+            self.pose_pub.publish(pose_stamped(res.T_cam_obj, msg.header))
+            self.marker_pub.publish(product_marker(tris, colors, res.T_cam_obj, msg.header, ns=product.name))
+            self._diagnose(res, msg.header, DiagnosticStatus.OK, "pose published")
+        else:
+            if self.cfg.mode == "tracking":
+                est.reset_tracking()
+            reason = res.reason or f"confidence {res.confidence:.2f} < {self.cfg.min_confidence}"
+            self.get_logger().warning(f"estimate rejected: {reason}", throttle_duration_sec=2.0)
+            self._diagnose(res, msg.header, DiagnosticStatus.WARN, f"rejected: {reason}")
+        return res
+
+    def _describe(self, res: EstimateResult | None, frame: str) -> str:
+        if res is None:
+            return "the mask could not be used (see /diagnostics)"
+        t = res.T_cam_obj[:3, 3]
+        q = matrix_to_quat(res.T_cam_obj[:3, :3])
+        state = "rejected: " + (res.reason or "low confidence") if (res.failed or res.confidence < self.cfg.min_confidence) else "ok"
+        return (f"{state}; frame={frame} t=[{t[0]:.4f}, {t[1]:.4f}, {t[2]:.4f}] m q_xyzw=[{q[0]:.4f}, {q[1]:.4f}, {q[2]:.4f}, {q[3]:.4f}] "
+                f"confidence={res.confidence:.3f} loss={res.loss:.4f} time={res.time_s:.2f}s")
+
+    def _diagnose(self, res: EstimateResult | None, header, level, message: str) -> None:
+        st = DiagnosticStatus(level=level, name="c2f_pose_ros: pose_node", message=message, hardware_id=self.product.name)
+        values = {"frame_id": header.frame_id, "stamp": f"{stamp_seconds(header):.6f}", "dropped_frames": str(self._slot.dropped)}
+        if res is not None:
+            values.update({"loss": f"{res.loss:.5f}", "iou": f"{res.iou:.4f}", "face_iou": f"{res.face_iou:.4f}",
+                           "confidence": f"{res.confidence:.4f}", "iterations": str(sum(res.iterations.values())),
+                           "time_s": f"{res.time_s:.4f}"})
+        st.values = [KeyValue(key=k, value=v) for k, v in values.items()]
+        arr = DiagnosticArray(status=[st])
+        arr.header.stamp = self.get_clock().now().to_msg()
+        self.diag_pub.publish(arr)
+
+    def destroy_node(self):
+        self._running = False
+        self._worker.join(timeout=5.0)
+        return super().destroy_node()
+
+
+def main(args=None) -> None:
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = PoseNode()
+        executor = MultiThreadedExecutor(num_threads=3)
+        executor.add_node(node)
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()

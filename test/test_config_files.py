@@ -1,0 +1,24 @@
+"""config/*.yaml mirror the config dataclasses, and the installed share/ has them."""
+
+from pathlib import Path
+
+import yaml
+from ament_index_python.packages import get_package_share_directory
+
+from c2f_pose_ros.tools.write_config import node_parameters, render
+
+CONFIG = Path(__file__).resolve().parent.parent / "config"
+
+
+def test_yaml_files_mirror_the_defaults():
+    for node, params in node_parameters().items():
+        text = (CONFIG / f"{node}.yaml").read_text()
+        assert text == render(node, params), f"config/{node}.yaml is stale: run c2f_write_config"
+        assert yaml.safe_load(text)[node]["ros__parameters"] == params
+
+
+def test_ament_index_finds_the_installed_package():
+    share = Path(get_package_share_directory("c2f_pose_ros"))
+    assert (share / "package.xml").is_file()
+    assert (share / "config" / "pose_node.yaml").is_file()
+    assert (share / "config" / "fastdds_large_frames.xml").is_file()

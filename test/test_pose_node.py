@@ -1,0 +1,136 @@
+"""pose_node as a real process over real DDS: poses from rendered masks, the service, bad input."""
+
+import pytest
+import rclpy
+from geometry_msgs.msg import PoseStamped
+from rclpy.node import Node
+from ros_harness import free_domain_id, spin_until, start_node, stop_node
+from sensor_msgs.msg import CameraInfo, Image
+from std_msgs.msg import Header
+from std_srvs.srv import Trigger
+
+from c2f_pose_ros.core.camera import PinholeCamera
+from c2f_pose_ros.core.geometry import make_transform, rotation_about
+from c2f_pose_ros.core.metrics import per_axis_errors, rotation_error_deg
+from c2f_pose_ros.products import load_product
+from c2f_pose_ros.rendering.raycast import LabelRenderer
+from c2f_pose_ros.ros.conversions import image_from_array, transform_from_pose
+
+CAM = PinholeCamera.realsense_d435_color()
+FAST = {"estimator.codebook_size": 300, "torch_threads": 2}
+
+
+def _info(stamp, frame="camera_color_optical_frame"):
+    m = CameraInfo(header=Header(stamp=stamp, frame_id=frame), width=CAM.width, height=CAM.height)
+    m.k = [CAM.fx, 0.0, CAM.cx, 0.0, CAM.fy, CAM.cy, 0.0, 0.0, 1.0]
+    m.d = [0.0] * 5
+    m.distortion_model = "plumb_bob"
+    return m
+
+
+@pytest.fixture(scope="module")
+def ros():
+    domain = free_domain_id(11)
+    rclpy.init(domain_id=domain)
+    node = Node("pose_node_tester")
+    yield node, domain
+    node.destroy_node()
+    rclpy.shutdown()
+
+
+class _Client:
+    def __init__(self, node):
+        self.node = node
+        self.mask_pub = node.create_publisher(Image, "surface_mask", 10)
+        self.info_pub = node.create_publisher(CameraInfo, "camera_info", 10)
+        self.poses: list[PoseStamped] = []
+        self.sub = node.create_subscription(PoseStamped, "pose", self.poses.append, 10)
+
+    def send(self, mask, sec, frame="camera_color_optical_frame", info=True):
+        stamp = rclpy.time.Time(seconds=sec).to_msg()
+        if info:
+            self.info_pub.publish(_info(stamp, frame))
+        self.mask_pub.publish(image_from_array(mask, "mono8", Header(stamp=stamp, frame_id=frame)))
+
+    def close(self):
+        for e in (self.mask_pub, self.info_pub):
+            self.node.destroy_publisher(e)
+        self.node.destroy_subscription(self.sub)
+
+
+def _connected(client, proc):
+    return spin_until(client.node, lambda: client.mask_pub.get_subscription_count() > 0 and client.sub.get_publisher_count() > 0, 60, proc)
+
+
+def test_continuous_mode_publishes_accurate_poses(ros):
+    node, domain = ros
+    proc = start_node("pose_node", domain, {"product": "sandwich", **FAST})
+    client = _Client(node)
+    try:
+        assert _connected(client, proc), stop_node(proc)
+        p = load_product("sandwich")
+        r = LabelRenderer(p)
+        truths = [make_transform(rotation_about([0.3, 1.0, 0.2], 0.9), [0.015, -0.01, 0.45]),
+                  make_transform(rotation_about([1.0, 0.2, 0.0], 2.2), [-0.02, 0.02, 0.50])]
+        for i, T in enumerate(truths):
+            n0 = len(client.poses)
+            client.send(r.render_labels(T, CAM), 100.0 + i)
+            assert spin_until(node, lambda n0=n0: len(client.poses) > n0, 90, proc), stop_node(proc)
+            msg = client.poses[-1]
+            assert msg.header.frame_id == "camera_color_optical_frame"
+            assert msg.header.stamp.sec == 100 + i
+            T_est = transform_from_pose(msg.pose)
+            e = per_axis_errors(T_est, T)
+            assert rotation_error_deg(T_est, T) < 15.0, e
+            assert e["tx_mm"] < 10 and e["ty_mm"] < 10 and e["tz_mm"] < 40, e
+    finally:
+        client.close()
+        out = stop_node(proc)
+    assert "Traceback" not in out, out
+
+
+def test_on_demand_service_and_bad_input(ros, tmp_path):
+    node, domain = ros
+    # Start from the shipped parameter file, as the launch file does, with on-demand mode.
+    import yaml
+    from ament_index_python.packages import get_package_share_directory
+
+    params = yaml.safe_load(open(f"{get_package_share_directory('c2f_pose_ros')}/config/pose_node.yaml"))
+    params["pose_node"]["ros__parameters"].update({"mode": "on_demand", "estimator.codebook_size": 300, "torch_threads": 2})
+    (tmp_path / "p.yaml").write_text(yaml.safe_dump(params))
+    proc = start_node("pose_node", domain, params_file=tmp_path / "p.yaml")
+    client = _Client(node)
+    cli = node.create_client(Trigger, "/pose_node/estimate")
+    try:
+        assert _connected(client, proc), stop_node(proc)
+        assert cli.wait_for_service(timeout_sec=30)
+        p = load_product("sandwich")
+        T = make_transform(rotation_about([0.0, 1.0, 0.3], 0.6), [0.0, 0.01, 0.46])
+        mask = LabelRenderer(p).render_labels(T, CAM)
+        # Without a request nothing is estimated.
+        client.send(mask, 200.0)
+        spin_until(node, lambda: False, 2.0)
+        assert client.poses == []
+        # Bad inputs: wrong encoding, wrong size for camera_info, garbage; no pose, the node stays up.
+        bad = image_from_array(mask, "mono8", Header(stamp=rclpy.time.Time(seconds=201).to_msg(), frame_id="camera_color_optical_frame"))
+        bad.encoding = "rgb8"
+        future = cli.call_async(Trigger.Request())
+        spin_until(node, lambda: False, 0.5)  # let the request reach the node first
+        client.info_pub.publish(_info(bad.header.stamp))
+        client.mask_pub.publish(bad)
+        assert spin_until(node, future.done, 60, proc)
+        assert not future.result().success and "could not be used" in future.result().message
+        # A good mask answers with the pose and publishes it.
+        future = cli.call_async(Trigger.Request())
+        spin_until(node, lambda: False, 0.5)  # let the request reach the node first
+        client.send(mask, 202.0)
+        assert spin_until(node, future.done, 90, proc), stop_node(proc)
+        res = future.result()
+        assert res.success, res.message
+        assert "q_xyzw" in res.message and len(client.poses) == 1
+        assert proc.poll() is None
+    finally:
+        node.destroy_client(cli)
+        client.close()
+        out = stop_node(proc)
+    assert "Traceback" not in out, out
