@@ -22,3 +22,10 @@ def test_ament_index_finds_the_installed_package():
     assert (share / "package.xml").is_file()
     assert (share / "config" / "pose_node.yaml").is_file()
     assert (share / "config" / "fastdds_large_frames.xml").is_file()
+
+
+def test_readme_lists_every_parameter():
+    readme = (CONFIG.parent / "README.md").read_text()
+    for node, params in node_parameters().items():
+        for name in params:
+            assert f"`{name}`" in readme, f"README does not list {node} parameter {name}"

@@ -1,0 +1,202 @@
+"""SegNet: the surface segmenter (RGB -> surface class ids), and its camera input handling.
+
+The network is SegNet (Badrinarayanan et al., 2017) at a size that runs on a 2-core CPU:
+an encoder of conv-BN-ReLU stages each ending in a 2x2 max-pooling that keeps its indices,
+and a mirrored decoder that unpools with those indices, so boundaries come back where they
+were. One network per product (its own class set): the products do not share classes, and a
+small per-product network is both faster and simpler to retrain for a new product.
+
+Input handling (:class:`SegmenterInput`): any camera image is mapped to the network's square
+input by the same centred square crop + resize as the decoder's square view, or by a square
+around a detector's region of interest; the crop/resize is applied to the intrinsics exactly
+(:class:`~c2f_pose_ros.core.camera.PinholeCamera`), and the labels are mapped back to the
+camera image (outside the crop: background).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import cv2
+import numpy as np
+import torch
+import torch.nn as nn
+
+from c2f_pose_ros.core.camera import PinholeCamera
+
+# ImageNet-like normalisation of uint8 RGB.
+MEAN = np.array([0.485, 0.456, 0.406], np.float32) * 255
+STD = np.array([0.229, 0.224, 0.225], np.float32) * 255
+
+
+@dataclass(frozen=True)
+class SegNetConfig:
+    """What shapes a segmenter; saved beside its weights.
+
+    Attributes:
+        product: product name.
+        num_classes: classes including background.
+        input_px: side of the square network input.
+        channels: encoder channels per stage (the decoder mirrors them).
+        convs_per_stage: conv-BN-ReLU layers per stage.
+    """
+
+    product: str
+    num_classes: int
+    input_px: int = 320
+    channels: tuple[int, ...] = (16, 32, 64, 96)
+    convs_per_stage: int = 2
+
+    def __post_init__(self) -> None:
+        if self.input_px % (2 ** len(self.channels)):
+            raise ValueError(f"input_px {self.input_px} must be divisible by 2^{len(self.channels)}")
+
+    def to_dict(self) -> dict:
+        return {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(self).items()}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> SegNetConfig:
+        return cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in d.items()})
+
+
+def _stage(cin: int, cout: int, n: int) -> nn.Sequential:
+    layers = []
+    for i in range(n):
+        layers += [nn.Conv2d(cin if i == 0 else cout, cout, 3, padding=1, bias=False), nn.BatchNorm2d(cout), nn.ReLU(inplace=True)]
+    return nn.Sequential(*layers)
+
+
+class SegNet(nn.Module):
+    """SegNet with pooling indices: (B, 3, S, S) normalised RGB -> (B, C, S, S) logits."""
+
+    def __init__(self, cfg: SegNetConfig) -> None:
+        super().__init__()
+        self.cfg = cfg
+        ch = cfg.channels
+        self.enc = nn.ModuleList([_stage(3 if i == 0 else ch[i - 1], c, cfg.convs_per_stage) for i, c in enumerate(ch)])
+        self.dec = nn.ModuleList([_stage(ch[i], ch[i - 1] if i > 0 else ch[0], cfg.convs_per_stage) for i in reversed(range(len(ch)))])
+        self.pool = nn.MaxPool2d(2, 2, return_indices=True)
+        self.unpool = nn.MaxUnpool2d(2, 2)
+        self.head = nn.Conv2d(ch[0], cfg.num_classes, 3, padding=1)
+        for m in self.modules():
+            if isinstance(m, nn.Conv2d):
+                nn.init.kaiming_normal_(m.weight, nonlinearity="relu")
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        indices, sizes = [], []
+        for stage in self.enc:
+            x = stage(x)
+            sizes.append(x.shape)
+            x, idx = self.pool(x)
+            indices.append(idx)
+        for stage, idx, size in zip(self.dec, reversed(indices), reversed(sizes)):
+            x = self.unpool(x, idx, output_size=size)
+            x = stage(x)
+        return self.head(x)
+
+
+def normalize(rgb: np.ndarray) -> torch.Tensor:
+    """(..., H, W, 3) uint8 RGB -> (..., 3, H, W) float32 normalised tensor."""
+    x = (np.asarray(rgb, np.float32) - MEAN) / STD
+    return torch.from_numpy(np.ascontiguousarray(np.moveaxis(x, -1, -3)))
+
+
+@dataclass(frozen=True)
+class SegmenterInput:
+    """The square crop of a camera image the network sees, and how it maps back.
+
+    Attributes:
+        x0, y0: top-left corner of the square crop in the camera image (may be negative or
+            extend past the border: padded with black).
+        side: crop side in camera pixels.
+        size: network input side.
+    """
+
+    x0: int
+    y0: int
+    side: int
+    size: int
+
+    @classmethod
+    def centred(cls, camera: PinholeCamera, size: int) -> SegmenterInput:
+        """The centred square crop (the decoder's square view)."""
+        x0, y0, side = camera.square_crop_box()
+        return cls(x0, y0, side, size)
+
+    @classmethod
+    def around_roi(cls, camera: PinholeCamera, roi: tuple[int, int, int, int], size: int, margin: float = 0.15) -> SegmenterInput:
+        """A square around a detector's ``roi = (x, y, w, h)`` (pixels), grown by ``margin`` per side."""
+        x, y, w, h = roi
+        if w <= 0 or h <= 0:
+            raise ValueError(f"roi must have positive size, got {roi}")
+        side = int(np.ceil(max(w, h) * (1 + 2 * margin)))
+        cx, cy = x + w / 2, y + h / 2
+        return cls(int(round(cx - side / 2)), int(round(cy - side / 2)), side, size)
+
+    def camera(self, camera: PinholeCamera) -> PinholeCamera:
+        """The intrinsics of the network input (exact crop then resize)."""
+        return camera.cropped(self.x0, self.y0, self.side, self.side).resized(self.size, self.size)
+
+    def crop(self, image: np.ndarray) -> np.ndarray:
+        """(size, size, C) network input from a camera image (H, W, C), black outside the image."""
+        h, w = image.shape[:2]
+        pad = np.zeros((self.side, self.side, *image.shape[2:]), image.dtype)
+        xa, ya = max(self.x0, 0), max(self.y0, 0)
+        xb, yb = min(self.x0 + self.side, w), min(self.y0 + self.side, h)
+        if xa < xb and ya < yb:
+            pad[ya - self.y0 : yb - self.y0, xa - self.x0 : xb - self.x0] = image[ya:yb, xa:xb]
+        if self.side == self.size:
+            return pad
+        return cv2.resize(pad, (self.size, self.size), interpolation=cv2.INTER_AREA if self.side > self.size else cv2.INTER_LINEAR)
+
+    def uncrop_labels(self, labels: np.ndarray, width: int, height: int) -> np.ndarray:
+        """(height, width) labels in the camera image from (size, size) network labels (nearest)."""
+        out = np.zeros((height, width), labels.dtype)
+        u = np.arange(width)
+        v = np.arange(height)
+        # Camera pixel centre -> network pixel (the same map as PinholeCamera.cropped/resized).
+        s = self.size / self.side
+        un = np.floor(s * (u - self.x0 + 0.5)).astype(int)
+        vn = np.floor(s * (v - self.y0 + 0.5)).astype(int)
+        okx = (un >= 0) & (un < self.size) & (u - self.x0 >= 0) & (u - self.x0 < self.side)
+        oky = (vn >= 0) & (vn < self.size) & (v - self.y0 >= 0) & (v - self.y0 < self.side)
+        out[np.ix_(oky, okx)] = labels[np.ix_(vn[oky], un[okx])]
+        return out
+
+
+class Segmenter:
+    """Runs a trained :class:`SegNet` on camera images."""
+
+    def __init__(self, net: SegNet, bf16: bool = True) -> None:
+        self.net = net.eval()
+        self.cfg = net.cfg
+        self.bf16 = bf16
+
+    @torch.inference_mode()
+    def segment_input(self, rgb_square: np.ndarray) -> np.ndarray:
+        """(S, S) uint8 labels of a network-sized RGB image (S, S, 3) uint8.
+
+        Raises:
+            ValueError: wrong shape or dtype.
+        """
+        S = self.cfg.input_px
+        if rgb_square.shape != (S, S, 3) or rgb_square.dtype != np.uint8:
+            raise ValueError(f"segmenter input must be ({S}, {S}, 3) uint8, got {rgb_square.shape} {rgb_square.dtype}")
+        x = normalize(rgb_square)[None].contiguous(memory_format=torch.channels_last)
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.bf16):
+            logits = self.net(x)
+        return logits.float().argmax(1)[0].numpy().astype(np.uint8)
+
+    def segment(self, rgb: np.ndarray, camera: PinholeCamera, roi: tuple[int, int, int, int] | None = None) -> np.ndarray:
+        """(H, W) uint8 surface labels of a camera image (H, W, 3) uint8 RGB.
+
+        Raises:
+            ValueError: the image does not match the camera or is not uint8 RGB.
+        """
+        if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.dtype != np.uint8:
+            raise ValueError(f"image must be (H, W, 3) uint8 RGB, got {rgb.shape} {rgb.dtype}")
+        if (rgb.shape[1], rgb.shape[0]) != (camera.width, camera.height):
+            raise ValueError(f"image is {rgb.shape[1]}x{rgb.shape[0]} but the camera is {camera.width}x{camera.height}")
+        inp = SegmenterInput.centred(camera, self.cfg.input_px) if roi is None else SegmenterInput.around_roi(camera, roi, self.cfg.input_px)
+        labels = self.segment_input(inp.crop(rgb))
+        return inp.uncrop_labels(labels, camera.width, camera.height)

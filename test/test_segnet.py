@@ -1,0 +1,67 @@
+"""SegNet shapes and the camera input handling (crop/resize exact on the intrinsics)."""
+
+import numpy as np
+import pytest
+import torch
+
+from c2f_pose_ros.core.camera import PinholeCamera
+from c2f_pose_ros.models.segnet import Segmenter, SegmenterInput, SegNet, SegNetConfig
+
+
+def test_shapes_and_class_ids():
+    cfg = SegNetConfig(product="sandwich", num_classes=7, input_px=64, channels=(8, 16, 16))
+    net = SegNet(cfg)
+    out = net(torch.randn(2, 3, 64, 64))
+    assert out.shape == (2, 7, 64, 64)
+    seg = Segmenter(net)
+    labels = seg.segment_input(np.zeros((64, 64, 3), np.uint8))
+    assert labels.shape == (64, 64) and labels.dtype == np.uint8 and labels.max() < 7
+
+
+@pytest.mark.parametrize("size", [(640, 480), (1280, 720), (480, 640)])
+def test_centred_input_intrinsics_roundtrip(size, rng):
+    cam = PinholeCamera.realsense_d435_color(*size) if size[0] > size[1] else PinholeCamera(480, 640, 600, 600, 239.5, 319.5)
+    inp = SegmenterInput.centred(cam, 320)
+    net_cam = inp.camera(cam)
+    pts = np.column_stack([rng.uniform(-0.1, 0.1, 40), rng.uniform(-0.1, 0.1, 40), rng.uniform(0.3, 0.7, 40)])
+    uv = cam.project(pts)
+    s = 320 / inp.side
+    np.testing.assert_allclose(net_cam.project(pts), s * (uv - [inp.x0, inp.y0] + 0.5) - 0.5, atol=1e-9)
+    # The network view of a centred crop is the decoder's square view.
+    sq = cam.square_view(320)
+    np.testing.assert_allclose([net_cam.fx, net_cam.cx, net_cam.cy], [sq.fx, sq.cx, sq.cy])
+
+
+def test_roi_crop_pads_and_uncrops(rng):
+    cam = PinholeCamera.realsense_d435_color()
+    inp = SegmenterInput.around_roi(cam, (560, 400, 100, 60), 160)  # runs off the bottom-right corner
+    img = rng.integers(0, 255, (480, 640, 3), dtype=np.uint8)
+    crop = inp.crop(img)
+    assert crop.shape == (160, 160, 3)
+    # Labels painted in network space land back where the camera pixels are.
+    lab = np.zeros((160, 160), np.uint8)
+    lab[:80, :80] = 3
+    back = inp.uncrop_labels(lab, 640, 480)
+    v, u = np.nonzero(back == 3)
+    assert u.min() == max(inp.x0, 0) and v.min() == max(inp.y0, 0)
+    assert abs(u.max() - (inp.x0 + inp.side / 2 - 1)) <= 1 and abs(v.max() - (inp.y0 + inp.side / 2 - 1)) <= 1
+    same = SegmenterInput(100, 50, 200, 200)
+    lab = rng.integers(0, 5, (200, 200)).astype(np.uint8)
+    np.testing.assert_array_equal(same.uncrop_labels(lab, 640, 480)[50:250, 100:300], lab)
+    with pytest.raises(ValueError, match="positive size"):
+        SegmenterInput.around_roi(cam, (0, 0, 0, 10), 160)
+
+
+def test_wrong_input_is_a_clean_error():
+    cfg = SegNetConfig(product="x", num_classes=3, input_px=32, channels=(4, 8))
+    seg = Segmenter(SegNet(cfg))
+    cam = PinholeCamera.realsense_d435_color()
+    with pytest.raises(ValueError, match=r"\(32, 32, 3\) uint8"):
+        seg.segment_input(np.zeros((32, 32, 3), np.float32))
+    with pytest.raises(ValueError, match="uint8 RGB"):
+        seg.segment(np.zeros((480, 640), np.uint8), cam)
+    with pytest.raises(ValueError, match="but the camera is 640x480"):
+        seg.segment(np.zeros((240, 320, 3), np.uint8), cam)
+    with pytest.raises(ValueError, match="divisible"):
+        SegNetConfig(product="x", num_classes=3, input_px=30, channels=(4, 8))
+    assert seg.segment(np.zeros((480, 640, 3), np.uint8), cam).shape == (480, 640)
