@@ -8,9 +8,7 @@ full square view at 320 px pooled down to 160..20, as in the paper.
 
 from __future__ import annotations
 
-import csv
 import math
-import time
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -22,6 +20,7 @@ from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat
 from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
 from c2f_pose_ros.models.decoder import DecoderConfig, PoseDecoder, downsample_labels
+from c2f_pose_ros.models.training import LoopConfig, RunState, run_budgeted
 from c2f_pose_ros.models.warp import allocentric, crop_camera
 from c2f_pose_ros.products import Product, load_product
 from c2f_pose_ros.rendering.raycast import LabelRenderer, one_hot
@@ -212,19 +211,20 @@ def train_decoder(
     ``command`` is recorded in the YAML's ``commands`` (one entry per run) for reproduction.
     """
     product = load_product(product_name)
-    state = {"step": 0, "elapsed_s": 0.0, "history": [], "commands": []}
+    state = RunState()
     if resume is not None:
         weights, config, extra = load_checkpoint(resume, device)
         cfg = DecoderConfig.from_dict(config["decoder"])
         # Keep the run's own hyper-parameters; take this run's schedule, rates and cadence.
         keep = ("eval_every_s", "checkpoint_every_s", "lr", "lr_final", "lr_schedule")
         train = replace(TrainConfig(**config.get("train", {})), **{k: v for k, v in vars(train).items() if k in keep})
-        state.update({"step": int(config.get("step", 0)), "elapsed_s": float(config.get("train_time_s", 0.0)),
-                      "history": config.get("history", []), "commands": config.get("commands", [])})
+        state = RunState.from_config(config)
     else:
         cfg = decoder_config_for(product, architecture)
-    torch.manual_seed(train.seed + state["step"])
-    rng = np.random.default_rng([train.seed, state["step"]])
+    if command:
+        state.commands.append(command)
+    torch.manual_seed(train.seed + state.step)
+    rng = np.random.default_rng([train.seed, state.step])
     model = build_decoder(cfg).to(device)
     if train.optimizer == "sgd":
         opt = torch.optim.SGD(model.parameters(), lr=train.lr, momentum=train.momentum)
@@ -236,77 +236,42 @@ def train_decoder(
             opt.load_state_dict(extra["optimizer"])
     data = DecoderData(product, cfg)
     use_bf16 = train.bf16 and (device != "cpu" or torch.backends.mkldnn.is_available())
+    autocast = "cpu" if device == "cpu" else "cuda"
     out = Path(out)
-    csv_path = out.with_suffix(".csv")
-    new_csv = not csv_path.exists() or resume is None
-    csv_f = open(csv_path, "w" if new_csv else "a", newline="")
-    writer = csv.writer(csv_f)
-    if new_csv:
-        writer.writerow(["step", "elapsed_s", "loss", *[f"loss_{s}" for s in cfg.levels_px], "lr"])
+
+    def step() -> list[float]:
+        q, t, R_allo, dist, tg = data.batch(train.batch, rng)
+        with torch.autocast(device_type=autocast, dtype=torch.bfloat16, enabled=use_bf16):
+            outs = model_outputs(model, q.to(device), t.to(device), R_allo.to(device), dist.to(device))
+        losses = [level_loss(o, g.to(device), train.ce_weight) for o, g in zip(outs, tg)]
+        loss = torch.stack(losses).mean()  # the paper: (L1 + ... + L5) / 5
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        return [loss.item(), *[x.item() for x in losses]]
+
+    def evaluate() -> tuple[list[dict], str]:
+        scores = evaluate_decoder(model, product, n=train.eval_poses)
+        model.train()
+        return scores, ", ".join(f"{s['level_px']}px {s['face_iou']:.3f}" for s in scores)
 
     def save() -> None:
-        config = {
-            "decoder": cfg.to_dict(),
-            "train": vars(train),
-            "step": state["step"],
-            "train_time_s": round(state["elapsed_s"], 1),
-            "commands": state["commands"] + ([command] if command else []),
-            "history": state["history"],
-        }
+        config = {"decoder": cfg.to_dict(), "train": vars(train), **state.to_config()}
         save_checkpoint(out, model.state_dict(), config, extra={"optimizer": opt.state_dict()})
 
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=int(budget_s), unit="s", desc=f"{product_name}/{cfg.architecture}", leave=False)
-    def run() -> None:
-        last_ckpt = last_eval = t_start
-        while True:
-            now = time.monotonic()
-            if now - t_start >= budget_s:
-                break
-            if train.lr_schedule == "cosine":
-                frac = min((now - t_start) / budget_s, 1.0)
-                for g in opt.param_groups:
-                    g["lr"] = train.lr_final + (train.lr - train.lr_final) * 0.5 * (1.0 + math.cos(math.pi * frac))
-            q, t, R_allo, dist, tg = data.batch(train.batch, rng)
-            with torch.autocast(device_type="cpu" if device == "cpu" else "cuda", dtype=torch.bfloat16, enabled=use_bf16):
-                outs = model_outputs(model, q.to(device), t.to(device), R_allo.to(device), dist.to(device))
-            losses = [level_loss(o, g.to(device), train.ce_weight) for o, g in zip(outs, tg)]
-            loss = torch.stack(losses).mean()  # the paper: (L1 + ... + L5) / 5
-            opt.zero_grad(set_to_none=True)
-            loss.backward()
-            opt.step()
-            state["step"] += 1
-            dt = time.monotonic() - now
-            state["elapsed_s"] += dt
-            if not math.isfinite(loss.item()):
-                raise FloatingPointError(f"loss became {loss.item()} at step {state['step']}")
-            if state["step"] % 10 == 0:
-                writer.writerow([state["step"], round(state["elapsed_s"], 1), round(loss.item(), 5), *[round(x.item(), 5) for x in losses], f"{opt.param_groups[0]['lr']:.2e}"])
-                csv_f.flush()
-            if bar is not None:
-                bar.update(int(time.monotonic() - t_start) - bar.n)
-                bar.set_postfix(step=state["step"], loss=f"{loss.item():.4f}")
-            if time.monotonic() - last_eval >= train.eval_every_s:
-                scores = evaluate_decoder(model, product, n=train.eval_poses)
-                model.train()
-                state["history"].append({"step": state["step"], "train_time_s": round(state["elapsed_s"], 1), "eval": scores})
-                log(f"step {state['step']} ({state['elapsed_s']:.0f} s): " + ", ".join(f"{s['level_px']}px {s['face_iou']:.3f}" for s in scores))
-                last_eval = time.monotonic()
-            if time.monotonic() - last_ckpt >= train.checkpoint_every_s:
-                save()
-                last_ckpt = time.monotonic()
-
-    t_start = time.monotonic()
     model.train()
-    try:
-        run()
-    except KeyboardInterrupt:
-        log(f"interrupted at step {state['step']}: saving {out}")
-    if bar is not None:
-        bar.close()
-    csv_f.close()
-    save()
+    run_budgeted(
+        step,
+        budget_s=budget_s,
+        state=state,
+        loop=LoopConfig(train.lr, train.lr_final, train.lr_schedule, train.eval_every_s, train.checkpoint_every_s),
+        optimizer=opt,
+        eval_fn=evaluate,
+        save_fn=save,
+        csv_path=out.with_suffix(".csv"),
+        csv_header=["loss", *[f"loss_{s}" for s in cfg.levels_px]],
+        append_csv=resume is not None,
+        log=log,
+        progress_desc=f"{product_name}/{cfg.architecture}" if progress else None,
+    )
     return out

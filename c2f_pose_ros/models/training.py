@@ -1,0 +1,127 @@
+"""The time-budgeted training loop shared by the decoder and the segmenter.
+
+One place for what every training CLI needs: a wall-clock budget, a cosine (or constant)
+learning rate over that budget, a CSV log, periodic held-out evaluation, periodic
+checkpoints, a progress bar, and a clean save on Ctrl-C / SIGTERM so a run can always be
+resumed.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+
+@dataclass(frozen=True)
+class LoopConfig:
+    """Schedule and cadence of a training run (saved in the checkpoint's YAML with the model's settings)."""
+
+    lr: float = 1e-3
+    lr_final: float = 5e-5
+    lr_schedule: str = "cosine"  # "cosine": decay to lr_final over the run's budget; "constant"
+    eval_every_s: float = 300.0
+    checkpoint_every_s: float = 120.0
+
+    def __post_init__(self) -> None:
+        if self.lr_schedule not in ("cosine", "constant"):
+            raise ValueError(f"lr_schedule must be 'cosine' or 'constant', got {self.lr_schedule!r}")
+
+    def lr_at(self, frac: float) -> float:
+        """Learning rate at ``frac`` (0..1) of the run."""
+        if self.lr_schedule == "constant":
+            return self.lr
+        return self.lr_final + (self.lr - self.lr_final) * 0.5 * (1.0 + math.cos(math.pi * min(max(frac, 0.0), 1.0)))
+
+
+@dataclass
+class RunState:
+    """What carries over between resumed runs."""
+
+    step: int = 0
+    elapsed_s: float = 0.0
+    history: list = field(default_factory=list)
+    commands: list = field(default_factory=list)
+
+    @classmethod
+    def from_config(cls, config: dict) -> RunState:
+        return cls(int(config.get("step", 0)), float(config.get("train_time_s", 0.0)), list(config.get("history", [])), list(config.get("commands", [])))
+
+    def to_config(self) -> dict:
+        return {"step": self.step, "train_time_s": round(self.elapsed_s, 1), "commands": self.commands, "history": self.history}
+
+
+def run_budgeted(
+    step_fn: Callable[[], list[float]],
+    *,
+    budget_s: float,
+    state: RunState,
+    loop: LoopConfig,
+    optimizer,
+    eval_fn: Callable[[], tuple[object, str]],
+    save_fn: Callable[[], None],
+    csv_path: Path,
+    csv_header: list[str],
+    append_csv: bool,
+    log: Callable[[str], None] = print,
+    progress_desc: str | None = None,
+) -> None:
+    """Call ``step_fn`` until ``budget_s`` seconds have passed, then save.
+
+    Args:
+        step_fn: one optimisation step; returns ``[total_loss, *parts]`` (floats).
+        eval_fn: held-out evaluation; returns ``(scores for the history, one log line)``.
+        save_fn: writes the checkpoint (reads ``state``).
+        csv_header: names of ``step_fn``'s values, written after ``step, elapsed_s``.
+        append_csv: continue an existing CSV (a resumed run).
+        progress_desc: show a tqdm bar with this label (None: no bar).
+
+    Raises:
+        FloatingPointError: the loss became NaN/inf (the last checkpoint is kept).
+    """
+    csv_path = Path(csv_path)
+    new = not (append_csv and csv_path.exists())
+    with open(csv_path, "w" if new else "a", newline="") as f:
+        writer = csv.writer(f)
+        if new:
+            writer.writerow(["step", "elapsed_s", *csv_header, "lr"])
+        bar = None
+        if progress_desc is not None:
+            from tqdm import tqdm
+
+            bar = tqdm(total=int(budget_s), unit="s", desc=progress_desc, leave=False)
+        t_start = time.monotonic()
+        last_ckpt = last_eval = t_start
+        try:
+            while (now := time.monotonic()) - t_start < budget_s:
+                lr = loop.lr_at((now - t_start) / budget_s)
+                for g in optimizer.param_groups:
+                    g["lr"] = lr
+                values = step_fn()
+                state.step += 1
+                state.elapsed_s += time.monotonic() - now
+                if not math.isfinite(values[0]):
+                    raise FloatingPointError(f"loss became {values[0]} at step {state.step}")
+                if state.step % 10 == 0:
+                    writer.writerow([state.step, round(state.elapsed_s, 1), *[round(v, 5) for v in values], f"{lr:.2e}"])
+                    f.flush()
+                if bar is not None:
+                    bar.update(int(time.monotonic() - t_start) - bar.n)
+                    bar.set_postfix(step=state.step, loss=f"{values[0]:.4f}")
+                if time.monotonic() - last_eval >= loop.eval_every_s:
+                    scores, line = eval_fn()
+                    state.history.append({"step": state.step, "train_time_s": round(state.elapsed_s, 1), "eval": scores})
+                    log(f"step {state.step} ({state.elapsed_s:.0f} s): {line}")
+                    last_eval = time.monotonic()
+                if time.monotonic() - last_ckpt >= loop.checkpoint_every_s:
+                    save_fn()
+                    last_ckpt = time.monotonic()
+        except KeyboardInterrupt:
+            log(f"interrupted at step {state.step}: saving")
+        finally:
+            if bar is not None:
+                bar.close()
+    save_fn()
