@@ -16,6 +16,5 @@ pose_node:
     estimator.beam: [8, 3, 3, 1, 1]
     estimator.codebook_size: 1000
     estimator.min_mask_px: 150
-    estimator.confidence_min: 0.6
     estimator.track_iters: 6
     estimator.bf16: true

@@ -108,8 +108,10 @@ class EstimateResult:
         iou: silhouette IoU of argmax G vs the destination image at that level.
         face_iou: mean face-class IoU at that level.
         confidence: in [0, 1]; low means "do not trust".
-        failed: True when no reliable pose came out (empty mask, low confidence).
+        failed: True when no reliable pose came out (no pose, or confidence < ``confidence_min``).
         reason: why it failed ("" if not).
+        has_pose: False when no pose was computed at all (e.g. an empty mask); ``T_cam_obj`` is then
+            the identity and must not be used.
         runner_up: (4, 4) a distinct hypothesis with a close loss (the face-flip ambiguity), or None.
         runner_up_loss: its loss.
         iterations: iterations per level run.
@@ -125,6 +127,7 @@ class EstimateResult:
     confidence: float
     failed: bool
     reason: str = ""
+    has_pose: bool = True
     runner_up: np.ndarray | None = None
     runner_up_loss: float | None = None
     iterations: dict = field(default_factory=dict)
@@ -279,7 +282,8 @@ class CoarseToFineEstimator:
         target320 = self.prepare_target(mask, camera)
         n_fg = int((target320 > 0).sum())
         if n_fg < self.cfg.min_mask_px:
-            return EstimateResult(np.eye(4), float("inf"), 0.0, 0.0, 0.0, True, f"mask has {n_fg} px (< {self.cfg.min_mask_px})", time_s=time.perf_counter() - t0)
+            return EstimateResult(np.eye(4), float("inf"), 0.0, 0.0, 0.0, True, f"mask has {n_fg} px (< {self.cfg.min_mask_px})",
+                                  has_pose=False, time_s=time.perf_counter() - t0)
         targets = self._targets(target320)
         if self.cfg.preset == "paper":
             res = self._estimate_paper(targets, target320)

@@ -119,6 +119,10 @@ def run_budgeted(
                 if time.monotonic() - last_ckpt >= loop.checkpoint_every_s:
                     save_fn()
                     last_ckpt = time.monotonic()
+            # A closing evaluation, so the history always ends with the final weights' scores.
+            scores, line = eval_fn()
+            state.history.append({"step": state.step, "train_time_s": round(state.elapsed_s, 1), "eval": scores})
+            log(f"final, step {state.step} ({state.elapsed_s:.0f} s): {line}")
         except KeyboardInterrupt:
             log(f"interrupted at step {state.step}: saving")
         finally:

@@ -78,7 +78,6 @@ ESTIMATOR_SPECS = {
     "codebook_size": ParamSpec("Precomputed allocentric rotations for the starts (0: random starts).", (0, 20000), read_only=True),
     "max_iters": ParamSpec("Most iterations per level 20/40/80/160/320 px.", read_only=True),
     "beam": ParamSpec("Hypotheses per level 20/40/80/160/320 px.", read_only=True),
-    "confidence_min": ParamSpec("Estimator's own failure threshold (face IoU).", (0.0, 1.0), read_only=True),
     "min_mask_px": ParamSpec("Fewer mask pixels in the 320 px view: no estimate.", (1, 100000), read_only=True),
     "track_iters": ParamSpec("Iterations of a tracking update.", (1, 200), read_only=True),
     "bf16": ParamSpec("Run the decoder under bfloat16 autocast.", read_only=True),
@@ -218,7 +217,7 @@ class PoseNode(Node):
             response.message = f"no surface_mask with a matching camera_info within {self.cfg.estimate_timeout_s:.1f} s"
             return response
         res, msg = req["result"]
-        response.success = res is not None and not res.failed and res.confidence >= self.cfg.min_confidence
+        response.success = res is not None and res.has_pose and res.confidence >= self.cfg.min_confidence
         response.message = self._describe(res, msg)
         return response
 
@@ -249,7 +248,8 @@ class PoseNode(Node):
         with self._lock:
             est, product, (tris, colors) = self.estimator, self.product, self._mesh
         res = est.estimate(mask, camera, track=self.cfg.mode == "tracking")
-        ok = not res.failed and res.confidence >= self.cfg.min_confidence and np.all(np.isfinite(res.T_cam_obj))
+        # The node's own gate: min_confidence (the estimator's failure flag uses its own threshold).
+        ok = res.has_pose and res.confidence >= self.cfg.min_confidence and bool(np.all(np.isfinite(res.T_cam_obj)))
         if ok:
             self.pose_pub.publish(pose_stamped(res.T_cam_obj, msg.header))
             self.marker_pub.publish(product_marker(tris, colors, res.T_cam_obj, msg.header, ns=product.name))
@@ -257,7 +257,7 @@ class PoseNode(Node):
         else:
             if self.cfg.mode == "tracking":
                 est.reset_tracking()
-            reason = res.reason or f"confidence {res.confidence:.2f} < {self.cfg.min_confidence}"
+            reason = res.reason if not res.has_pose else f"confidence {res.confidence:.2f} < {self.cfg.min_confidence}"
             self.get_logger().warning(f"estimate rejected: {reason}", throttle_duration_sec=2.0)
             self._diagnose(res, msg.header, DiagnosticStatus.WARN, f"rejected: {reason}")
         return res
@@ -267,7 +267,12 @@ class PoseNode(Node):
             return "the mask could not be used (see /diagnostics)"
         t = res.T_cam_obj[:3, 3]
         q = matrix_to_quat(res.T_cam_obj[:3, :3])
-        state = "rejected: " + (res.reason or "low confidence") if (res.failed or res.confidence < self.cfg.min_confidence) else "ok"
+        if not res.has_pose:
+            state = f"rejected: {res.reason}"
+        elif res.confidence < self.cfg.min_confidence:
+            state = f"rejected: confidence {res.confidence:.2f} < {self.cfg.min_confidence}"
+        else:
+            state = "ok"
         return (f"{state}; frame={frame} t=[{t[0]:.4f}, {t[1]:.4f}, {t[2]:.4f}] m q_xyzw=[{q[0]:.4f}, {q[1]:.4f}, {q[2]:.4f}, {q[3]:.4f}] "
                 f"confidence={res.confidence:.3f} loss={res.loss:.4f} time={res.time_s:.2f}s")
 

@@ -1,0 +1,112 @@
+"""Record synthetic camera sequences with ground truth into a rosbag2 (``c2f_record_bag``).
+
+Each product gets a short sequence: a start pose in the picking area (resting on a stable
+face) and a slow drift (a few degrees and millimetres per frame, like a hand-held or moving
+camera), rendered as RGB by the synthesizer. Topics (the camera driver's names):
+
+* ``/camera/color/image_raw`` (sensor_msgs/Image, rgb8) and ``/camera/color/camera_info``;
+* ``/ground_truth/pose`` (geometry_msgs/PoseStamped, the product in the camera optical frame);
+* ``/ground_truth/surface_mask`` (sensor_msgs/Image, mono8 class ids);
+* ``/ground_truth/product`` (std_msgs/String).
+
+Example:
+    c2f_record_bag --products sandwich riceball --frames 3 --camera 320x240 --out test/data/ci_bag
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+from sensor_msgs.msg import CameraInfo
+from std_msgs.msg import Header, String
+
+from c2f_pose_ros.core.camera import PinholeCamera
+from c2f_pose_ros.core.geometry import make_transform, rotation_about
+from c2f_pose_ros.core.sampling import PickingArea
+from c2f_pose_ros.products import SHIPPED, load_product
+from c2f_pose_ros.rendering.rgb import RGBConfig, RGBSynthesizer
+from c2f_pose_ros.ros.bag import BagWriter
+from c2f_pose_ros.ros.conversions import image_from_array, pose_stamped
+
+IMAGE_TOPIC = "/camera/color/image_raw"
+INFO_TOPIC = "/camera/color/camera_info"
+GT_POSE_TOPIC = "/ground_truth/pose"
+GT_MASK_TOPIC = "/ground_truth/surface_mask"
+GT_PRODUCT_TOPIC = "/ground_truth/product"
+FRAME_ID = "camera_color_optical_frame"
+
+
+def camera_info_msg(camera: PinholeCamera, header: Header) -> CameraInfo:
+    """A rectified CameraInfo (zero distortion) of ``camera``."""
+    m = CameraInfo(header=header, width=camera.width, height=camera.height, distortion_model="plumb_bob")
+    m.k = [camera.fx, 0.0, camera.cx, 0.0, camera.fy, camera.cy, 0.0, 0.0, 1.0]
+    m.p = [camera.fx, 0.0, camera.cx, 0.0, 0.0, camera.fy, camera.cy, 0.0, 0.0, 0.0, 1.0, 0.0]
+    m.r = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+    m.d = [0.0] * 5
+    return m
+
+
+def sequence_poses(product, n: int, rng: np.random.Generator, area: PickingArea) -> np.ndarray:
+    """(n, 4, 4) ``T_cam_obj``: a resting start pose and a slow drift (<= 3 deg, 4 mm per frame)."""
+    T = area.sample_resting(1, rng, product.resting_normals)[0]
+    out = []
+    for _ in range(n):
+        out.append(T.copy())
+        dR = rotation_about(rng.normal(size=3), np.radians(rng.uniform(0.5, 3.0)))
+        dt = rng.normal(size=3)
+        dt *= rng.uniform(0.001, 0.004) / np.linalg.norm(dt)
+        T = make_transform(dR @ T[:3, :3], T[:3, 3] + dt)
+    return np.stack(out)
+
+
+def record(out: Path, products: list[str], frames: int, camera: PinholeCamera, rate_hz: float = 5.0, seed: int = 0, storage: str = "sqlite3") -> int:
+    """Write the bag; returns the number of frames."""
+    rng = np.random.default_rng(seed)
+    area = PickingArea()
+    t_ns = 1_000_000_000
+    step_ns = int(1e9 / rate_hz)
+    count = 0
+    # Products are seen from the native camera; the synthesizer renders in that camera directly.
+    with BagWriter(out, storage=storage) as bag:
+        for name in products:
+            product = load_product(name)
+            others = tuple(load_product(n) for n in SHIPPED if n != product.name)
+            synth = RGBSynthesizer(product, RGBConfig(max_distractors=1), distractors=others)
+            for T in sequence_poses(product, frames, rng, area):
+                frame = synth.render(T, camera, rng)
+                header = Header(frame_id=FRAME_ID)
+                header.stamp.sec, header.stamp.nanosec = divmod(t_ns, 1_000_000_000)
+                bag.write(INFO_TOPIC, camera_info_msg(camera, header), t_ns)
+                bag.write(IMAGE_TOPIC, image_from_array(frame.rgb, "rgb8", header), t_ns)
+                bag.write(GT_POSE_TOPIC, pose_stamped(T, header), t_ns)
+                bag.write(GT_MASK_TOPIC, image_from_array(frame.labels, "mono8", header), t_ns)
+                bag.write(GT_PRODUCT_TOPIC, String(data=product.name), t_ns)
+                t_ns += step_ns
+                count += 1
+    return count
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", type=Path, required=True, help="new rosbag2 folder")
+    ap.add_argument("--products", nargs="*", default=list(SHIPPED))
+    ap.add_argument("--frames", type=int, default=5, help="frames per product")
+    ap.add_argument("--camera", default="640x480", help="WxH of a RealSense D435 colour mode (4:3 or 16:9)")
+    ap.add_argument("--rate-hz", type=float, default=5.0)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--storage", choices=("sqlite3", "mcap"), default="sqlite3")
+    args = ap.parse_args(argv)
+    try:
+        w, h = (int(v) for v in args.camera.lower().split("x"))
+        camera = PinholeCamera.realsense_d435_color(w, h)
+        n = record(args.out, args.products, args.frames, camera, args.rate_hz, args.seed, args.storage)
+    except (ValueError, KeyError, FileExistsError) as exc:
+        ap.exit(2, f"c2f_record_bag: error: {exc}\n")
+    print(f"wrote {n} frames to {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
