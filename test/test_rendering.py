@@ -115,3 +115,16 @@ def test_colorize_uses_the_palette():
     p = load_product("sandwich")
     img = colorize(np.array([[0, 1], [6, 3]]), p.palette)
     np.testing.assert_array_equal(img[1, 0], p.palette[6])
+
+
+def test_training_and_heldout_appearances_do_not_overlap():
+    from c2f_pose_ros.rendering.textures import APPEARANCE_STYLES, BACKGROUND_SPLIT, procedural_texture
+
+    for appearance, (train, held) in APPEARANCE_STYLES.items():
+        assert train and held and not set(train) & set(held), appearance
+        for style in train + held:
+            tex = procedural_texture(np.random.default_rng(0), style, size=64)
+            assert tex.shape == (64, 64, 3) and 0 <= tex.min() and tex.max() <= 1
+    assert not set(BACKGROUND_SPLIT["train"]) & set(BACKGROUND_SPLIT["heldout"])
+    tr, ho = RGBConfig.training(), RGBConfig.heldout()
+    assert tr.ambient[0] > ho.ambient[1], "held-out lighting must be outside the training range"

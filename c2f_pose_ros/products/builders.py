@@ -30,12 +30,13 @@ RED, BLUE, GREEN, CYAN, MAGENTA, YELLOW, ORANGE = (
 
 
 # The classes of a product extruded from a triangle: its two caps and its three sides.
+# The front carries the printed label; the other faces show the food through the film.
 PRISM_CLASSES = (
-    SurfaceClass(1, "front", RED),
-    SurfaceClass(2, "back", BLUE),
-    SurfaceClass(3, "bottom", GREEN),
-    SurfaceClass(4, "left", CYAN),
-    SurfaceClass(5, "right", MAGENTA),
+    SurfaceClass(1, "front", RED, "label"),
+    SurfaceClass(2, "back", BLUE, "film"),
+    SurfaceClass(3, "bottom", GREEN, "film"),
+    SurfaceClass(4, "left", CYAN, "film"),
+    SurfaceClass(5, "right", MAGENTA, "film"),
 )
 
 
@@ -155,7 +156,7 @@ def build_sandwich() -> Product:
         name="sandwich",
         mesh=mesh,
         face_labels=np.array(tags),
-        classes=(*PRISM_CLASSES, SurfaceClass(6, "flap", YELLOW)),
+        classes=(*PRISM_CLASSES, SurfaceClass(6, "flap", YELLOW, "plastic")),
         front_class=1,
         resting_classes=(1, 2, 3, 4, 5),
         suction=SuctionSpec(graspable_classes=(1, 2, 3, 4, 5), edge_margin_m=0.012, mass_kg=0.18),
@@ -208,10 +209,10 @@ def build_cupsoup() -> Product:
         mesh=mesh,
         face_labels=np.array(tags),
         classes=(
-            SurfaceClass(1, "lid", YELLOW),
-            SurfaceClass(2, "bottom", GREEN),
-            SurfaceClass(3, "label", RED),
-            SurfaceClass(4, "side", BLUE),
+            SurfaceClass(1, "lid", YELLOW, "foil"),
+            SurfaceClass(2, "bottom", GREEN, "paper"),
+            SurfaceClass(3, "label", RED, "label"),
+            SurfaceClass(4, "side", BLUE, "paper"),
         ),
         front_class=3,
         resting_classes=(2, 1),
@@ -237,11 +238,11 @@ def build_lunchbox() -> Product:
         mesh=mesh,
         face_labels=np.array(tags),
         classes=(
-            SurfaceClass(1, "lid", RED),
-            SurfaceClass(2, "lid_rim", YELLOW),
-            SurfaceClass(3, "long_side", BLUE),
-            SurfaceClass(4, "short_side", CYAN),
-            SurfaceClass(5, "bottom", GREEN),
+            SurfaceClass(1, "lid", RED, "label"),
+            SurfaceClass(2, "lid_rim", YELLOW, "plastic"),
+            SurfaceClass(3, "long_side", BLUE, "film"),
+            SurfaceClass(4, "short_side", CYAN, "film"),
+            SurfaceClass(5, "bottom", GREEN, "plastic"),
         ),
         front_class=1,
         symmetries=(Symmetry("discrete", (0.0, 1.0, 0.0), 180.0),),

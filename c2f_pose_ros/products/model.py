@@ -26,15 +26,27 @@ from c2f_pose_ros.core.geometry import make_transform, rotation_about
 MESH_FILE = "mesh.ply"
 LABELS_FILE = "face_labels.txt"
 META_FILE = "product.yaml"
+APPEARANCES = ("label", "film", "foil", "paper", "plastic", "any")
 
 
 @dataclass(frozen=True)
 class SurfaceClass:
-    """One surface class: id (1..), name and display colour (RGB 0..255)."""
+    """One surface class: id (1..), name, display colour (RGB 0..255) and appearance.
+
+    ``appearance`` says what the surface looks like on a real product, so synthetic images give
+    it a plausible texture: ``label`` (printed label, barcode), ``film`` (transparent film over the
+    food), ``foil`` (metallic lid), ``paper`` (printed paper or card), ``plastic`` (plain moulded
+    plastic) or ``any``.
+    """
 
     id: int
     name: str
     color: tuple[int, int, int]
+    appearance: str = "any"
+
+    def __post_init__(self) -> None:
+        if self.appearance not in APPEARANCES:
+            raise ValueError(f"class {self.name!r}: appearance must be one of {APPEARANCES}, got {self.appearance!r}")
 
 
 @dataclass(frozen=True)
@@ -216,7 +228,7 @@ class Product:
             "description": self.description,
             "units": "metres",
             "frame": "origin at the bounding-box centre",
-            "classes": [{"id": c.id, "name": c.name, "color": list(c.color)} for c in self.classes],
+            "classes": [{"id": c.id, "name": c.name, "color": list(c.color), "appearance": c.appearance} for c in self.classes],
             "front_class": self.front_class,
             "symmetries": [{"kind": s.kind, "axis": list(s.axis), "angle_deg": s.angle_deg} for s in self.symmetries],
             "resting_classes": list(self.resting_classes),
@@ -258,7 +270,9 @@ def load_product_folder(folder: str | Path) -> Product:
     labels = np.loadtxt(folder / LABELS_FILE, dtype=np.int64, ndmin=1)
     with open(folder / META_FILE, encoding="utf-8") as f:
         meta = yaml.safe_load(f)
-    classes = tuple(SurfaceClass(int(c["id"]), str(c["name"]), tuple(int(v) for v in c["color"])) for c in meta["classes"])
+    classes = tuple(
+        SurfaceClass(int(c["id"]), str(c["name"]), tuple(int(v) for v in c["color"]), str(c.get("appearance", "any"))) for c in meta["classes"]
+    )
     sym = tuple(Symmetry(s["kind"], tuple(float(v) for v in s["axis"]), float(s["angle_deg"])) for s in meta.get("symmetries", []))
     suction = meta.get("suction", {})
     return Product(

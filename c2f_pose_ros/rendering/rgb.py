@@ -20,7 +20,14 @@ from c2f_pose_ros.core.geometry import make_transform, random_rotations
 from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.products.model import Product
 from c2f_pose_ros.rendering.raycast import MeshRaycaster
-from c2f_pose_ros.rendering.textures import BACKGROUND_STYLES, TEXTURE_STYLES, ImageBank, background, procedural_texture
+from c2f_pose_ros.rendering.textures import (
+    BACKGROUND_SPLIT,
+    BACKGROUND_STYLES,
+    ImageBank,
+    appearance_styles,
+    background,
+    procedural_texture,
+)
 
 
 @dataclass(frozen=True)
@@ -28,7 +35,8 @@ class RGBConfig:
     """Appearance randomisation of synthetic frames (all probabilities in [0, 1]).
 
     Attributes:
-        texture_styles: procedural texture styles to draw from.
+        texture_split: which texture families each surface draws from, by its appearance
+            (``"train"``, ``"heldout"`` or ``"all"``; see ``APPEARANCE_STYLES``).
         background_styles: procedural background styles to draw from.
         image_dirs: folders of photos used as textures/backgrounds besides the procedural ones.
         image_prob: chance a texture or background comes from ``image_dirs`` when it has any.
@@ -45,7 +53,7 @@ class RGBConfig:
         jpeg_prob: chance of JPEG re-compression at quality 40..95.
     """
 
-    texture_styles: tuple[str, ...] = TEXTURE_STYLES
+    texture_split: str = "all"
     background_styles: tuple[str, ...] = BACKGROUND_STYLES
     image_dirs: tuple[str, ...] = ()
     image_prob: float = 0.5
@@ -60,6 +68,17 @@ class RGBConfig:
     noise_std: tuple[float, float] = (0.0, 0.04)
     jitter_prob: float = 0.8
     jpeg_prob: float = 0.3
+
+    @classmethod
+    def training(cls, **overrides) -> RGBConfig:
+        """The segmenter's training appearance: training texture families, backgrounds and lights."""
+        return cls(**{"texture_split": "train", "background_styles": BACKGROUND_SPLIT["train"], **overrides})
+
+    @classmethod
+    def heldout(cls, **overrides) -> RGBConfig:
+        """Textures, backgrounds and lighting that :meth:`training` never produces."""
+        return cls(**{"texture_split": "heldout", "background_styles": BACKGROUND_SPLIT["heldout"],
+                      "ambient": (0.12, 0.25), "key_light": (0.9, 1.3), **overrides})
 
 
 @dataclass(frozen=True)
@@ -99,10 +118,10 @@ class RGBSynthesizer:
         self._images = ImageBank(self.config.image_dirs)
 
     # ------------------------------------------------------------------ pieces
-    def _texture(self, rng: np.random.Generator) -> np.ndarray:
+    def _texture(self, rng: np.random.Generator, appearance: str = "any") -> np.ndarray:
         if len(self._images) and rng.random() < self.config.image_prob:
             return self._images.sample(rng, 256, 256)
-        return procedural_texture(rng, styles=self.config.texture_styles)
+        return procedural_texture(rng, styles=appearance_styles(appearance, self.config.texture_split))
 
     def _background(self, rng: np.random.Generator, camera: PinholeCamera) -> np.ndarray:
         if len(self._images) and rng.random() < self.config.image_prob:
@@ -128,9 +147,10 @@ class RGBSynthesizer:
         uv_axes = np.array([[1, 2], [0, 2], [0, 1]])[axis]
         uv = np.take_along_axis(pts, uv_axes, axis=1)
         albedo = np.zeros((len(faces), 3), np.float32)
+        appearance = {c.id: c.appearance for c in product.classes}
         for c in np.unique(cls):
             sel = cls == c
-            tex = self._texture(rng)
+            tex = self._texture(rng, appearance[int(c)])
             scale = rng.uniform(*cfg.texture_scale_m)
             off = rng.random(2)
             tx = ((uv[sel] / scale + off) % 1.0 * (tex.shape[1] - 1)).astype(int)
@@ -149,11 +169,12 @@ class RGBSynthesizer:
 
     def _light(self, rng: np.random.Generator):
         cfg = self.config
+        # Unit direction from the surface towards the key light, always on the camera's side (z < 0).
         d = rng.normal(size=3)
-        d[2] = -abs(d[2]) - 0.5  # from the camera side
+        d[2] = -abs(d[2]) - 0.5
         d /= np.linalg.norm(d)
         spec = rng.uniform(*cfg.specular) if rng.random() < cfg.specular_prob else 0.0
-        return -d, rng.uniform(*cfg.key_light), rng.uniform(*cfg.ambient), spec, rng.uniform(8, 80)
+        return d, rng.uniform(*cfg.key_light), rng.uniform(*cfg.ambient), spec, rng.uniform(8, 80)
 
     def _distractor_poses(self, rng: np.random.Generator, T_target: np.ndarray, n: int) -> np.ndarray:
         R = random_rotations(n, rng)

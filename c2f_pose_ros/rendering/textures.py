@@ -12,8 +12,27 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-TEXTURE_STYLES = ("solid", "gradient", "stripes", "checker", "noise", "label", "food", "dots")
+TEXTURE_STYLES = ("solid", "gradient", "stripes", "checker", "noise", "label", "food", "dots",
+                  "label_round", "layers", "brushed", "radial_metal", "speckle")
 BACKGROUND_STYLES = ("wood", "shelf", "tray", "table", "noise", "clutter")
+
+# Texture families per surface appearance (SurfaceClass.appearance): (training styles, held-out styles).
+# A held-out evaluation renders with styles training never saw, for every appearance.
+APPEARANCE_STYLES = {
+    "label": (("label",), ("label_round",)),
+    "film": (("food",), ("layers",)),
+    "foil": (("brushed",), ("radial_metal",)),
+    "paper": (("solid", "gradient", "stripes"), ("dots", "checker")),
+    "plastic": (("solid", "noise"), ("speckle",)),
+    "any": (("solid", "gradient", "stripes", "noise", "label", "food"), ("checker", "dots", "speckle")),
+}
+BACKGROUND_SPLIT = {"train": ("wood", "shelf", "table", "noise"), "heldout": ("tray", "clutter")}
+
+
+def appearance_styles(appearance: str, split: str) -> tuple[str, ...]:
+    """Texture styles of an appearance for ``split`` ("train", "heldout" or "all")."""
+    train, held = APPEARANCE_STYLES[appearance]
+    return {"train": train, "heldout": held, "all": train + held}[split]
 
 
 def _color(rng: np.random.Generator, sat=(0.2, 1.0), val=(0.25, 1.0)) -> np.ndarray:
@@ -83,6 +102,36 @@ def procedural_texture(rng: np.random.Generator, style: str | None = None, size:
         for y in range(0, size, step):
             for x in range(0, size, step):
                 cv2.circle(img, (x + (y // step % 2) * step // 2, y), step // 4, c2.tolist(), -1)
+    elif style == "label_round":
+        img = np.broadcast_to(c1, (size, size, 3)).copy()
+        for _ in range(int(rng.integers(1, 4))):  # logo discs
+            cv2.circle(img, tuple(int(v) for v in rng.integers(0, size, 2)), int(rng.integers(size // 10, size // 3)), _color(rng).tolist(), -1)
+        for _ in range(int(rng.integers(3, 8))):  # vertical text columns
+            x = int(rng.integers(0, size))
+            y0 = int(rng.integers(0, size // 2))
+            cv2.line(img, (x, y0), (x, y0 + int(rng.integers(size // 6, size // 2))), _color(rng, val=(0, 0.4)).tolist(), int(rng.integers(2, 5)))
+        y0 = int(rng.integers(0, size * 3 // 4))
+        for x in range(size // 8, size // 8 + size // 5, 3):  # barcode
+            if rng.random() < 0.5:
+                img[y0 : y0 + size // 10, x : x + int(rng.integers(1, 3))] = 0.05
+    elif style == "layers":  # a cut sandwich or rice through the film: horizontal bands of filling
+        img = np.empty((size, size, 3), np.float32)
+        y = 0
+        while y < size:
+            h = int(rng.integers(size // 12, size // 4))
+            img[y : y + h] = _color(rng, sat=(0.2, 0.9))
+            y += h
+        img *= (0.8 + 0.2 * value_noise(rng, size, size, 16))[..., None]
+    elif style == "brushed":
+        streaks = cv2.resize(rng.random((size, 8)).astype(np.float32), (size, size), interpolation=cv2.INTER_LINEAR)
+        img = np.clip(c1 * 0.3 + 0.6, 0, 1) * (0.75 + 0.25 * streaks[..., None])
+    elif style == "radial_metal":
+        r = np.hypot(xx - rng.random(), yy - rng.random())
+        img = np.clip(c1 * 0.3 + 0.6, 0, 1) * (0.7 + 0.3 * np.cos(r * rng.uniform(8, 30)))[..., None]
+    elif style == "speckle":
+        img = np.broadcast_to(c1, (size, size, 3)).copy()
+        spk = rng.random((size, size)) < rng.uniform(0.02, 0.1)
+        img[spk] = c2
     else:
         raise ValueError(f"unknown texture style {style!r}; known: {TEXTURE_STYLES}")
     return np.clip(img, 0, 1).astype(np.float32)

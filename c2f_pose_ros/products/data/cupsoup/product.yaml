@@ -6,15 +6,19 @@ classes:
 - id: 1
   name: lid
   color: [240, 210, 40]
+  appearance: foil
 - id: 2
   name: bottom
   color: [40, 180, 60]
+  appearance: paper
 - id: 3
   name: label
   color: [230, 40, 40]
+  appearance: label
 - id: 4
   name: side
   color: [40, 80, 230]
+  appearance: paper
 front_class: 3
 symmetries: []
 resting_classes: [2, 1]

@@ -6,18 +6,23 @@ classes:
 - id: 1
   name: lid
   color: [230, 40, 40]
+  appearance: label
 - id: 2
   name: lid_rim
   color: [240, 210, 40]
+  appearance: plastic
 - id: 3
   name: long_side
   color: [40, 80, 230]
+  appearance: film
 - id: 4
   name: short_side
   color: [40, 200, 210]
+  appearance: film
 - id: 5
   name: bottom
   color: [40, 180, 60]
+  appearance: plastic
 front_class: 1
 symmetries:
 - kind: discrete

@@ -6,21 +6,27 @@ classes:
 - id: 1
   name: front
   color: [230, 40, 40]
+  appearance: label
 - id: 2
   name: back
   color: [40, 80, 230]
+  appearance: film
 - id: 3
   name: bottom
   color: [40, 180, 60]
+  appearance: film
 - id: 4
   name: left
   color: [40, 200, 210]
+  appearance: film
 - id: 5
   name: right
   color: [200, 50, 200]
+  appearance: film
 - id: 6
   name: flap
   color: [240, 210, 40]
+  appearance: plastic
 front_class: 1
 symmetries: []
 resting_classes: [1, 2, 3, 4, 5]
