@@ -72,7 +72,7 @@ class RGBConfig:
     @classmethod
     def training(cls, **overrides) -> RGBConfig:
         """The segmenter's training appearance: training texture families, backgrounds and lights."""
-        return cls(**{"texture_split": "train", "background_styles": BACKGROUND_SPLIT["train"], **overrides})
+        return cls(**{"texture_split": "train", "background_styles": BACKGROUND_SPLIT["train"], "ambient": (0.3, 0.65), **overrides})
 
     @classmethod
     def heldout(cls, **overrides) -> RGBConfig:
