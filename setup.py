@@ -35,6 +35,7 @@ setup(
             "c2f_bench_render = c2f_pose_ros.tools.bench_render:main",
             "c2f_write_config = c2f_pose_ros.tools.write_config:main",
             "c2f_train_decoder = c2f_pose_ros.tools.train_decoder:main",
+            "c2f_train_segmenter = c2f_pose_ros.tools.train_segmenter:main",
             "c2f_bench_decoder = c2f_pose_ros.tools.bench_decoder:main",
             "c2f_evaluate = c2f_pose_ros.tools.evaluate:main",
         ],

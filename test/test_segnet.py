@@ -65,3 +65,34 @@ def test_wrong_input_is_a_clean_error():
     with pytest.raises(ValueError, match="divisible"):
         SegNetConfig(product="x", num_classes=3, input_px=30, channels=(4, 8))
     assert seg.segment(np.zeros((480, 640, 3), np.uint8), cam).shape == (480, 640)
+
+
+def test_tiny_training_lowers_the_loss_and_checkpoints_roundtrip(tmp_path):
+    from c2f_pose_ros.models.checkpoint import save_checkpoint
+    from c2f_pose_ros.models.segnet import normalize
+    from c2f_pose_ros.models.segnet_training import load_segmenter, render_frames, seg_loss
+    from c2f_pose_ros.products import load_product
+    from c2f_pose_ros.rendering.rgb import RGBConfig
+
+    torch.manual_seed(0)
+    p = load_product("lunchbox")
+    cfg = SegNetConfig(product="lunchbox", num_classes=p.num_classes, input_px=64, channels=(8, 16, 16))
+    cam = PinholeCamera.realsense_d435_color().square_view(64)
+    rgb, lab = render_frames(p, cam, 6, np.random.default_rng(0), RGBConfig.training(max_distractors=0))
+    net = SegNet(cfg)
+    opt = torch.optim.AdamW(net.parameters(), lr=1e-2)
+    x, y = normalize(rgb), torch.from_numpy(lab.astype(np.int64))
+    losses = []
+    for _ in range(30):
+        loss = seg_loss(net(x), y, 0.5)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        losses.append(loss.item())
+    assert losses[-1] < 0.6 * losses[0], losses[::10]
+    save_checkpoint(tmp_path / "seg.pt", net.state_dict(), {"segnet": cfg.to_dict()}, half=True)
+    again = load_segmenter(tmp_path / "seg.pt")
+    net.eval()
+    with torch.no_grad():
+        a, b = net(x[:2]).argmax(1), again(x[:2]).argmax(1)
+    assert (a == b).float().mean() > 0.99

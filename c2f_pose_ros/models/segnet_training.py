@@ -1,0 +1,187 @@
+"""Training data, loss, evaluation and the training run of the SegNet surface segmenter.
+
+Frames come from :class:`~c2f_pose_ros.rendering.rgb.RGBSynthesizer` in the network's view
+(the 320 px square view of the camera) with the *training* appearance (texture families,
+backgrounds, lighting); the held-out evaluation uses the *held-out* appearance, which training
+never renders. Rendering a frame costs ~50 ms, so a pool of frames is kept and a few are
+replaced every step.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from c2f_pose_ros.core.camera import PinholeCamera
+from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
+from c2f_pose_ros.models.segnet import Segmenter, SegNet, SegNetConfig, normalize
+from c2f_pose_ros.models.training import LoopConfig, RunState, run_budgeted
+from c2f_pose_ros.products import SHIPPED, Product, load_product
+from c2f_pose_ros.rendering.rgb import RGBConfig, RGBSynthesizer
+
+DEFAULT_CAMERA = (640, 480, 615.0, 615.0, 319.5, 239.5)
+
+
+@dataclass(frozen=True)
+class SegTrainConfig:
+    """Segmenter training hyper-parameters (saved in the checkpoint's YAML)."""
+
+    batch: int = 8
+    lr: float = 2e-3
+    lr_final: float = 5e-5
+    lr_schedule: str = "cosine"
+    weight_decay: float = 1e-4
+    dice_weight: float = 0.5
+    pool_size: int = 384
+    refresh_per_step: int = 2
+    bf16: bool = True
+    seed: int = 0
+    eval_every_s: float = 300.0
+    checkpoint_every_s: float = 120.0
+    eval_frames: int = 32
+
+
+def synthesizer(product: Product, config: RGBConfig) -> RGBSynthesizer:
+    """The synthesizer of ``product`` with the other shipped products as distractors."""
+    others = tuple(load_product(n) for n in SHIPPED if n != product.name)
+    return RGBSynthesizer(product, config, distractors=others)
+
+
+def render_frames(product: Product, cam: PinholeCamera, n: int, rng: np.random.Generator, config: RGBConfig) -> tuple[np.ndarray, np.ndarray]:
+    """``(rgb (n, S, S, 3) uint8, labels (n, S, S) uint8)`` in the network view ``cam``."""
+    synth = synthesizer(product, config)
+    frames = [synth.sample(cam, rng, border_prob=0.15) for _ in range(n)]
+    return np.stack([f.rgb for f in frames]), np.stack([f.labels for f in frames])
+
+
+def seg_loss(logits: torch.Tensor, labels: torch.Tensor, dice_weight: float) -> torch.Tensor:
+    """Cross-entropy + ``dice_weight`` x soft Dice over the classes present in the batch."""
+    logits = logits.float()
+    ce = F.cross_entropy(logits, labels)
+    p = torch.softmax(logits, dim=1)
+    oh = F.one_hot(labels, logits.shape[1]).permute(0, 3, 1, 2).float()
+    inter = (p * oh).sum(dim=(0, 2, 3))
+    denom = p.sum(dim=(0, 2, 3)) + oh.sum(dim=(0, 2, 3))
+    present = oh.sum(dim=(0, 2, 3)) > 0
+    dice = 1 - (2 * inter[present] + 1) / (denom[present] + 1)
+    return ce + dice_weight * dice.mean()
+
+
+def surface_iou(pred: np.ndarray, gt: np.ndarray, num_classes: int) -> float:
+    """Mean IoU over the surface classes (1..C-1) that occur in ``gt`` or ``pred``, summed over the set."""
+    ious = []
+    for c in range(1, num_classes):
+        u = np.logical_or(pred == c, gt == c).sum()
+        if u:
+            ious.append(np.logical_and(pred == c, gt == c).sum() / u)
+    return float(np.mean(ious)) if ious else 0.0
+
+
+def heldout_set(product: Product, cfg: SegNetConfig, n: int, seed: int = 777) -> tuple[np.ndarray, np.ndarray]:
+    """The held-out evaluation frames: appearance families, backgrounds and lights training never uses."""
+    cam = PinholeCamera(*DEFAULT_CAMERA[:2], *DEFAULT_CAMERA[2:]).square_view(cfg.input_px)
+    return render_frames(product, cam, n, np.random.default_rng(seed), RGBConfig.heldout())
+
+
+@torch.inference_mode()
+def evaluate_segmenter(net: SegNet, product: Product, rgb: np.ndarray, labels: np.ndarray) -> dict:
+    """Held-out mean surface IoU and per-class IoU of ``net`` on ``(rgb, labels)``."""
+    net.eval()
+    seg = Segmenter(net)
+    pred = np.stack([seg.segment_input(x) for x in rgb])
+    per_class = {}
+    for c in range(1, product.num_classes):
+        u = np.logical_or(pred == c, labels == c).sum()
+        per_class[product.class_names[c]] = float(np.logical_and(pred == c, labels == c).sum() / u) if u else None
+    return {"mean_surface_iou": surface_iou(pred, labels, product.num_classes), "per_class": per_class}
+
+
+def load_segmenter(path: str | Path, device: str = "cpu") -> SegNet:
+    """Load a trained SegNet (eval mode) from ``<stem>.pt`` + ``<stem>.yaml``."""
+    weights, config, _ = load_checkpoint(path, device)
+    net = SegNet(SegNetConfig.from_dict(config["segnet"]))
+    net.load_state_dict(weights)
+    return net.eval().to(memory_format=torch.channels_last)
+
+
+def train_segmenter(
+    product_name: str,
+    out: Path,
+    budget_s: float,
+    resume: Path | None = None,
+    train: SegTrainConfig = SegTrainConfig(),
+    net_cfg: SegNetConfig | None = None,
+    log=print,
+    progress: bool = True,
+    command: str | None = None,
+) -> Path:
+    """Train (or resume) the segmenter of a product for ``budget_s`` seconds; returns the checkpoint."""
+    product = load_product(product_name)
+    state = RunState()
+    if resume is not None:
+        weights, config, extra = load_checkpoint(resume)
+        net_cfg = SegNetConfig.from_dict(config["segnet"])
+        keep = ("eval_every_s", "checkpoint_every_s", "lr", "lr_final", "lr_schedule")
+        train = replace(SegTrainConfig(**config.get("train", {})), **{k: v for k, v in vars(train).items() if k in keep})
+        state = RunState.from_config(config)
+    else:
+        net_cfg = net_cfg or SegNetConfig(product=product.name, num_classes=product.num_classes)
+    if command:
+        state.commands.append(command)
+    torch.manual_seed(train.seed + state.step)
+    rng = np.random.default_rng([train.seed, state.step])
+    net = SegNet(net_cfg).to(memory_format=torch.channels_last)
+    opt = torch.optim.AdamW(net.parameters(), lr=train.lr, weight_decay=train.weight_decay)
+    if resume is not None:
+        net.load_state_dict(weights)
+        if "optimizer" in extra:
+            opt.load_state_dict(extra["optimizer"])
+    cam = PinholeCamera(*DEFAULT_CAMERA[:2], *DEFAULT_CAMERA[2:]).square_view(net_cfg.input_px)
+    synth = synthesizer(product, RGBConfig.training())
+    log(f"rendering a pool of {train.pool_size} training frames")
+    pool = [synth.sample(cam, rng, border_prob=0.15) for _ in range(train.pool_size)]
+    held_rgb, held_lab = heldout_set(product, net_cfg, train.eval_frames)
+    out = Path(out)
+
+    def step() -> list[float]:
+        for _ in range(train.refresh_per_step):
+            pool[int(rng.integers(len(pool)))] = synth.sample(cam, rng, border_prob=0.15)
+        idx = rng.choice(len(pool), train.batch, replace=False)
+        x = normalize(np.stack([pool[i].rgb for i in idx])).contiguous(memory_format=torch.channels_last)
+        y = torch.from_numpy(np.stack([pool[i].labels for i in idx]).astype(np.int64))
+        net.train()
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=train.bf16):
+            logits = net(x)
+        loss = seg_loss(logits, y, train.dice_weight)
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        return [loss.item()]
+
+    def evaluate() -> tuple[dict, str]:
+        scores = evaluate_segmenter(net, product, held_rgb, held_lab)
+        return scores, f"held-out mean surface IoU {scores['mean_surface_iou']:.3f}"
+
+    def save() -> None:
+        config = {"segnet": net_cfg.to_dict(), "train": vars(train), **state.to_config()}
+        save_checkpoint(out, net.state_dict(), config, extra={"optimizer": opt.state_dict()})
+
+    run_budgeted(
+        step,
+        budget_s=budget_s,
+        state=state,
+        loop=LoopConfig(train.lr, train.lr_final, train.lr_schedule, train.eval_every_s, train.checkpoint_every_s),
+        optimizer=opt,
+        eval_fn=evaluate,
+        save_fn=save,
+        csv_path=out.with_suffix(".csv"),
+        csv_header=["loss"],
+        append_csv=resume is not None,
+        log=log,
+        progress_desc=f"segnet/{product_name}" if progress else None,
+    )
+    return out
