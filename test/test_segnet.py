@@ -21,7 +21,7 @@ def test_shapes_and_class_ids():
 @pytest.mark.parametrize("size", [(640, 480), (1280, 720), (480, 640)])
 def test_centred_input_intrinsics_roundtrip(size, rng):
     cam = PinholeCamera.realsense_d435_color(*size) if size[0] > size[1] else PinholeCamera(480, 640, 600, 600, 239.5, 319.5)
-    inp = SegmenterInput.centred(cam, 320)
+    inp = SegmenterInput.centred(cam.width, cam.height, 320)
     net_cam = inp.camera(cam)
     pts = np.column_stack([rng.uniform(-0.1, 0.1, 40), rng.uniform(-0.1, 0.1, 40), rng.uniform(0.3, 0.7, 40)])
     uv = cam.project(pts)
@@ -33,8 +33,7 @@ def test_centred_input_intrinsics_roundtrip(size, rng):
 
 
 def test_roi_crop_pads_and_uncrops(rng):
-    cam = PinholeCamera.realsense_d435_color()
-    inp = SegmenterInput.around_roi(cam, (560, 400, 100, 60), 160)  # runs off the bottom-right corner
+    inp = SegmenterInput.around_roi((560, 400, 100, 60), 160)  # runs off the bottom-right corner
     img = rng.integers(0, 255, (480, 640, 3), dtype=np.uint8)
     crop = inp.crop(img)
     assert crop.shape == (160, 160, 3)
@@ -49,22 +48,19 @@ def test_roi_crop_pads_and_uncrops(rng):
     lab = rng.integers(0, 5, (200, 200)).astype(np.uint8)
     np.testing.assert_array_equal(same.uncrop_labels(lab, 640, 480)[50:250, 100:300], lab)
     with pytest.raises(ValueError, match="positive size"):
-        SegmenterInput.around_roi(cam, (0, 0, 0, 10), 160)
+        SegmenterInput.around_roi((0, 0, 0, 10), 160)
 
 
 def test_wrong_input_is_a_clean_error():
     cfg = SegNetConfig(product="x", num_classes=3, input_px=32, channels=(4, 8))
     seg = Segmenter(SegNet(cfg))
-    cam = PinholeCamera.realsense_d435_color()
     with pytest.raises(ValueError, match=r"\(32, 32, 3\) uint8"):
         seg.segment_input(np.zeros((32, 32, 3), np.float32))
     with pytest.raises(ValueError, match="uint8 RGB"):
-        seg.segment(np.zeros((480, 640), np.uint8), cam)
-    with pytest.raises(ValueError, match="but the camera is 640x480"):
-        seg.segment(np.zeros((240, 320, 3), np.uint8), cam)
+        seg.segment(np.zeros((480, 640), np.uint8))
     with pytest.raises(ValueError, match="divisible"):
         SegNetConfig(product="x", num_classes=3, input_px=30, channels=(4, 8))
-    assert seg.segment(np.zeros((480, 640, 3), np.uint8), cam).shape == (480, 640)
+    assert seg.segment(np.zeros((480, 640, 3), np.uint8)).shape == (480, 640)
 
 
 def test_tiny_training_lowers_the_loss_and_checkpoints_roundtrip(tmp_path):

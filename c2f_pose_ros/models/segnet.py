@@ -118,13 +118,13 @@ class SegmenterInput:
     size: int
 
     @classmethod
-    def centred(cls, camera: PinholeCamera, size: int) -> SegmenterInput:
-        """The centred square crop (the decoder's square view)."""
-        x0, y0, side = camera.square_crop_box()
-        return cls(x0, y0, side, size)
+    def centred(cls, width: int, height: int, size: int) -> SegmenterInput:
+        """The centred square crop of a ``width`` x ``height`` image (the decoder's square view)."""
+        side = min(width, height)
+        return cls((width - side) // 2, (height - side) // 2, side, size)
 
     @classmethod
-    def around_roi(cls, camera: PinholeCamera, roi: tuple[int, int, int, int], size: int, margin: float = 0.15) -> SegmenterInput:
+    def around_roi(cls, roi: tuple[int, int, int, int], size: int, margin: float = 0.15) -> SegmenterInput:
         """A square around a detector's ``roi = (x, y, w, h)`` (pixels), grown by ``margin`` per side."""
         x, y, w, h = roi
         if w <= 0 or h <= 0:
@@ -187,16 +187,19 @@ class Segmenter:
             logits = self.net(x)
         return logits.float().argmax(1)[0].numpy().astype(np.uint8)
 
-    def segment(self, rgb: np.ndarray, camera: PinholeCamera, roi: tuple[int, int, int, int] | None = None) -> np.ndarray:
+    def segment(self, rgb: np.ndarray, roi: tuple[int, int, int, int] | None = None) -> np.ndarray:
         """(H, W) uint8 surface labels of a camera image (H, W, 3) uint8 RGB.
 
+        Args:
+            roi: optional detector box ``(x, y, w, h)`` in pixels; default: the centred square crop.
+                The network view's intrinsics are ``SegmenterInput.camera(camera)`` either way.
+
         Raises:
-            ValueError: the image does not match the camera or is not uint8 RGB.
+            ValueError: the image is not (H, W, 3) uint8 RGB.
         """
         if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.dtype != np.uint8:
             raise ValueError(f"image must be (H, W, 3) uint8 RGB, got {rgb.shape} {rgb.dtype}")
-        if (rgb.shape[1], rgb.shape[0]) != (camera.width, camera.height):
-            raise ValueError(f"image is {rgb.shape[1]}x{rgb.shape[0]} but the camera is {camera.width}x{camera.height}")
-        inp = SegmenterInput.centred(camera, self.cfg.input_px) if roi is None else SegmenterInput.around_roi(camera, roi, self.cfg.input_px)
+        h, w = rgb.shape[:2]
+        inp = SegmenterInput.centred(w, h, self.cfg.input_px) if roi is None else SegmenterInput.around_roi(roi, self.cfg.input_px)
         labels = self.segment_input(inp.crop(rgb))
-        return inp.uncrop_labels(labels, camera.width, camera.height)
+        return inp.uncrop_labels(labels, w, h)

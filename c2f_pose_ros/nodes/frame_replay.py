@@ -138,6 +138,9 @@ def main(args=None) -> None:
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except (FileNotFoundError, KeyError, ValueError) as exc:  # bad configuration: say why, no traceback
+        rclpy.logging.get_logger("FrameReplay").fatal(str(exc))
+        raise SystemExit(1) from None
     finally:
         if node is not None:
             node.destroy_node()

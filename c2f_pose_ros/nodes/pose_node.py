@@ -39,6 +39,7 @@ from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimateRes
 from c2f_pose_ros.models.decoder_training import load_decoder
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import camera_from_info, mask_from_image, pose_stamped, product_marker, stamp_seconds
+from c2f_pose_ros.ros.mailbox import LatestSlot
 from c2f_pose_ros.ros.params import ParamSpec, declare_from_config
 
 WEIGHTS_DIR = Path(__file__).resolve().parent.parent / "models" / "weights"
@@ -84,29 +85,6 @@ ESTIMATOR_SPECS = {
 }
 
 
-class _Slot:
-    """A one-item mailbox: a new item replaces an unread one (the backlog is dropped)."""
-
-    def __init__(self) -> None:
-        self._cv = threading.Condition()
-        self._item = None
-        self.dropped = 0
-
-    def put(self, item) -> None:
-        with self._cv:
-            if self._item is not None:
-                self.dropped += 1
-            self._item = item
-            self._cv.notify()
-
-    def take(self, timeout: float):
-        with self._cv:
-            if self._item is None:
-                self._cv.wait(timeout)
-            item, self._item = self._item, None
-            return item
-
-
 class PoseNode(Node):
     """Thin ROS layer over :class:`CoarseToFineEstimator`."""
 
@@ -120,7 +98,7 @@ class PoseNode(Node):
         self._load(self.cfg.product)
         self._infos: deque[CameraInfo] = deque(maxlen=50)
         self._pending_mask: Image | None = None
-        self._slot = _Slot()
+        self._slot = LatestSlot()
         self._request: dict | None = None
         self._running = True
 
@@ -304,6 +282,9 @@ def main(args=None) -> None:
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except (FileNotFoundError, KeyError, ValueError) as exc:  # bad configuration: say why, no traceback
+        rclpy.logging.get_logger("PoseNode").fatal(str(exc))
+        raise SystemExit(1) from None
     finally:
         if node is not None:
             node.destroy_node()

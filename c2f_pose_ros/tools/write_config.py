@@ -16,6 +16,7 @@ import yaml
 def node_parameters() -> dict[str, dict]:
     """``{node_name: {parameter: default}}`` for every node, from the dataclasses and spec tables."""
     from c2f_pose_ros.estimation.estimator import EstimatorConfig
+    from c2f_pose_ros.nodes import frame_replay, segmentation_node
     from c2f_pose_ros.nodes.pose_node import ESTIMATOR_SPECS, NODE_SPECS, PoseNodeConfig
 
     def values(cfg, specs, prefix=""):
@@ -26,7 +27,35 @@ def node_parameters() -> dict[str, dict]:
                 out[prefix + f.name] = list(v) if isinstance(v, tuple) else (-1 if v is None else v)
         return out
 
-    return {"pose_node": {**values(PoseNodeConfig(), NODE_SPECS), **values(EstimatorConfig(), ESTIMATOR_SPECS, "estimator.")}}
+    return {
+        "segmentation_node": values(segmentation_node.SegmentationNodeConfig(), segmentation_node.SPECS),
+        "pose_node": {**values(PoseNodeConfig(), NODE_SPECS), **values(EstimatorConfig(), ESTIMATOR_SPECS, "estimator.")},
+        "frame_replay": values(frame_replay.ReplayConfig(), frame_replay.SPECS),
+    }
+
+
+def node_specs() -> dict[str, dict]:
+    """``{node_name: {parameter: ParamSpec}}`` matching :func:`node_parameters`."""
+    from c2f_pose_ros.nodes import frame_replay, segmentation_node
+    from c2f_pose_ros.nodes.pose_node import ESTIMATOR_SPECS, NODE_SPECS
+
+    return {
+        "segmentation_node": segmentation_node.SPECS,
+        "pose_node": {**NODE_SPECS, **{f"estimator.{k}": v for k, v in ESTIMATOR_SPECS.items()}},
+        "frame_replay": frame_replay.SPECS,
+    }
+
+
+def markdown_table(node: str) -> str:
+    """The README's parameter table of a node."""
+    specs = node_specs()[node]
+    rows = ["| parameter | default | range / choices | read-only | description |", "|---|---|---|---|---|"]
+    for name, value in node_parameters()[node].items():
+        spec = specs[name]
+        rng = ", ".join(spec.choices) if spec.choices else (f"{spec.range[0]} .. {spec.range[1]}" if spec.range else "")
+        shown = "(empty)" if value == "" else f"`{value}`"
+        rows.append(f"| `{name}` | {shown} | {rng} | {'yes' if spec.read_only else ''} | {spec.description} |")
+    return "\n".join(rows) + "\n"
 
 
 def render(node: str, params: dict) -> str:

@@ -1,0 +1,161 @@
+"""segmentation_node: camera RGB -> surface labels (SegNet).
+
+Subscribes ``image`` (sensor_msgs/Image: rgb8, bgr8, rgba8 or bgra8; anything else is rejected
+with a throttled warning); publishes ``surface_mask`` (mono8 class ids at the image's size,
+0 = background, the same header) and ``surface_mask/color`` (rgb8 overlay for RViz/Foxglove).
+The network sees the centred square crop of the image resized to its input size (the decoder's
+square view); outside that crop the mask is background. Inference runs on a worker thread and
+always takes the newest frame.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import threading
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import rclpy
+import torch
+from rcl_interfaces.msg import SetParametersResult
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import Image
+
+from c2f_pose_ros.models.segnet import Segmenter
+from c2f_pose_ros.models.segnet_training import load_segmenter
+from c2f_pose_ros.products import load_product
+from c2f_pose_ros.ros.conversions import image_from_array, image_to_rgb
+from c2f_pose_ros.ros.mailbox import LatestSlot
+from c2f_pose_ros.ros.params import ParamSpec, declare_from_config
+
+WEIGHTS_DIR = Path(__file__).resolve().parent.parent / "models" / "weights"
+
+
+@dataclass(frozen=True)
+class SegmentationNodeConfig:
+    """segmentation_node's settings."""
+
+    product: str = "sandwich"
+    weights_dir: str = ""
+    image_reliability: str = "best_effort"
+    qos_depth: int = 1
+    overlay_alpha: float = 0.5
+    torch_threads: int = 0
+
+
+SPECS = {
+    "product": ParamSpec("Product whose surfaces to segment; may change at run time."),
+    "weights_dir": ParamSpec("Folder of <product>_segnet.pt weights; empty: the shipped ones.", read_only=True),
+    "image_reliability": ParamSpec("QoS reliability of the image subscription (sensor data: best_effort).", read_only=True, choices=("best_effort", "reliable")),
+    "qos_depth": ParamSpec("QoS history depth of the image subscription (1: the newest).", (1, 100), read_only=True),
+    "overlay_alpha": ParamSpec("Opacity of the class colours in surface_mask/color.", (0.0, 1.0)),
+    "torch_threads": ParamSpec("CPU threads for inference (0: torch's default).", (0, 256), read_only=True),
+}
+
+
+def segmenter_weights(product: str, weights_dir: str = "") -> Path:
+    """Path of a product's segmenter weights."""
+    folder = Path(weights_dir) if weights_dir else WEIGHTS_DIR
+    return folder / f"{load_product(product).name}_segnet.pt"
+
+
+class SegmentationNode(Node):
+    """Thin ROS layer over :class:`Segmenter`."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__("segmentation_node", **kwargs)
+        self.cfg = declare_from_config(self, SegmentationNodeConfig(), SPECS)
+        if self.cfg.torch_threads:
+            torch.set_num_threads(self.cfg.torch_threads)
+        self._lock = threading.Lock()
+        self._load(self.cfg.product)
+        qos = QoSProfile(
+            depth=self.cfg.qos_depth,
+            history=HistoryPolicy.KEEP_LAST,
+            reliability=ReliabilityPolicy.BEST_EFFORT if self.cfg.image_reliability == "best_effort" else ReliabilityPolicy.RELIABLE,
+            durability=DurabilityPolicy.VOLATILE,
+        )
+        self.create_subscription(Image, "image", self._on_image, qos)
+        self.mask_pub = self.create_publisher(Image, "surface_mask", 10)
+        self.color_pub = self.create_publisher(Image, "surface_mask/color", 10)
+        self.add_on_set_parameters_callback(self._on_params)
+        self._slot = LatestSlot()
+        self._running = True
+        self._worker = threading.Thread(target=self._work, name="segmentation", daemon=True)
+        self._worker.start()
+        self.get_logger().info(f"segmentation_node ready: product={self.product.name}")
+
+    def _load(self, product: str) -> None:
+        path = segmenter_weights(product, self.cfg.weights_dir)
+        if not path.is_file():
+            raise FileNotFoundError(f"no segmenter weights for {product!r} at {path}; train them with c2f_train_segmenter")
+        net = load_segmenter(path)
+        p = load_product(product)
+        if net.cfg.num_classes != p.num_classes:
+            raise ValueError(f"{path} has {net.cfg.num_classes} classes, product {p.name!r} has {p.num_classes}")
+        with self._lock:
+            self.product, self.segmenter = p, Segmenter(net)
+
+    def _on_params(self, params) -> SetParametersResult:
+        for prm in params:
+            if prm.name == "product" and prm.value != self.product.name:
+                try:
+                    self._load(prm.value)
+                except (KeyError, FileNotFoundError, ValueError) as exc:
+                    return SetParametersResult(successful=False, reason=str(exc))
+        self.cfg = dataclasses.replace(self.cfg, **{p.name: p.value for p in params if p.name in ("product", "overlay_alpha")})
+        return SetParametersResult(successful=True)
+
+    def _on_image(self, msg: Image) -> None:
+        self._slot.put(msg)
+
+    def _work(self) -> None:
+        while self._running:
+            msg = self._slot.take(timeout=0.2)
+            if msg is None:
+                continue
+            try:
+                rgb = image_to_rgb(msg)
+            except ValueError as exc:
+                self.get_logger().warning(f"image rejected: {exc}", throttle_duration_sec=2.0)
+                continue
+            with self._lock:
+                seg, product = self.segmenter, self.product
+            labels = seg.segment(rgb)
+            self.mask_pub.publish(image_from_array(labels, "mono8", msg.header))
+            if self.color_pub.get_subscription_count():
+                a = self.cfg.overlay_alpha
+                color = product.palette[labels].astype(np.float32)
+                over = np.where(labels[..., None] > 0, (1 - a) * rgb + a * color, rgb).astype(np.uint8)
+                self.color_pub.publish(image_from_array(over, "rgb8", msg.header))
+
+    def destroy_node(self):
+        self._running = False
+        self._worker.join(timeout=5.0)
+        return super().destroy_node()
+
+
+def main(args=None) -> None:
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = SegmentationNode()
+        executor = MultiThreadedExecutor(num_threads=2)
+        executor.add_node(node)
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except (FileNotFoundError, KeyError, ValueError) as exc:  # bad configuration: say why, no traceback
+        rclpy.logging.get_logger("SegmentationNode").fatal(str(exc))
+        raise SystemExit(1) from None
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()

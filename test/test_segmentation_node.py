@@ -1,0 +1,84 @@
+"""segmentation_node as a real process: encodings, headers, sizes, bad input, recovery."""
+
+import numpy as np
+import pytest
+import rclpy
+import torch
+from rclpy.node import Node
+from ros_harness import free_domain_id, spin_until, start_node, stop_node
+from sensor_msgs.msg import Image
+from std_msgs.msg import Header
+
+from c2f_pose_ros.models.checkpoint import save_checkpoint
+from c2f_pose_ros.models.segnet import SegNet, SegNetConfig
+from c2f_pose_ros.products import load_product
+from c2f_pose_ros.ros.conversions import image_from_array
+
+
+@pytest.fixture(scope="module")
+def ros():
+    domain = free_domain_id(37)
+    rclpy.init(domain_id=domain)
+    node = Node("segmentation_tester")
+    yield node, domain
+    node.destroy_node()
+    rclpy.shutdown()
+
+
+@pytest.fixture
+def weights_dir(tmp_path):
+    """A small (untrained) SegNet for the sandwich: this test checks the node's I/O, not accuracy."""
+    torch.manual_seed(0)
+    p = load_product("sandwich")
+    cfg = SegNetConfig(product="sandwich", num_classes=p.num_classes, input_px=64, channels=(8, 16))
+    save_checkpoint(tmp_path / "sandwich_segnet.pt", SegNet(cfg).state_dict(), {"segnet": cfg.to_dict()}, half=True)
+    return tmp_path
+
+
+def _img(encoding, h=48, w=64, channels=3, sec=1):
+    hdr = Header(stamp=rclpy.time.Time(seconds=sec).to_msg(), frame_id="cam")
+    data = np.random.default_rng(sec).integers(0, 255, (h, w, channels), dtype=np.uint8)
+    return image_from_array(data if channels > 1 else data[..., 0], encoding, hdr)
+
+
+def test_masks_keep_the_header_and_size_and_bad_images_are_dropped(ros, weights_dir):
+    node, domain = ros
+    pub = node.create_publisher(Image, "camera/image", 10)
+    masks, colors = [], []
+    s1 = node.create_subscription(Image, "surface_mask", masks.append, 10)
+    s2 = node.create_subscription(Image, "surface_mask/color", colors.append, 10)
+    proc = start_node("segmentation_node", domain, {"product": "sandwich", "weights_dir": str(weights_dir), "image_reliability": "reliable"},
+                      remaps={"image": "camera/image"})
+    try:
+        assert spin_until(node, lambda: pub.get_subscription_count() > 0 and s1.get_publisher_count() > 0, 60, proc), stop_node(proc)
+        good = [_img("rgb8", sec=1), _img("bgra8", channels=4, sec=2), _img("bgr8", h=72, w=64, sec=3)]
+        bad = [_img("mono16", channels=2, sec=10), _img("rgb8", sec=11), _img("yuv422", channels=2, sec=12)]
+        bad[1].step = 10  # wrong step
+        sent = 0
+        for msg in (good[0], bad[0], good[1], bad[1], bad[2], good[2]):
+            pub.publish(msg)
+            spin_until(node, lambda: False, 0.4)
+            sent += 1
+        assert spin_until(node, lambda: len(masks) >= 3, 30, proc), stop_node(proc)
+        spin_until(node, lambda: False, 0.5)
+        assert [m.header.stamp.sec for m in masks] == [1, 2, 3]  # the bad ones published nothing
+        for m, g in zip(masks, good):
+            assert m.encoding == "mono8" and (m.width, m.height) == (g.width, g.height) and m.header.frame_id == "cam"
+            assert max(m.data) < 7
+        assert colors and colors[0].encoding == "rgb8"
+        assert proc.poll() is None
+    finally:
+        node.destroy_publisher(pub)
+        node.destroy_subscription(s1)
+        node.destroy_subscription(s2)
+        out = stop_node(proc)
+    assert "Traceback" not in out, out
+    assert "image rejected" in out
+
+
+def test_missing_weights_is_a_clear_error(ros, tmp_path):
+    node, domain = ros
+    proc = start_node("segmentation_node", domain, {"product": "riceball", "weights_dir": str(tmp_path)})
+    proc.wait(timeout=60)
+    out = stop_node(proc)
+    assert proc.returncode != 0 and "c2f_train_segmenter" in out and "Traceback" not in out
