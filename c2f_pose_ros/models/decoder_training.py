@@ -104,6 +104,34 @@ class DecoderData:
         return q, t, R_allo, t.norm(dim=-1), tg
 
 
+class BatchStream(torch.utils.data.IterableDataset):
+    """An endless stream of rendered training batches; with DataLoader workers, each renders its own.
+
+    Each worker builds its own renderer (embree scenes do not cross processes) and its own
+    generator seeded from ``(seed, step, worker id)``, so resumed runs do not repeat batches.
+    """
+
+    def __init__(self, product_name: str, cfg: DecoderConfig, batch: int, seed: int, step: int) -> None:
+        super().__init__()
+        self.product_name, self.cfg, self.batch, self.seed, self.step = product_name, cfg, batch, seed, step
+
+    def __iter__(self):
+        info = torch.utils.data.get_worker_info()
+        rng = np.random.default_rng([self.seed, self.step, 0 if info is None else info.id + 1])
+        data = DecoderData(load_product(self.product_name), self.cfg)
+        while True:
+            yield data.batch(self.batch, rng)
+
+
+def batch_iterator(product_name: str, cfg: DecoderConfig, batch: int, seed: int, step: int, workers: int):
+    """Iterator of training batches, rendered in-process (``workers == 0``) or by worker processes."""
+    stream = BatchStream(product_name, cfg, batch, seed, step)
+    if workers <= 0:
+        return iter(stream)
+    loader = torch.utils.data.DataLoader(stream, batch_size=None, num_workers=workers, prefetch_factor=4, persistent_workers=True)
+    return iter(loader)
+
+
 def level_loss(logits: torch.Tensor, target: torch.Tensor, ce_weight: float = 0.1) -> torch.Tensor:
     """Per-class MSE of the softmax (the paper's loss) plus ``ce_weight`` x soft cross-entropy.
 
@@ -175,6 +203,7 @@ class TrainConfig:
     eval_poses: int = 48
     lr_schedule: str = "cosine"  # "cosine": decay to lr_final over the run's budget; "constant"
     lr_final: float = 5e-5
+    workers: int = 0  # processes rendering batches (0: in the training process; use them on a GPU machine)
 
 
 def build_decoder(cfg: DecoderConfig) -> PoseDecoder:
@@ -224,7 +253,6 @@ def train_decoder(
     if command:
         state.commands.append(command)
     torch.manual_seed(train.seed + state.step)
-    rng = np.random.default_rng([train.seed, state.step])
     model = build_decoder(cfg).to(device)
     if train.optimizer == "sgd":
         opt = torch.optim.SGD(model.parameters(), lr=train.lr, momentum=train.momentum)
@@ -234,13 +262,13 @@ def train_decoder(
         model.load_state_dict(weights)
         if "optimizer" in extra:
             opt.load_state_dict(extra["optimizer"])
-    data = DecoderData(product, cfg)
+    batches = batch_iterator(product.name if product.root is None else str(product.root), cfg, train.batch, train.seed, state.step, train.workers)
     use_bf16 = train.bf16 and (device != "cpu" or torch.backends.mkldnn.is_available())
     autocast = "cpu" if device == "cpu" else "cuda"
     out = Path(out)
 
     def step() -> list[float]:
-        q, t, R_allo, dist, tg = data.batch(train.batch, rng)
+        q, t, R_allo, dist, tg = next(batches)
         with torch.autocast(device_type=autocast, dtype=torch.bfloat16, enabled=use_bf16):
             outs = model_outputs(model, q.to(device), t.to(device), R_allo.to(device), dist.to(device))
         losses = [level_loss(o, g.to(device), train.ce_weight) for o, g in zip(outs, tg)]

@@ -42,6 +42,7 @@ def main(argv=None) -> int:
     ap.add_argument("--eval-every-s", type=float, default=300.0)
     ap.add_argument("--checkpoint-every-s", type=float, default=120.0)
     ap.add_argument("--threads", type=int, default=0, help="torch CPU threads (0: all cores)")
+    ap.add_argument("--workers", type=int, default=0, help="processes rendering batches (0: none; e.g. 12 on a 16-core GPU machine)")
     ap.add_argument("--device", default="cuda" if torch.cuda.is_available() else "cpu")
     args = ap.parse_args(argv)
     # SIGTERM (kill, a session ending) saves a checkpoint like Ctrl-C does.
@@ -58,7 +59,7 @@ def main(argv=None) -> int:
         ap.error("--product is required unless --resume or --export is given")
     lr = args.lr if args.lr is not None else (1e-4 if args.optimizer == "sgd" else 1e-3)
     train = TrainConfig(batch=args.batch, lr=lr, optimizer=args.optimizer, seed=args.seed, bf16=not args.no_bf16,
-                        lr_schedule=args.lr_schedule, lr_final=args.lr_final,
+                        lr_schedule=args.lr_schedule, lr_final=args.lr_final, workers=args.workers,
                         eval_every_s=args.eval_every_s, checkpoint_every_s=args.checkpoint_every_s)
     product = args.product
     if product is None:
