@@ -5,6 +5,7 @@ Every test module gets its own ROS_DOMAIN_ID so tests cannot hear each other.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import subprocess
@@ -56,3 +57,16 @@ def spin_until(node: Node, predicate, timeout_s: float, proc: subprocess.Popen |
         if proc is not None and proc.poll() is not None:
             return False
     return False
+
+
+@contextlib.contextmanager
+def ros_test_node(name: str, seed: int):
+    """rclpy initialised on this module's own domain, and a node to talk from: ``(node, domain_id)``."""
+    domain = free_domain_id(seed)
+    rclpy.init(domain_id=domain)
+    node = Node(name)
+    try:
+        yield node, domain
+    finally:
+        node.destroy_node()
+        rclpy.shutdown()

@@ -3,10 +3,8 @@
 from pathlib import Path
 
 import pytest
-import rclpy
 from geometry_msgs.msg import PoseStamped
-from rclpy.node import Node
-from ros_harness import free_domain_id, spin_until, start_node, stop_node
+from ros_harness import ros_test_node, spin_until, start_node, stop_node
 from sensor_msgs.msg import Image
 from std_srvs.srv import Trigger
 
@@ -21,12 +19,8 @@ BAGS = Path(__file__).resolve().parent / "data" / "bags"
 
 @pytest.fixture(scope="module")
 def ros():
-    domain = free_domain_id(23)
-    rclpy.init(domain_id=domain)
-    node = Node("replay_tester")
-    yield node, domain
-    node.destroy_node()
-    rclpy.shutdown()
+    with ros_test_node("replay_tester", 23) as r:
+        yield r
 
 
 def _truth(bag):

@@ -5,8 +5,7 @@ import pytest
 import rclpy
 import torch
 from geometry_msgs.msg import PoseStamped
-from rclpy.node import Node
-from ros_harness import free_domain_id, spin_until, start_node, stop_node
+from ros_harness import ros_test_node, spin_until, start_node, stop_node
 from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import Header
 
@@ -24,12 +23,8 @@ CAM = PinholeCamera.realsense_d435_color()
 
 @pytest.fixture(scope="module")
 def ros():
-    domain = free_domain_id(53)
-    rclpy.init(domain_id=domain)
-    node = Node("fuzzer")
-    yield node, domain
-    node.destroy_node()
-    rclpy.shutdown()
+    with ros_test_node("fuzzer", 53) as r:
+        yield r
 
 
 def _stamp(sec):
@@ -126,8 +121,10 @@ def test_segmentation_node_survives_fuzz(ros, tmp_path):
             good.header.stamp = _stamp(30 + j * 0.01)
             pub.publish(good)
             spin_until(node, lambda: False, 0.01)
-        assert spin_until(node, lambda: any(m.header.stamp.sec == 30 and m.header.stamp.nanosec > 9e8 for m in masks), 20, proc)
-        assert all(m.header.stamp.sec >= 30 for m in masks), "a bad image produced a mask"
+        last = (30, 990_000_000)
+        got = lambda: [(m.header.stamp.sec, m.header.stamp.nanosec) for m in masks]  # noqa: E731
+        assert spin_until(node, lambda: last in got(), 60, proc), (got(), stop_node(proc))
+        assert all(sec >= 30 for sec, _ in got()), f"a bad image produced a mask: {got()}"
         assert len(masks) < 100
     finally:
         node.destroy_publisher(pub)

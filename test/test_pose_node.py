@@ -3,8 +3,7 @@
 import pytest
 import rclpy
 from geometry_msgs.msg import PoseStamped
-from rclpy.node import Node
-from ros_harness import free_domain_id, spin_until, start_node, stop_node
+from ros_harness import ros_test_node, spin_until, start_node, stop_node
 from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import Header
 from std_srvs.srv import Trigger
@@ -30,12 +29,8 @@ def _info(stamp, frame="camera_color_optical_frame"):
 
 @pytest.fixture(scope="module")
 def ros():
-    domain = free_domain_id(11)
-    rclpy.init(domain_id=domain)
-    node = Node("pose_node_tester")
-    yield node, domain
-    node.destroy_node()
-    rclpy.shutdown()
+    with ros_test_node("pose_node_tester", 11) as r:
+        yield r
 
 
 class _Client:

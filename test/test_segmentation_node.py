@@ -4,8 +4,7 @@ import numpy as np
 import pytest
 import rclpy
 import torch
-from rclpy.node import Node
-from ros_harness import free_domain_id, spin_until, start_node, stop_node
+from ros_harness import ros_test_node, spin_until, start_node, stop_node
 from sensor_msgs.msg import Image
 from std_msgs.msg import Header
 
@@ -17,12 +16,8 @@ from c2f_pose_ros.ros.conversions import image_from_array
 
 @pytest.fixture(scope="module")
 def ros():
-    domain = free_domain_id(37)
-    rclpy.init(domain_id=domain)
-    node = Node("segmentation_tester")
-    yield node, domain
-    node.destroy_node()
-    rclpy.shutdown()
+    with ros_test_node("segmentation_tester", 37) as r:
+        yield r
 
 
 @pytest.fixture

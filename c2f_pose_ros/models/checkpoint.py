@@ -43,3 +43,9 @@ def load_checkpoint(path: str | Path, device: str | torch.device = "cpu") -> tup
         config = yaml.safe_load(f)
     weights = {k: (v.float() if v.is_floating_point() else v) for k, v in blob.pop("model").items()}
     return weights, config, blob
+
+
+def export_weights(checkpoint: str | Path, out: str | Path) -> Path:
+    """Write a training checkpoint's weights as float16 (no optimiser state) to ``out`` (.pt + .yaml): the shipped form."""
+    weights, config, _ = load_checkpoint(checkpoint)
+    return save_checkpoint(Path(out).with_suffix(".pt"), weights, config, half=True)

@@ -20,7 +20,7 @@ from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat
 from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
 from c2f_pose_ros.models.decoder import DecoderConfig, PoseDecoder, downsample_labels
-from c2f_pose_ros.models.training import LoopConfig, RunState, run_budgeted
+from c2f_pose_ros.models.training import LoopConfig, RunState, resumed_config, run_budgeted
 from c2f_pose_ros.models.warp import allocentric, crop_camera
 from c2f_pose_ros.products import Product, load_product
 from c2f_pose_ros.rendering.raycast import LabelRenderer, one_hot
@@ -244,9 +244,7 @@ def train_decoder(
     if resume is not None:
         weights, config, extra = load_checkpoint(resume, device)
         cfg = DecoderConfig.from_dict(config["decoder"])
-        # Keep the run's own hyper-parameters; take this run's schedule, rates and cadence.
-        keep = ("eval_every_s", "checkpoint_every_s", "lr", "lr_final", "lr_schedule")
-        train = replace(TrainConfig(**config.get("train", {})), **{k: v for k, v in vars(train).items() if k in keep})
+        train = resumed_config(config.get("train", {}), train)
         state = RunState.from_config(config)
     else:
         cfg = decoder_config_for(product, architecture)

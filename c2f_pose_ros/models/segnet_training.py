@@ -9,7 +9,7 @@ replaced every step.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -19,7 +19,7 @@ import torch.nn.functional as F
 from c2f_pose_ros.core.camera import PinholeCamera
 from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
 from c2f_pose_ros.models.segnet import Segmenter, SegNet, SegNetConfig, normalize
-from c2f_pose_ros.models.training import LoopConfig, RunState, run_budgeted
+from c2f_pose_ros.models.training import LoopConfig, RunState, resumed_config, run_budgeted
 from c2f_pose_ros.products import SHIPPED, Product, load_product
 from c2f_pose_ros.rendering.rgb import RGBConfig, RGBSynthesizer
 
@@ -125,8 +125,7 @@ def train_segmenter(
     if resume is not None:
         weights, config, extra = load_checkpoint(resume)
         net_cfg = SegNetConfig.from_dict(config["segnet"])
-        keep = ("eval_every_s", "checkpoint_every_s", "lr", "lr_final", "lr_schedule")
-        train = replace(SegTrainConfig(**config.get("train", {})), **{k: v for k, v in vars(train).items() if k in keep})
+        train = resumed_config(config.get("train", {}), train)
         state = RunState.from_config(config)
     else:
         net_cfg = net_cfg or SegNetConfig(product=product.name, num_classes=product.num_classes)

@@ -54,6 +54,22 @@ class RunState:
         return {"step": self.step, "train_time_s": round(self.elapsed_s, 1), "commands": self.commands, "history": self.history}
 
 
+RESUMED_SETTINGS = ("eval_every_s", "checkpoint_every_s", "lr", "lr_final", "lr_schedule", "workers")
+
+
+def resumed_config(saved: dict, current):
+    """The training config of a resumed run: the saved run's hyper-parameters, this run's schedule and cadence.
+
+    Args:
+        saved: the checkpoint YAML's ``train`` mapping.
+        current: this run's config dataclass (its ``RESUMED_SETTINGS`` fields win).
+    """
+    import dataclasses
+
+    base = type(current)(**{k: v for k, v in saved.items() if k in {f.name for f in dataclasses.fields(current)}})
+    return dataclasses.replace(base, **{k: getattr(current, k) for k in RESUMED_SETTINGS if hasattr(current, k)})
+
+
 def run_budgeted(
     step_fn: Callable[[], list[float]],
     *,

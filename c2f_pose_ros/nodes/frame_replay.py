@@ -14,15 +14,13 @@ import threading
 import time
 from dataclasses import dataclass
 
-import rclpy
 from rcl_interfaces.msg import SetParametersResult
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
 
 from c2f_pose_ros.ros.bag import bag_topics, msg_class, read_bag
 from c2f_pose_ros.ros.params import ParamSpec, declare_from_config
+from c2f_pose_ros.ros.runtime import run_node, stream_qos
 
 
 @dataclass(frozen=True)
@@ -70,12 +68,7 @@ class FrameReplay(Node):
         self.cfg = declare_from_config(self, ReplayConfig(), SPECS)
         if not self.cfg.bag_path:
             raise ValueError("parameter bag_path is required")
-        qos = QoSProfile(
-            depth=10,
-            history=HistoryPolicy.KEEP_LAST,
-            reliability=ReliabilityPolicy.RELIABLE if self.cfg.reliability == "reliable" else ReliabilityPolicy.BEST_EFFORT,
-            durability=DurabilityPolicy.VOLATILE,
-        )
+        qos = stream_qos(self.cfg.reliability, 10)
         self._pubs = {topic: self.create_publisher(msg_class(t), topic.lstrip("/"), qos) for topic, t in bag_topics(self.cfg.bag_path).items()}
         self._running = threading.Event()
         if self.cfg.autostart:
@@ -131,20 +124,7 @@ class FrameReplay(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = FrameReplay()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except (FileNotFoundError, KeyError, ValueError) as exc:  # bad configuration: say why, no traceback
-        rclpy.logging.get_logger("FrameReplay").fatal(str(exc))
-        raise SystemExit(1) from None
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    run_node(FrameReplay, args, threads=1)
 
 
 if __name__ == "__main__":

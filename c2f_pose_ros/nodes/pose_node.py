@@ -21,15 +21,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import rclpy
 import torch
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import CameraInfo, Image
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import Marker
@@ -41,6 +38,7 @@ from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import camera_from_info, mask_from_image, pose_stamped, product_marker, stamp_seconds
 from c2f_pose_ros.ros.mailbox import LatestSlot
 from c2f_pose_ros.ros.params import ParamSpec, declare_from_config
+from c2f_pose_ros.ros.runtime import run_node, stream_qos
 
 WEIGHTS_DIR = Path(__file__).resolve().parent.parent / "models" / "weights"
 MODES = ("continuous", "on_demand", "tracking")
@@ -102,12 +100,7 @@ class PoseNode(Node):
         self._request: dict | None = None
         self._running = True
 
-        qos = QoSProfile(
-            depth=self.cfg.qos_depth,
-            history=HistoryPolicy.KEEP_LAST,
-            reliability=ReliabilityPolicy.BEST_EFFORT if self.cfg.mask_reliability == "best_effort" else ReliabilityPolicy.RELIABLE,
-            durability=DurabilityPolicy.VOLATILE,
-        )
+        qos = stream_qos(self.cfg.mask_reliability, self.cfg.qos_depth)
         inputs = MutuallyExclusiveCallbackGroup()
         self.create_subscription(Image, "surface_mask", self._on_mask, qos, callback_group=inputs)
         self.create_subscription(CameraInfo, "camera_info", self._on_info, qos, callback_group=inputs)
@@ -273,22 +266,7 @@ class PoseNode(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = PoseNode()
-        executor = MultiThreadedExecutor(num_threads=3)
-        executor.add_node(node)
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except (FileNotFoundError, KeyError, ValueError) as exc:  # bad configuration: say why, no traceback
-        rclpy.logging.get_logger("PoseNode").fatal(str(exc))
-        raise SystemExit(1) from None
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    run_node(PoseNode, args, threads=3)
 
 
 if __name__ == "__main__":

@@ -16,12 +16,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import rclpy
 import torch
 from rcl_interfaces.msg import SetParametersResult
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Image
 
 from c2f_pose_ros.models.segnet import Segmenter
@@ -30,6 +27,7 @@ from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import image_from_array, image_to_rgb
 from c2f_pose_ros.ros.mailbox import LatestSlot
 from c2f_pose_ros.ros.params import ParamSpec, declare_from_config
+from c2f_pose_ros.ros.runtime import run_node, stream_qos
 
 WEIGHTS_DIR = Path(__file__).resolve().parent.parent / "models" / "weights"
 
@@ -72,12 +70,7 @@ class SegmentationNode(Node):
             torch.set_num_threads(self.cfg.torch_threads)
         self._lock = threading.Lock()
         self._load(self.cfg.product)
-        qos = QoSProfile(
-            depth=self.cfg.qos_depth,
-            history=HistoryPolicy.KEEP_LAST,
-            reliability=ReliabilityPolicy.BEST_EFFORT if self.cfg.image_reliability == "best_effort" else ReliabilityPolicy.RELIABLE,
-            durability=DurabilityPolicy.VOLATILE,
-        )
+        qos = stream_qos(self.cfg.image_reliability, self.cfg.qos_depth)
         self.create_subscription(Image, "image", self._on_image, qos)
         self.mask_pub = self.create_publisher(Image, "surface_mask", 10)
         self.color_pub = self.create_publisher(Image, "surface_mask/color", 10)
@@ -139,22 +132,7 @@ class SegmentationNode(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = SegmentationNode()
-        executor = MultiThreadedExecutor(num_threads=2)
-        executor.add_node(node)
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except (FileNotFoundError, KeyError, ValueError) as exc:  # bad configuration: say why, no traceback
-        rclpy.logging.get_logger("SegmentationNode").fatal(str(exc))
-        raise SystemExit(1) from None
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    run_node(SegmentationNode, args, threads=2)
 
 
 if __name__ == "__main__":

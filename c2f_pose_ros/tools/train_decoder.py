@@ -14,14 +14,14 @@ Examples:
 from __future__ import annotations
 
 import argparse
-import signal
 import sys
 from pathlib import Path
 
 import torch
 
-from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
+from c2f_pose_ros.models.checkpoint import load_checkpoint
 from c2f_pose_ros.models.decoder_training import TrainConfig, train_decoder
+from c2f_pose_ros.tools.training_cli import export, prepare
 
 
 def main(argv=None) -> int:
@@ -45,16 +45,9 @@ def main(argv=None) -> int:
     ap.add_argument("--workers", type=int, default=0, help="processes rendering batches (0: none; e.g. 12 on a 16-core GPU machine)")
     ap.add_argument("--device", default="cuda" if torch.cuda.is_available() else "cpu")
     args = ap.parse_args(argv)
-    # SIGTERM (kill, a session ending) saves a checkpoint like Ctrl-C does.
-    signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
-    if args.threads:
-        torch.set_num_threads(args.threads)
-    out = args.out.with_suffix("") if args.out.suffix == ".pt" else args.out
+    out = prepare(args)
     if args.export is not None:
-        weights, config, _ = load_checkpoint(args.export)
-        save_checkpoint(out.with_suffix(".pt"), weights, config, half=True)
-        print(f"exported {args.export} -> {out.with_suffix('.pt')} (fp16) + {out.with_suffix('.yaml')}")
-        return 0
+        return export(args.export, out)
     if not args.product and args.resume is None:
         ap.error("--product is required unless --resume or --export is given")
     lr = args.lr if args.lr is not None else (1e-4 if args.optimizer == "sgd" else 1e-3)

@@ -12,14 +12,12 @@ Examples:
 from __future__ import annotations
 
 import argparse
-import signal
 import sys
 from pathlib import Path
 
-import torch
-
-from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
+from c2f_pose_ros.models.checkpoint import load_checkpoint
 from c2f_pose_ros.models.segnet_training import SegTrainConfig, train_segmenter
+from c2f_pose_ros.tools.training_cli import export, prepare
 
 
 def main(argv=None) -> int:
@@ -35,15 +33,9 @@ def main(argv=None) -> int:
     ap.add_argument("--eval-every-s", type=float, default=300.0)
     ap.add_argument("--threads", type=int, default=0)
     args = ap.parse_args(argv)
-    signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
-    if args.threads:
-        torch.set_num_threads(args.threads)
-    out = args.out.with_suffix("") if args.out.suffix == ".pt" else args.out
+    out = prepare(args)
     if args.export is not None:
-        weights, config, _ = load_checkpoint(args.export)
-        save_checkpoint(out.with_suffix(".pt"), weights, config, half=True)
-        print(f"exported {args.export} -> {out.with_suffix('.pt')} (fp16)")
-        return 0
+        return export(args.export, out)
     if not args.product and args.resume is None:
         ap.error("--product is required unless --resume or --export is given")
     product = args.product or load_checkpoint(args.resume)[1]["segnet"]["product"]
