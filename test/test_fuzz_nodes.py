@@ -121,7 +121,7 @@ def test_segmentation_node_survives_fuzz(ros, tmp_path):
             good.header.stamp = _stamp(30 + j * 0.01)
             pub.publish(good)
             spin_until(node, lambda: False, 0.01)
-        last = (30, 990_000_000)
+        last = (good.header.stamp.sec, good.header.stamp.nanosec)  # the burst's final frame
         got = lambda: [(m.header.stamp.sec, m.header.stamp.nanosec) for m in masks]  # noqa: E731
         assert spin_until(node, lambda: last in got(), 60, proc), (got(), stop_node(proc))
         assert all(sec >= 30 for sec, _ in got()), f"a bad image produced a mask: {got()}"
