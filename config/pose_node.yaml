@@ -12,8 +12,8 @@ pose_node:
     torch_threads: 0
     estimator.preset: ours
     estimator.num_starts: 20
-    estimator.max_iters: [30, 15, 10, 6, 6]
-    estimator.beam: [8, 3, 3, 1, 1]
+    estimator.max_iters: [30, 20, 15, 10, 10]
+    estimator.beam: [12, 6, 4, 2, 1]
     estimator.codebook_size: 1000
     estimator.min_mask_px: 150
     estimator.track_iters: 6

@@ -49,8 +49,10 @@ class EstimatorConfig:
         levels: decoder levels used, coarse to fine (indices into 20/40/80/160/320).
         max_iters: most iterations per level (ours) / safety cap per level (paper).
         beam: hypotheses optimised together at each level, pruned to the best distinct ones (ours).
-        codebook_size: allocentric rotations whose level-20 crops are precomputed once; the starts
-            are the best of them by Eq. 1 against the mask (ours; 0: ``num_starts`` random rotations).
+        codebook_size: allocentric rotations whose crops are precomputed once; the starts are the
+            best of them by Eq. 1 against the mask (ours; 0: ``num_starts`` random rotations).
+        codebook_level: the level (index) the codebook is scored at; 40 px tells faces apart on small
+            products where 20 px cannot.
         lr_rot: Adam step on q per level (ours).
         lr_trans: Adam step on (x/z, y/z, log z) per level (ours).
         rel_tol: a start stops at a level when its loss has not improved by this fraction ...
@@ -68,9 +70,10 @@ class EstimatorConfig:
     preset: str = "ours"
     num_starts: int = 20
     levels: tuple[int, ...] = (0, 1, 2, 3, 4)
-    max_iters: tuple[int, ...] = (30, 15, 10, 6, 6)
-    beam: tuple[int, ...] = (8, 3, 3, 1, 1)
+    max_iters: tuple[int, ...] = (30, 20, 15, 10, 10)
+    beam: tuple[int, ...] = (12, 6, 4, 2, 1)
     codebook_size: int = 1000
+    codebook_level: int = 1
     lr_rot: tuple[float, ...] = (0.06, 0.03, 0.015, 0.006, 0.003)
     lr_trans: tuple[float, ...] = (0.02, 0.01, 0.005, 0.002, 0.001)
     rel_tol: float = 0.003
@@ -177,31 +180,31 @@ class CoarseToFineEstimator:
 
     @torch.inference_mode()
     def _build_codebook(self) -> tuple[torch.Tensor, torch.Tensor]:
-        """``(R_allo (K, 3, 3), crops (K, C, S, S))``: G's crops for the first level at mid range."""
+        """``(R_allo (K, 3, 3), crops (K, C, S, S))``: G's crops for ``codebook_level`` at mid range."""
         rng = np.random.default_rng(12345)
         R = torch.tensor(random_rotations(self.cfg.codebook_size, rng), dtype=torch.float32)
         near, far = self.dcfg.distance_range_m
         d = torch.full((len(R),), (near + far) / 2)
-        src = min(self.cfg.levels[0] + 1, len(self.dcfg.levels_px) - 1)
+        src = min(self.cfg.codebook_level + 1, len(self.dcfg.levels_px) - 1)
         crops = []
         for i in range(0, len(R), 250):
             with torch.autocast("cpu", dtype=torch.bfloat16):
                 logits = self.G.net(R[i : i + 250], d[i : i + 250], max_level=src)[src]
-            crops.append(torch.softmax(logits.float(), dim=1))
+            crops.append(torch.softmax(logits.float(), dim=1).half())  # half the memory; scored in float
         return R, torch.cat(crops)
 
     @torch.inference_mode()
     def _codebook_starts(self, t_init: np.ndarray, target: torch.Tensor, n: int) -> np.ndarray:
-        """(n, 4) quaternions: the codebook rotations with the lowest Eq. 1 at the first level."""
+        """(n, 4) quaternions: the codebook rotations with the lowest Eq. 1 at ``codebook_level``."""
         from c2f_pose_ros.models.warp import ray_rotation, warp_crops
 
         R_allo, crops = self._codebook
-        lv = self.cfg.levels[0]
+        lv = self.cfg.codebook_level
         src = min(lv + 1, len(self.dcfg.levels_px) - 1)
         t = torch.tensor(t_init[None], dtype=torch.float32)
         losses = []
         for i in range(0, len(crops), 250):
-            c = crops[i : i + 250]
+            c = crops[i : i + 250].float()
             img = warp_crops(c, t.expand(len(c), 3), self.dcfg.level_camera(src), self.dcfg.diameter_m, self.dcfg.fill)
             if src != lv:
                 img = torch.nn.functional.avg_pool2d(img, 2)
@@ -242,7 +245,7 @@ class CoarseToFineEstimator:
 
     def _targets(self, target320: np.ndarray) -> dict[int, tuple[torch.Tensor, np.ndarray]]:
         out = {}
-        for lv in sorted(set(self.cfg.levels) | set(self.cfg.track_levels)):
+        for lv in sorted(set(self.cfg.levels) | set(self.cfg.track_levels) | {self.cfg.codebook_level}):
             lab = downsample_labels(target320, self.num_classes, self.dcfg.levels_px[lv])
             out[lv] = (torch.from_numpy(one_hot(lab, self.num_classes)), lab)
         return out
@@ -313,7 +316,7 @@ class CoarseToFineEstimator:
         else:
             t_init = self._init_translation(target320)
             if self._codebook is not None:
-                q0 = self._codebook_starts(t_init, targets[cfg.levels[0]][0], cfg.num_starts)
+                q0 = self._codebook_starts(t_init, targets[cfg.codebook_level][0], cfg.num_starts)
             else:
                 q0 = self._initial_rotations(cfg.num_starts, rng)
             t0 = np.repeat(t_init[None], len(q0), axis=0)
