@@ -49,6 +49,31 @@ def _plots(rows: list[dict], out: Path, title: str) -> None:
     plt.close(fig)
 
 
+def _tracking_row(name: str, G, n: int) -> str:
+    """Track a drifting sequence (c2f_record_bag's motion model) with ground-truth masks."""
+    from c2f_pose_ros.core.metrics import per_axis_errors, rotation_error_deg
+    from c2f_pose_ros.core.sampling import PickingArea
+    from c2f_pose_ros.rendering.raycast import LabelRenderer
+    from c2f_pose_ros.tools.record_bag import sequence_poses
+
+    product = load_product(name)
+    camera = G.cfg.native_camera
+    renderer = LabelRenderer(product)
+    est = CoarseToFineEstimator(G, EstimatorConfig())
+    S = product.symmetry_transforms()
+    rot, ts, times = [], [], []
+    for i, T in enumerate(sequence_poses(product, n, np.random.default_rng(5), PickingArea())):
+        res = est.estimate(renderer.render_labels(T, camera), camera, track=True)
+        if i == 0:
+            continue  # the first frame is a full estimate
+        e = per_axis_errors(res.T_cam_obj, T, S)
+        rot.append(rotation_error_deg(res.T_cam_obj, T, S))
+        ts.append([e["tx_mm"], e["ty_mm"], e["tz_mm"]])
+        times.append(res.time_s)
+    t = np.mean(ts, axis=0)
+    return f"| {name} | {n - 1} | {np.mean(rot):.2f} | {t[0]:.2f} | {t[1]:.2f} | {t[2]:.2f} | {np.median(times):.3f} |"
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--products", nargs="*", default=list(SHIPPED))
@@ -58,6 +83,7 @@ def main(argv=None) -> int:
     ap.add_argument("--weights-dir", type=Path, default=WEIGHTS_DIR)
     ap.add_argument("--out", type=Path, default=Path("eval_report"))
     ap.add_argument("--threads", type=int, default=0)
+    ap.add_argument("--tracking-frames", type=int, default=0, help="also time tracking mode on a drifting sequence of this many frames")
     args = ap.parse_args(argv)
     if args.threads:
         torch.set_num_threads(args.threads)
@@ -89,6 +115,14 @@ def main(argv=None) -> int:
                     f"| {name} | {case} | {preset} | {cells} | {100 * s['failure_rate_30deg']:.0f}% | {s['adds_recall_10pct']:.2f} | "
                     f"{s['mssd_recall']:.2f} | {s['mspd_recall']:.2f} | {s['iterations_mean']:.0f} | {s['time_s_median']:.2f} |"
                 )
+                print(lines[-1], flush=True)
+    if args.tracking_frames:
+        lines += ["", "## Tracking mode (warm start from the previous pose; first frame estimated from scratch)", "",
+                  "| product | frames | rot deg mean | tx mm | ty mm | tz mm | median s per frame |", "|---|---|---|---|---|---|---|"]
+        for name in args.products:
+            path = args.weights_dir / f"{name}_crop.pt"
+            if path.is_file():
+                lines.append(_tracking_row(name, load_decoder(path), args.tracking_frames))
                 print(lines[-1], flush=True)
     lines += ["", "Errors: mean (std) per axis, degrees and millimetres, symmetric products scored with their symmetries.",
               "Poses: 51 per product in the picking area, half resting on a stable face, half free."]
