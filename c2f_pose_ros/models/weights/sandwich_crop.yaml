@@ -10,10 +10,13 @@ decoder:
   distance_range_m: [0.36, 0.58]
   channels: [256, 128, 96, 64, 32, 16]
   fc_dim: 512
-train: {batch: 16, lr: 0.001, weight_decay: 1.0e-05, optimizer: adamw, momentum: 0.9, ce_weight: 0.1,
-  bf16: true, seed: 0, eval_every_s: 300.0, checkpoint_every_s: 120.0, eval_poses: 48}
-step: 1779
-train_time_s: 1187.9
+train: {batch: 16, lr: 0.0005, weight_decay: 1.0e-05, optimizer: adamw, momentum: 0.9, ce_weight: 0.1,
+  bf16: true, seed: 0, eval_every_s: 400.0, checkpoint_every_s: 120.0, eval_poses: 48, lr_schedule: cosine,
+  lr_final: 5.0e-05}
+step: 2690
+train_time_s: 1901.6
+commands: [c2f_train_decoder --resume /work/main/runs/sandwich_crop.pt --out /work/main/runs/sandwich_crop
+    --budget-min 12 --lr 5e-4 --eval-every-s 400]
 history:
 - step: 389
   train_time_s: 300.1
@@ -39,3 +42,11 @@ history:
   - {level_px: 80, silhouette_iou: 0.9131458749643163, face_iou: 0.845185035812869}
   - {level_px: 160, silhouette_iou: 0.9124742295643792, face_iou: 0.8405296454593759}
   - {level_px: 320, silhouette_iou: 0.9176932948704547, face_iou: 0.8472397250158369}
+- step: 2179
+  train_time_s: 1587.6
+  eval:
+  - {level_px: 20, silhouette_iou: 0.9705882352941176, face_iou: 0.9327464508141078}
+  - {level_px: 40, silhouette_iou: 0.9679709925970691, face_iou: 0.9341185227005359}
+  - {level_px: 80, silhouette_iou: 0.9619797525309336, face_iou: 0.9268091560151572}
+  - {level_px: 160, silhouette_iou: 0.9616943047947775, face_iou: 0.9207771411324212}
+  - {level_px: 320, silhouette_iou: 0.9631735375362775, face_iou: 0.9245276147829391}
