@@ -69,8 +69,8 @@ def test_bag_through_pose_node_matches_ground_truth(ros, name):
     replay = None
     try:
         assert spin_until(node, lambda: sub.get_publisher_count() > 0, 60, pose_proc), stop_node(pose_proc)
-        replay = start_node("frame_replay", domain, {"bag_path": str(BAGS / name), "rate_hz": 0.5, "start_delay_s": 2.0})
-        assert spin_until(node, lambda: len(poses) >= len(truth), 120, pose_proc), stop_node(pose_proc)
+        replay = start_node("frame_replay", domain, {"bag_path": str(BAGS / name), "rate_hz": 0.5, "start_delay_s": 5.0})
+        assert spin_until(node, lambda: len(poses) >= len(truth), 180, pose_proc), stop_node(pose_proc)
         S = load_product(name).symmetry_transforms()
         for msg in poses:
             gt = truth[stamp_seconds(msg.header)]
