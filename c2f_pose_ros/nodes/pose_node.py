@@ -203,6 +203,8 @@ class PoseNode(Node):
             try:
                 result = self._process(msg, info)
             except Exception as exc:  # a bad frame must never stop the node
+                if not self.context.ok():
+                    return  # shutting down: the publishers are gone
                 self.get_logger().warning(f"frame dropped: {exc}", throttle_duration_sec=2.0)
                 self._diagnose(None, msg.header, DiagnosticStatus.ERROR, f"rejected input: {exc}")
             req = self._request

@@ -118,6 +118,8 @@ class SegmentationNode(Node):
             with self._lock:
                 seg, product = self.segmenter, self.product
             labels = seg.segment(rgb)
+            if not self.context.ok():
+                return  # shutting down: the publishers are gone
             self.mask_pub.publish(image_from_array(labels, "mono8", msg.header))
             if self.color_pub.get_subscription_count():
                 a = self.cfg.overlay_alpha
