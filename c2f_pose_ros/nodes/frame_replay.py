@@ -109,10 +109,13 @@ class FrameReplay(Node):
                     gap = 1.0 / self.cfg.rate_hz if self.cfg.rate_hz > 0 else (t_ns - prev_t) * 1e-9 / self.cfg.speed
                     time.sleep(max(0.0, gap - (time.monotonic() - prev_wall)))
                 prev_t, prev_wall = t_ns, time.monotonic()
-                if not self.context.ok():
-                    return  # shutting down: the publishers are gone
-                for topic, msg in msgs:
-                    self._pubs[topic].publish(msg)
+                try:
+                    for topic, msg in msgs:
+                        self._pubs[topic].publish(msg)
+                except Exception:
+                    if not self.context.ok():
+                        return  # shutting down (Ctrl-C): the publishers are gone
+                    raise
                 self.frames += 1
             if not self.cfg.loop:
                 self.get_logger().info(f"end of bag after {self.frames} frames")

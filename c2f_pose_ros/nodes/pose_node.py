@@ -36,7 +36,7 @@ from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimateRes
 from c2f_pose_ros.models.decoder_training import load_decoder
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import camera_from_info, mask_from_image, pose_stamped, product_marker, stamp_seconds
-from c2f_pose_ros.ros.mailbox import LatestSlot
+from c2f_pose_ros.ros.mailbox import FrameWorker
 from c2f_pose_ros.ros.params import ParamSpec, declare_from_config
 from c2f_pose_ros.ros.runtime import run_node, stream_qos
 
@@ -96,9 +96,7 @@ class PoseNode(Node):
         self._load(self.cfg.product)
         self._infos: deque[CameraInfo] = deque(maxlen=50)
         self._pending_mask: Image | None = None
-        self._slot = LatestSlot()
         self._request: dict | None = None
-        self._running = True
 
         qos = stream_qos(self.cfg.mask_reliability, self.cfg.qos_depth)
         inputs = MutuallyExclusiveCallbackGroup()
@@ -109,8 +107,7 @@ class PoseNode(Node):
         self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.create_service(Trigger, "~/estimate", self._on_estimate, callback_group=ReentrantCallbackGroup())
         self.add_on_set_parameters_callback(self._on_params)
-        self._worker = threading.Thread(target=self._work, name="pose_estimation", daemon=True)
-        self._worker.start()
+        self._worker = FrameWorker(self, self._handle, "pose_estimation")
         self.get_logger().info(f"pose_node ready: product={self.cfg.product}, mode={self.cfg.mode}, preset={self.est_cfg.preset}")
 
     # ------------------------------------------------------------------ model
@@ -165,7 +162,7 @@ class PoseNode(Node):
         if self._pending_mask is not None:
             info = self._match_info(stamp_seconds(self._pending_mask.header))
             if info is not None:
-                self._slot.put((self._pending_mask, info))
+                self._worker.put((self._pending_mask, info))
                 self._pending_mask = None
 
     def _on_mask(self, msg: Image) -> None:
@@ -175,7 +172,7 @@ class PoseNode(Node):
         if info is None:
             self._pending_mask = msg  # wait for its camera_info (only the newest mask waits)
             return
-        self._slot.put((msg, info))
+        self._worker.put((msg, info))
 
     def _on_estimate(self, request, response):
         """Estimate on the next mask (in every mode) and answer with the result."""
@@ -193,20 +190,17 @@ class PoseNode(Node):
         return response
 
     # ------------------------------------------------------------------ work
-    def _work(self) -> None:
-        while self._running:
-            item = self._slot.take(timeout=0.2)
-            if item is None:
-                continue
-            msg, info = item
-            result = None
-            try:
-                result = self._process(msg, info)
-            except Exception as exc:  # a bad frame must never stop the node
-                if not self.context.ok():
-                    return  # shutting down: the publishers are gone
-                self.get_logger().warning(f"frame dropped: {exc}", throttle_duration_sec=2.0)
-                self._diagnose(None, msg.header, DiagnosticStatus.ERROR, f"rejected input: {exc}")
+    def _handle(self, item: tuple[Image, CameraInfo]) -> None:
+        msg, info = item
+        result = None
+        try:
+            result = self._process(msg, info)
+        except Exception as exc:  # a bad frame must never stop the node
+            if not self.context.ok():
+                raise  # shutting down: the worker ends quietly
+            self.get_logger().warning(f"frame dropped: {exc}", throttle_duration_sec=2.0)
+            self._diagnose(None, msg.header, DiagnosticStatus.ERROR, f"rejected input: {exc}")
+        finally:
             req = self._request
             if req is not None:
                 self._request = None
@@ -251,7 +245,7 @@ class PoseNode(Node):
 
     def _diagnose(self, res: EstimateResult | None, header, level, message: str) -> None:
         st = DiagnosticStatus(level=level, name="c2f_pose_ros: pose_node", message=message, hardware_id=self.product.name)
-        values = {"frame_id": header.frame_id, "stamp": f"{stamp_seconds(header):.6f}", "dropped_frames": str(self._slot.dropped)}
+        values = {"frame_id": header.frame_id, "stamp": f"{stamp_seconds(header):.6f}", "dropped_frames": str(self._worker.slot.dropped)}
         if res is not None:
             values.update({"loss": f"{res.loss:.5f}", "iou": f"{res.iou:.4f}", "face_iou": f"{res.face_iou:.4f}",
                            "confidence": f"{res.confidence:.4f}", "iterations": str(sum(res.iterations.values())),
@@ -262,8 +256,7 @@ class PoseNode(Node):
         self.diag_pub.publish(arr)
 
     def destroy_node(self):
-        self._running = False
-        self._worker.join(timeout=5.0)
+        self._worker.stop()
         return super().destroy_node()
 
 

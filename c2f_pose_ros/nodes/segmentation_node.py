@@ -25,7 +25,7 @@ from c2f_pose_ros.models.segnet import Segmenter
 from c2f_pose_ros.models.segnet_training import load_segmenter
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import image_from_array, image_to_rgb
-from c2f_pose_ros.ros.mailbox import LatestSlot
+from c2f_pose_ros.ros.mailbox import FrameWorker
 from c2f_pose_ros.ros.params import ParamSpec, declare_from_config
 from c2f_pose_ros.ros.runtime import run_node, stream_qos
 
@@ -75,10 +75,7 @@ class SegmentationNode(Node):
         self.mask_pub = self.create_publisher(Image, "surface_mask", 10)
         self.color_pub = self.create_publisher(Image, "surface_mask/color", 10)
         self.add_on_set_parameters_callback(self._on_params)
-        self._slot = LatestSlot()
-        self._running = True
-        self._worker = threading.Thread(target=self._work, name="segmentation", daemon=True)
-        self._worker.start()
+        self._worker = FrameWorker(self, self._handle, "segmentation")
         self.get_logger().info(f"segmentation_node ready: product={self.product.name}")
 
     def _load(self, product: str) -> None:
@@ -103,33 +100,26 @@ class SegmentationNode(Node):
         return SetParametersResult(successful=True)
 
     def _on_image(self, msg: Image) -> None:
-        self._slot.put(msg)
+        self._worker.put(msg)
 
-    def _work(self) -> None:
-        while self._running:
-            msg = self._slot.take(timeout=0.2)
-            if msg is None:
-                continue
-            try:
-                rgb = image_to_rgb(msg)
-            except ValueError as exc:
-                self.get_logger().warning(f"image rejected: {exc}", throttle_duration_sec=2.0)
-                continue
-            with self._lock:
-                seg, product = self.segmenter, self.product
-            labels = seg.segment(rgb)
-            if not self.context.ok():
-                return  # shutting down: the publishers are gone
-            self.mask_pub.publish(image_from_array(labels, "mono8", msg.header))
-            if self.color_pub.get_subscription_count():
-                a = self.cfg.overlay_alpha
-                color = product.palette[labels].astype(np.float32)
-                over = np.where(labels[..., None] > 0, (1 - a) * rgb + a * color, rgb).astype(np.uint8)
-                self.color_pub.publish(image_from_array(over, "rgb8", msg.header))
+    def _handle(self, msg: Image) -> None:
+        try:
+            rgb = image_to_rgb(msg)
+        except ValueError as exc:
+            self.get_logger().warning(f"image rejected: {exc}", throttle_duration_sec=2.0)
+            return
+        with self._lock:
+            seg, product = self.segmenter, self.product
+        labels = seg.segment(rgb)
+        self.mask_pub.publish(image_from_array(labels, "mono8", msg.header))
+        if self.color_pub.get_subscription_count():
+            a = self.cfg.overlay_alpha
+            color = product.palette[labels].astype(np.float32)
+            over = np.where(labels[..., None] > 0, (1 - a) * rgb + a * color, rgb).astype(np.uint8)
+            self.color_pub.publish(image_from_array(over, "rgb8", msg.header))
 
     def destroy_node(self):
-        self._running = False
-        self._worker.join(timeout=5.0)
+        self._worker.stop()
         return super().destroy_node()
 
 

@@ -26,3 +26,37 @@ class LatestSlot:
                 self._cv.wait(timeout)
             item, self._item = self._item, None
             return item
+
+
+class FrameWorker:
+    """A thread that hands the latest item of a :class:`LatestSlot` to ``handle``, off the executor.
+
+    An exception from ``handle`` is logged and the worker goes on with the next item (a bad frame
+    never stops a node), except once the node's context has shut down (Ctrl-C while a frame is in
+    flight: the publishers are gone), when the worker ends quietly.
+    """
+
+    def __init__(self, node, handle, name: str) -> None:
+        self.slot = LatestSlot()
+        self._node, self._handle, self._running = node, handle, True
+        self._thread = threading.Thread(target=self._run, name=name, daemon=True)
+        self._thread.start()
+
+    def put(self, item) -> None:
+        self.slot.put(item)
+
+    def _run(self) -> None:
+        while self._running:
+            item = self.slot.take(timeout=0.2)
+            if item is None:
+                continue
+            try:
+                self._handle(item)
+            except Exception as exc:
+                if not self._running or not self._node.context.ok():
+                    return
+                self._node.get_logger().error(f"{self._thread.name}: {type(exc).__name__}: {exc}", throttle_duration_sec=2.0)
+
+    def stop(self, timeout_s: float = 5.0) -> None:
+        self._running = False
+        self._thread.join(timeout=timeout_s)
