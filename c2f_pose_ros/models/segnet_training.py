@@ -36,6 +36,7 @@ class SegTrainConfig:
     lr_schedule: str = "cosine"
     weight_decay: float = 1e-4
     dice_weight: float = 0.5
+    fg_weight: float = 5.0
     pool_size: int = 384
     refresh_per_step: int = 2
     bf16: bool = True
@@ -58,10 +59,20 @@ def render_frames(product: Product, cam: PinholeCamera, n: int, rng: np.random.G
     return np.stack([f.rgb for f in frames]), np.stack([f.labels for f in frames])
 
 
-def seg_loss(logits: torch.Tensor, labels: torch.Tensor, dice_weight: float) -> torch.Tensor:
-    """Cross-entropy + ``dice_weight`` x soft Dice over the classes present in the batch."""
+def seg_loss(logits: torch.Tensor, labels: torch.Tensor, dice_weight: float, fg_weight: float = 1.0) -> torch.Tensor:
+    """Cross-entropy (surface classes weighted ``fg_weight`` against background) + ``dice_weight`` x soft Dice.
+
+    The product covers ~7% of the pixels: with unweighted cross-entropy the network first collapses
+    to "all background" and stays there for hundreds of steps (measured: 0 foreground pixels after
+    380 steps); ``fg_weight = 5`` gets 92% of the foreground right in 80 steps of the same overfit test.
+
+    Args:
+        logits: (B, C, S, S); labels: (B, S, S) int64 class ids.
+    """
     logits = logits.float()
-    ce = F.cross_entropy(logits, labels)
+    weight = torch.full((logits.shape[1],), float(fg_weight), device=logits.device)
+    weight[0] = 1.0
+    ce = F.cross_entropy(logits, labels, weight=weight)
     p = torch.softmax(logits, dim=1)
     oh = F.one_hot(labels, logits.shape[1]).permute(0, 3, 1, 2).float()
     inter = (p * oh).sum(dim=(0, 2, 3))
@@ -155,7 +166,7 @@ def train_segmenter(
         net.train()
         with torch.autocast("cpu", dtype=torch.bfloat16, enabled=train.bf16):
             logits = net(x)
-        loss = seg_loss(logits, y, train.dice_weight)
+        loss = seg_loss(logits, y, train.dice_weight, train.fg_weight)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
