@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from shapely.geometry import Point, Polygon
-from shapely.ops import unary_union
+from shapely.ops import nearest_points, unary_union
 
 from c2f_pose_ros.core.camera import PinholeCamera
 from c2f_pose_ros.core.geometry import look_at_rotation
@@ -118,18 +118,31 @@ def planar_faces(product: Product, min_area_m2: float = 1e-5) -> list[Face]:
     return sorted((f for f in faces if f.area_m2 >= min_area_m2), key=lambda f: -f.area_m2)
 
 
-def suction_point(face: Face, com_obj: np.ndarray, inset_m: float) -> np.ndarray | None:
-    """Object-frame point on ``face`` nearest the centre of mass, ``inset_m`` inside its outline; None if none."""
+def suction_candidates(face: Face, com_obj: np.ndarray, inset_m: float) -> list[np.ndarray]:
+    """Object-frame points on ``face`` at least ``inset_m`` inside its outline, nearest the centre of mass first.
+
+    The first is the point nearest the projected centre of mass; the others (the shrunk
+    outline's centroid and corners) are the fall-backs a planner tries when the first one
+    does not work (a tilted tool whose flange would touch the table).
+    """
     inner = face.outline.buffer(-inset_m)
     if inner.is_empty:
-        return None
+        return []
+    if inner.geom_type != "Polygon":
+        inner = max(inner.geoms, key=lambda g: g.area)
     com_uv = face.axes_obj @ (np.asarray(com_obj) - face.origin_obj)
     p = Point(*com_uv)
-    if not inner.contains(p):
-        from shapely.ops import nearest_points
+    first = p if inner.contains(p) else nearest_points(inner, p)[0]
+    pts = [np.array([first.x, first.y]), np.array(inner.centroid.coords[0])]
+    pts += [np.array(c) for c in inner.exterior.coords[:-1]]
+    pts.sort(key=lambda uv: float(np.linalg.norm(uv - com_uv)))
+    return [face.origin_obj + face.axes_obj.T @ uv for uv in pts]
 
-        p = nearest_points(inner, p)[0]
-    return face.origin_obj + face.axes_obj.T @ np.array([p.x, p.y])
+
+def suction_point(face: Face, com_obj: np.ndarray, inset_m: float) -> np.ndarray | None:
+    """Object-frame point on ``face`` nearest the centre of mass, ``inset_m`` inside its outline; None if none."""
+    pts = suction_candidates(face, com_obj, inset_m)
+    return pts[0] if pts else None
 
 
 def analyze_faces(
@@ -157,7 +170,7 @@ def analyze_faces(
     hits = MeshRaycaster(product.mesh).cast(T_cam_obj, camera)
     counts = np.bincount(hits.face[hits.mask], minlength=len(product.mesh.faces))
     R = T_cam_obj[:3, :3]
-    com = np.asarray(product.mesh.center_mass if product.mesh.is_volume else product.mesh.centroid)
+    com = product.center_of_mass_m
     inset = cup_radius_m + product.suction.edge_margin_m
     out = []
     for face in planar_faces(product):
@@ -171,7 +184,7 @@ def analyze_faces(
         point = None
         if face.class_id not in product.suction.graspable_classes:
             reason = "not graspable"
-        elif n_cam @ up < 0:
+        elif n_cam @ up < -1e-3:  # a vertical face (0 up to rounding) is not facing the table
             reason = "facing the table"
         elif tilt > max_tilt_deg:
             reason = "too steep"

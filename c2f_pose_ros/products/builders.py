@@ -159,6 +159,7 @@ def build_sandwich() -> Product:
         classes=(*PRISM_CLASSES, SurfaceClass(6, "flap", YELLOW, "plastic")),
         front_class=1,
         resting_classes=(1, 2, 3, 4, 5),
+        display_class=3,
         suction=SuctionSpec(graspable_classes=(1, 2, 3, 4, 5), edge_margin_m=0.012, mass_kg=0.18),
         description="Triangular sandwich pack (CSP-like), 170 x 85 x 62 mm, film flap on the ridge.",
     )
@@ -183,6 +184,7 @@ def build_riceball() -> Product:
         classes=PRISM_CLASSES,
         front_class=1,
         resting_classes=(1, 2, 3),
+        display_class=3,
         suction=SuctionSpec(graspable_classes=(1, 2), edge_margin_m=0.012, mass_kg=0.11),
         description="Triangular rice ball (onigiri) in film, 100 x 92 x 36 mm with 16 mm corner radius.",
     )
@@ -216,6 +218,7 @@ def build_cupsoup() -> Product:
         ),
         front_class=3,
         resting_classes=(2, 1),
+        display_class=2,
         suction=SuctionSpec(graspable_classes=(1, 2), edge_margin_m=0.010, mass_kg=0.04),
         description="Cup soup: tapered cup 68/90 mm x 80 mm with a foil lid and a 110 deg label panel.",
     )
@@ -246,7 +249,8 @@ def build_lunchbox() -> Product:
         ),
         front_class=1,
         symmetries=(Symmetry("discrete", (0.0, 1.0, 0.0), 180.0),),
-        resting_classes=(5, 1),
+        resting_classes=(5, 1, 3),  # also stands on a long side (146 mm tall, 55 mm deep)
+        display_class=5,
         suction=SuctionSpec(graspable_classes=(1, 3, 5), edge_margin_m=0.015, mass_kg=0.45),
         description="Lunchbox (bento) with lid, 196 x 55 x 146 mm overall; 2-fold symmetric about +y.",
     )

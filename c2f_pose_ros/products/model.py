@@ -89,6 +89,8 @@ class Product:
         front_class: class id of the front (label/barcode) face.
         symmetries: symmetries of the labelled appearance.
         resting_classes: classes the product can stably rest on.
+        display_class: the resting class it stands on when displayed on the shelf, front facing
+            the aisle (0: the first resting class perpendicular to the front, else the one opposite it).
         suction: grasp metadata.
         description: free text.
         root: folder the product was loaded from (None when built in memory).
@@ -101,6 +103,7 @@ class Product:
     front_class: int
     symmetries: tuple[Symmetry, ...] = ()
     resting_classes: tuple[int, ...] = ()
+    display_class: int = 0
     suction: SuctionSpec = field(default_factory=lambda: SuctionSpec(graspable_classes=()))
     description: str = ""
     root: Path | None = None
@@ -120,6 +123,19 @@ class Product:
         for cid in (self.front_class, *self.resting_classes, *self.suction.graspable_classes):
             if cid not in ids:
                 raise ValueError(f"product {self.name!r}: unknown class id {cid}")
+        if self.display_class and self.display_class not in self.resting_classes:
+            raise ValueError(f"product {self.name!r}: display_class {self.display_class} is not a resting class {self.resting_classes}")
+
+    @property
+    def display_rest_class(self) -> int:
+        """The resting class the product stands on when displayed (see ``display_class``); 0 if it has none."""
+        if self.display_class:
+            return self.display_class
+        front = self.support_normal(self.front_class)
+        dots = [(c, float(self.support_normal(c) @ front)) for c in self.resting_classes if c != self.front_class]
+        side = [c for c, d in dots if abs(d) < 0.2]
+        opposite = [c for c, d in dots if d < -0.9]
+        return (side or opposite or [0])[0]
 
     # ------------------------------------------------------------------ classes
     @property
@@ -173,6 +189,12 @@ class Product:
         out = np.zeros(self.num_classes)
         np.add.at(out, self.face_labels, self.mesh.area_faces)
         return out
+
+    @property
+    def center_of_mass_m(self) -> np.ndarray:
+        """(3,) centre of mass (uniform density; the centroid for a non-watertight mesh), object frame."""
+        m = self.mesh
+        return np.asarray(m.center_mass if m.is_volume else m.centroid, dtype=np.float64)
 
     def support_normal(self, class_id: int) -> np.ndarray:
         """(3,) outward normal of the largest planar patch of a class, object frame.
@@ -232,6 +254,7 @@ class Product:
             "front_class": self.front_class,
             "symmetries": [{"kind": s.kind, "axis": list(s.axis), "angle_deg": s.angle_deg} for s in self.symmetries],
             "resting_classes": list(self.resting_classes),
+            **({"display_class": self.display_class} if self.display_class else {}),
             "dimensions_m": [round(float(v), 6) for v in self.extents_m],
             "suction": {
                 "graspable_classes": list(self.suction.graspable_classes),
@@ -283,6 +306,7 @@ def load_product_folder(folder: str | Path) -> Product:
         front_class=int(meta["front_class"]),
         symmetries=sym,
         resting_classes=tuple(int(v) for v in meta.get("resting_classes", [])),
+        display_class=int(meta.get("display_class", 0)),
         suction=SuctionSpec(
             graspable_classes=tuple(int(v) for v in suction.get("graspable_classes", [])),
             edge_margin_m=float(suction.get("edge_margin_m", 0.012)),

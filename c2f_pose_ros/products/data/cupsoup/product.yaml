@@ -22,6 +22,7 @@ classes:
 front_class: 3
 symmetries: []
 resting_classes: [2, 1]
+display_class: 2
 dimensions_m: [0.093911, 0.083, 0.093911]
 suction:
   graspable_classes: [1, 2]

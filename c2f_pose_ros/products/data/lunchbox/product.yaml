@@ -28,7 +28,8 @@ symmetries:
 - kind: discrete
   axis: [0.0, 1.0, 0.0]
   angle_deg: 180.0
-resting_classes: [5, 1]
+resting_classes: [5, 1, 3]
+display_class: 5
 dimensions_m: [0.196, 0.055, 0.146]
 suction:
   graspable_classes: [1, 3, 5]

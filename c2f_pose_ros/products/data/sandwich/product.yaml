@@ -30,6 +30,7 @@ classes:
 front_class: 1
 symmetries: []
 resting_classes: [1, 2, 3, 4, 5]
+display_class: 3
 dimensions_m: [0.17, 0.099, 0.062]
 suction:
   graspable_classes: [1, 2, 3, 4, 5]
