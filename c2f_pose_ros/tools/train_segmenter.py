@@ -16,7 +16,9 @@ import sys
 from pathlib import Path
 
 from c2f_pose_ros.models.checkpoint import load_checkpoint
+from c2f_pose_ros.models.segnet import SegNetConfig
 from c2f_pose_ros.models.segnet_training import SegTrainConfig, train_segmenter
+from c2f_pose_ros.products import load_product
 from c2f_pose_ros.tools.training_cli import export, prepare
 
 
@@ -32,6 +34,7 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--eval-every-s", type=float, default=300.0)
     ap.add_argument("--threads", type=int, default=0)
+    ap.add_argument("--input-px", type=int, default=SegNetConfig.input_px, help="network input side (new runs only)")
     args = ap.parse_args(argv)
     out = prepare(args)
     if args.export is not None:
@@ -40,7 +43,11 @@ def main(argv=None) -> int:
         ap.error("--product is required unless --resume or --export is given")
     product = args.product or load_checkpoint(args.resume)[1]["segnet"]["product"]
     train = SegTrainConfig(batch=args.batch, lr=args.lr, seed=args.seed, eval_every_s=args.eval_every_s)
-    path = train_segmenter(product, out.with_suffix(".pt"), args.budget_min * 60, resume=args.resume, train=train,
+    net_cfg = None
+    if args.resume is None:
+        p = load_product(product)
+        net_cfg = SegNetConfig(product=p.name, num_classes=p.num_classes, input_px=args.input_px)
+    path = train_segmenter(product, out.with_suffix(".pt"), args.budget_min * 60, resume=args.resume, train=train, net_cfg=net_cfg,
                            progress=sys.stderr.isatty(), log=lambda m: print(m, flush=True),
                            command="c2f_train_segmenter " + " ".join(sys.argv[1:] if argv is None else argv))
     print(f"saved {path}")
