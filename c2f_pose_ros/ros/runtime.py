@@ -29,6 +29,8 @@ def run_node(node_factory, args=None, threads: int = 2) -> None:
         node = node_factory()
         executor = MultiThreadedExecutor(num_threads=threads)
         executor.add_node(node)
+        for extra in getattr(node, "extra_nodes", []):  # e.g. the grasp node's in-process frame replay
+            executor.add_node(extra)
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass

@@ -1,0 +1,150 @@
+"""The pick-and-place plan, the re-grasp search, the safety checks and the simulated cell."""
+
+import numpy as np
+import pytest
+
+from c2f_pose_ros.core.camera import PinholeCamera
+from c2f_pose_ros.core.geometry import invert_transform, make_transform
+from c2f_pose_ros.grasping.backend import SafetyViolation
+from c2f_pose_ros.grasping.cell import CellConfig
+from c2f_pose_ros.grasping.executor import PlanExecutor
+from c2f_pose_ros.grasping.faces import planar_faces
+from c2f_pose_ros.grasping.plan import PlanningError, display_pose, plan_pick_and_place, regrasp_routes, resting_pose
+from c2f_pose_ros.grasping.robot import SafetyLimits, UR5eKinematics, transform_from_ur_pose, ur_pose_from_transform
+from c2f_pose_ros.grasping.sim import SimArm, SimWorld, simulate_pick_and_place
+from c2f_pose_ros.products import load_product
+
+CELL = CellConfig()
+CAM = PinholeCamera.realsense_d435_color()
+
+
+def _plan(product, T):
+    return plan_pick_and_place(product, T, CELL, T_cam_obj=invert_transform(CELL.T_base_cam) @ T, camera=CAM)
+
+
+def test_ur_pose_round_trip_and_ik_matches_fk():
+    rng = np.random.default_rng(0)
+    kin = UR5eKinematics(CELL.T_flange_tcp)
+    for _ in range(20):
+        q = rng.uniform(-2.5, 2.5, 6)
+        q[2] = rng.uniform(-2.5, 2.5)
+        T = kin.fk(q)
+        np.testing.assert_allclose(transform_from_ur_pose(ur_pose_from_transform(T)), T, atol=1e-9)
+        q2 = kin.ik(T, q)
+        assert q2 is not None
+        np.testing.assert_allclose(kin.fk(q2), T, atol=1e-6)
+        np.testing.assert_allclose(q2, q, atol=1e-5)  # the closest solution is the one we came from
+
+
+def test_safety_limits_reject_what_is_outside():
+    lim = SafetyLimits()
+    inside = make_transform(np.eye(3), (0.4, 0.0, 0.2))
+    assert lim.tcp_violation(inside) == ""
+    assert "outside the workspace" in lim.tcp_violation(make_transform(np.eye(3), (2.0, 0.0, 0.2)))
+    assert "below the table" in lim.tcp_violation(make_transform(np.eye(3), (0.4, 0.0, 0.001)))
+    assert "speed" in lim.linear_violation(0.5, 0.1)
+    assert "acceleration" in lim.joint_violation(0.5, 10.0)
+    with pytest.raises(ValueError, match="half of what ur_rtde allows"):
+        SafetyLimits(max_linear_speed_m_s=2.0)
+
+
+@pytest.mark.parametrize("name,rest,regrasps", [("sandwich", "back", 0), ("sandwich", "front", 1), ("riceball", "front", 1),
+                                                ("cupsoup", "bottom", 0), ("lunchbox", "lid", 1)])
+def test_routes_and_plans_for_resting_products(name, rest, regrasps):
+    p = load_product(name)
+    T = resting_pose(p, p.class_id(rest), CELL.picking_area_xy_m, 0.4, CELL.limits.table_z_m)
+    plan = _plan(p, T)
+    assert plan.regrasps == regrasps
+    # The last grasp can display the product; every linear target is inside the limits.
+    assert display_pose(p, CELL, plan.grasps[-1].face) is not None
+    for s in plan.steps:
+        if s.kind == "movel":
+            assert CELL.limits.tcp_violation(s.T_base_tcp) == "" and s.speed <= CELL.limits.max_linear_speed_m_s
+
+
+def test_the_paper_sandwich_case_back_then_front():
+    p = load_product("sandwich")
+    back = next(f for f in planar_faces(p) if f.class_id == p.class_id("back"))
+    routes = regrasp_routes(p, CELL, back)
+    assert routes and len(routes[0]) == 1 and routes[0][0][1].class_id == p.class_id("front")
+
+
+def test_a_product_out_of_reach_gets_no_plan():
+    p = load_product("lunchbox")
+    T = resting_pose(p, p.class_id("bottom"), (1.5, 0.0), 0.0, 0.0)
+    with pytest.raises(PlanningError):
+        _plan(p, T)
+
+
+def test_an_upside_down_cup_soup_is_reported_not_attempted():
+    p = load_product("cupsoup")
+    T = resting_pose(p, p.class_id("lid"), CELL.picking_area_xy_m, 0.0, 0.0)
+    with pytest.raises(PlanningError):
+        _plan(p, T)
+
+
+@pytest.mark.parametrize("name,rest", [("sandwich", "front"), ("lunchbox", "bottom"), ("riceball", "back")])
+def test_simulated_episode_places_the_product_front_out(name, rest):
+    p = load_product(name)
+    T = resting_pose(p, p.class_id(rest), CELL.picking_area_xy_m, 1.1, 0.0)
+    r = simulate_pick_and_place(p, T, CELL, CAM)
+    assert r.planned and r.first_grasp_ok and r.placed_ok, r.state
+    assert r.position_error_m < 0.005 and r.front_error_deg < 2.0
+
+
+def test_a_wrong_pose_fails_the_seal_and_aborts_cleanly_after_one_retry():
+    p = load_product("lunchbox")
+    T_true = resting_pose(p, p.class_id("bottom"), CELL.picking_area_xy_m, 0.0, 0.0)
+    T_est = T_true.copy()
+    T_est[2, 3] += 0.03  # 3 cm too high: the cup stops short of the lid
+    plan = _plan(p, T_est)
+    arm = SimArm(CELL, SimWorld(p, T_true, CELL))
+    report = PlanExecutor(arm, grasp_retries=1).run(plan)
+    assert not report.ok and "no vacuum" in report.state
+    assert sum("retrying" in s for s in report.log) == 1
+    assert arm.suction is False and arm.world.T_tcp_obj is None
+    # It ended backed off at the pre-grasp pose, above the product.
+    assert arm.tcp_pose()[2, 3] > T_est[2, 3]
+
+
+def test_abort_stops_the_plan_and_keeps_a_held_product():
+    p = load_product("sandwich")
+    T = resting_pose(p, p.class_id("back"), CELL.picking_area_xy_m, 0.0, 0.0)
+    plan = _plan(p, T)
+    arm = SimArm(CELL, SimWorld(p, T, CELL))
+    ex = PlanExecutor(arm)
+    ex.on_state = lambda s: ex.abort() if s.startswith("shelf") else None
+    report = ex.run(plan)
+    assert not report.ok and report.state.endswith("aborted")
+    assert arm.vacuum_ok()  # still holding: an abort never drops the product
+    assert arm.commands[-1] == ("stop",)
+
+
+def test_a_protective_stop_ends_the_plan_without_further_motion():
+    p = load_product("sandwich")
+    T = resting_pose(p, p.class_id("back"), CELL.picking_area_xy_m, 0.0, 0.0)
+    plan = _plan(p, T)
+    arm = SimArm(CELL, SimWorld(p, T, CELL))
+    marks = []
+
+    def on_state(text):
+        if text.endswith(": lift"):  # the controller goes into a protective stop as the lift starts
+            arm.protective_stop = True
+            marks.append(len(arm.commands))
+
+    report = PlanExecutor(arm, on_state=on_state).run(plan)
+    assert not report.ok and "protective stop" in report.state
+    assert marks and [c for c in arm.commands[marks[0]:] if c[0] in ("movel", "movej")] == []
+
+
+def test_no_command_outside_the_limits_is_ever_sent():
+    arm = SimArm(CELL)
+    out = make_transform(np.eye(3), (0.4, 0.0, -0.1))  # under the table
+    with pytest.raises(SafetyViolation):
+        arm.move_l(out, 0.1, 0.5)
+    ok = arm.tcp_pose()
+    with pytest.raises(SafetyViolation):
+        arm.move_l(ok, 2.0, 0.5)  # too fast
+    with pytest.raises(SafetyViolation):
+        arm.move_j(np.array([0, -1.57, 4.0, 0, 0, 0]), 0.5, 0.5)  # elbow past its limit
+    assert arm.commands == []
