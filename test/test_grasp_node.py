@@ -1,7 +1,6 @@
 """grasp_node as a real process over real DDS, on the simulated UR5e: pick-and-place, refusals, abort."""
 
 import pytest
-import rclpy
 from geometry_msgs.msg import PoseStamped
 from ros_harness import ros_test_node, spin_until, start_node, stop_node
 from sensor_msgs.msg import CameraInfo

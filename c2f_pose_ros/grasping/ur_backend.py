@@ -19,6 +19,11 @@ from c2f_pose_ros.grasping.backend import MoveResult, check_move_j, check_move_l
 from c2f_pose_ros.grasping.cell import CellConfig
 from c2f_pose_ros.grasping.robot import UR5eKinematics, transform_from_ur_pose, ur_pose_from_transform
 
+# What the receive interface subscribes to (ur_rtde's default is every variable at 500 Hz).
+RECEIVE_VARIABLES = ("timestamp", "actual_q", "actual_TCP_pose", "robot_mode", "safety_mode", "safety_status_bits",
+                     "robot_status_bits", "runtime_state", "actual_digital_input_bits", "actual_digital_output_bits",
+                     "standard_analog_input0", "standard_analog_input1")
+
 
 @dataclass(frozen=True)
 class VacuumSensor:
@@ -54,7 +59,7 @@ class URRtdeBackend:
         import rtde_io
         import rtde_receive
 
-        self.recv = rtde_receive.RTDEReceiveInterface(self.ip)
+        self.recv = rtde_receive.RTDEReceiveInterface(self.ip, -1.0, list(RECEIVE_VARIABLES))
         self.ctrl = rtde_control.RTDEControlInterface(self.ip)
         self.io = rtde_io.RTDEIOInterface(self.ip)
         self._require(self.ctrl.setTcp(list(self.cell.tcp_offset)), "setTcp")
@@ -68,20 +73,20 @@ class URRtdeBackend:
         if self.ctrl is None:
             self.connect()
             return
+        ifaces = (self.recv, self.ctrl, self.io)
         for k in range(self.reconnect_tries + 1):
-            if self.ctrl.isConnected() and self.recv.isConnected():
+            if all(i.isConnected() for i in ifaces):
                 return
             if k == self.reconnect_tries:
                 break
             self.log(f"UR connection lost, reconnecting ({k + 1}/{self.reconnect_tries})")
             time.sleep(0.5 * 2**k)
-            try:
-                if not self.recv.isConnected():
-                    self.recv.reconnect()
-                if not self.ctrl.isConnected():
-                    self.ctrl.reconnect()
-            except Exception as exc:  # the controller may still be away
-                self.log(f"reconnect failed: {exc}")
+            for iface in ifaces:
+                try:
+                    if not iface.isConnected():
+                        iface.reconnect()
+                except Exception as exc:  # the controller may still be away
+                    self.log(f"reconnect failed: {exc}")
         raise ConnectionError(f"no connection to the UR controller at {self.ip}")
 
     def status(self) -> str:
@@ -120,6 +125,8 @@ class URRtdeBackend:
         if why := self.status():
             return MoveResult(False, why)
         if not start():
+            if not (self.ctrl.isConnected() and self.recv.isConnected()) or self.status():
+                return MoveResult(False, f"connection lost: the move was not sent ({self.status() or 'reconnecting'})")
             return MoveResult(False, "the controller rejected the move")
         deadline = time.monotonic() + self.move_timeout_s
         time.sleep(0.02)

@@ -16,7 +16,9 @@ import yaml
 def node_parameters() -> dict[str, dict]:
     """``{node_name: {parameter: default}}`` for every node, from the dataclasses and spec tables."""
     from c2f_pose_ros.estimation.estimator import EstimatorConfig
-    from c2f_pose_ros.nodes import frame_replay, segmentation_node
+    from c2f_pose_ros.grasping.cell import CellConfig
+    from c2f_pose_ros.grasping.robot import SafetyLimits
+    from c2f_pose_ros.nodes import frame_replay, grasp_node, segmentation_node
     from c2f_pose_ros.nodes.pose_node import ESTIMATOR_SPECS, NODE_SPECS, PoseNodeConfig
 
     def values(cfg, specs, prefix=""):
@@ -31,15 +33,20 @@ def node_parameters() -> dict[str, dict]:
         "segmentation_node": values(segmentation_node.SegmentationNodeConfig(), segmentation_node.SPECS),
         "pose_node": {**values(PoseNodeConfig(), NODE_SPECS), **values(EstimatorConfig(), ESTIMATOR_SPECS, "estimator.")},
         "frame_replay": values(frame_replay.ReplayConfig(), frame_replay.SPECS),
+        "grasp_node": {**values(grasp_node.GraspNodeConfig(), grasp_node.NODE_SPECS),
+                       **values(CellConfig(), grasp_node.CELL_SPECS, "cell."),
+                       **values(SafetyLimits(), grasp_node.LIMIT_SPECS, "limits.")},
     }
 
 
 def node_specs() -> dict[str, dict]:
     """``{node_name: {parameter: ParamSpec}}`` matching :func:`node_parameters`."""
-    from c2f_pose_ros.nodes import frame_replay, segmentation_node
+    from c2f_pose_ros.nodes import frame_replay, grasp_node, segmentation_node
     from c2f_pose_ros.nodes.pose_node import ESTIMATOR_SPECS, NODE_SPECS
 
     return {
+        "grasp_node": {**grasp_node.NODE_SPECS, **{f"cell.{k}": v for k, v in grasp_node.CELL_SPECS.items()},
+                       **{f"limits.{k}": v for k, v in grasp_node.LIMIT_SPECS.items()}},
         "segmentation_node": segmentation_node.SPECS,
         "pose_node": {**NODE_SPECS, **{f"estimator.{k}": v for k, v in ESTIMATOR_SPECS.items()}},
         "frame_replay": frame_replay.SPECS,

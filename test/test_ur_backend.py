@@ -1,0 +1,160 @@
+"""The ur_rtde backend: the unmodified ur_rtde client against the fake UR controller on 127.0.0.1."""
+
+import threading
+import time
+
+import numpy as np
+import pytest
+from fake_ur_controller import FakeURProcess
+
+from c2f_pose_ros.core.camera import PinholeCamera
+from c2f_pose_ros.core.geometry import invert_transform, make_transform
+from c2f_pose_ros.grasping.backend import SafetyViolation
+from c2f_pose_ros.grasping.cell import CellConfig
+from c2f_pose_ros.grasping.executor import PlanExecutor
+from c2f_pose_ros.grasping.plan import plan_pick_and_place, resting_pose
+from c2f_pose_ros.grasping.robot import transform_from_ur_pose
+from c2f_pose_ros.grasping.ur_backend import URRtdeBackend
+from c2f_pose_ros.products import load_product
+
+CELL = CellConfig()
+CAM = PinholeCamera.realsense_d435_color()
+
+
+@pytest.fixture
+def fake():
+    f = FakeURProcess(q0=list(CELL.home_joints_rad), time_scale=25.0)
+    yield f
+    f.stop()
+
+
+@pytest.fixture
+def robot(fake):
+    be = URRtdeBackend("127.0.0.1", CELL, suction_output=0, move_timeout_s=20.0, log=lambda m: None)
+    be.connect()
+    yield be
+    be.close()
+
+
+def _plan(name="sandwich", rest="back"):
+    p = load_product(name)
+    T = resting_pose(p, p.class_id(rest), CELL.picking_area_xy_m, 0.3, 0.0)
+    return plan_pick_and_place(p, T, CELL, T_cam_obj=invert_transform(CELL.T_base_cam) @ T, camera=CAM)
+
+
+def _within_limits(moves):
+    lim = CELL.limits
+    for kind, target, speed, acc in moves:
+        if kind == "movel":
+            assert lim.tcp_violation(transform_from_ur_pose(target)) == "" and lim.linear_violation(speed, acc) == ""
+        else:
+            assert lim.joint_violation(speed, acc) == ""
+
+
+def test_full_pick_and_place(fake, robot):
+    plan = _plan()
+    report = PlanExecutor(robot).run(plan)
+    assert report.ok, report.state
+    st = fake.state()
+    n_moves = sum(s.kind in ("movel", "movej") for s in plan.steps)
+    assert len(st["moves"]) == n_moves
+    _within_limits(st["moves"])
+    assert st["digital_outputs"] == 0  # released at the shelf
+    np.testing.assert_allclose(st["q"], CELL.home_joints_rad, atol=1e-6)  # ended at home
+    np.testing.assert_allclose(st["tcp"], CELL.T_flange_tcp, atol=1e-9)  # setTcp reached the controller
+    assert st["payload"][0] == pytest.approx(CELL.tool_mass_kg)
+
+
+def test_vacuum_failure_retries_then_aborts_cleanly(fake, robot):
+    fake.set_vacuum("never")
+    report = PlanExecutor(robot, grasp_retries=1).run(_plan())
+    assert not report.ok and "no vacuum" in report.state
+    assert sum("retrying" in s for s in report.log) == 1
+    st = fake.state()
+    assert st["digital_outputs"] == 0  # suction off
+    assert robot.tcp_pose()[2, 3] > 0.05  # backed off above the product
+
+
+def _run_async(executor, plan):
+    out = {}
+    t = threading.Thread(target=lambda: out.setdefault("report", executor.run(plan)))
+    t.start()
+    return t, out
+
+
+def _wait_moving(fake, timeout_s=10.0):
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        if fake.state()["moving"]:
+            return True
+        time.sleep(0.005)
+    return False
+
+
+def test_protective_stop_mid_move_stops_and_reports(fake, robot):
+    t, out = _run_async(PlanExecutor(robot), _plan())
+    assert _wait_moving(fake)
+    n = len(fake.inject_protective_stop()["moves"])
+    t.join(timeout=20)
+    report = out["report"]
+    assert not report.ok and "protective stop" in report.state
+    assert len(fake.state()["moves"]) == n  # no further motion
+
+
+def test_abort_mid_plan_sends_stop(fake, robot):
+    ex = PlanExecutor(robot)
+    t, out = _run_async(ex, _plan())
+    assert _wait_moving(fake)
+    ex.abort()
+    t.join(timeout=20)
+    assert not out["report"].ok and out["report"].state.endswith("aborted")
+    st = fake.state()
+    assert 33 in st["commands"] and not st["moving"]  # stopL reached the controller
+
+
+def _lost_connection_scenario(queue) -> None:
+    """Runs in a child process: ur_rtde's own reconnect threads may crash the process at exit
+    after a dropped connection, which must not take the test runner with it."""
+    import os
+
+    fake = FakeURProcess(q0=list(CELL.home_joints_rad), time_scale=25.0)
+    robot = URRtdeBackend("127.0.0.1", CELL, move_timeout_s=20.0, reconnect_tries=1, log=lambda m: None)
+    robot.connect()
+    t, out = _run_async(PlanExecutor(robot), _plan())
+    moving = _wait_moving(fake)
+    n = len(fake.drop_connections()["moves"])
+    t.join(timeout=30)
+    time.sleep(0.5)
+    queue.put({"moving": moving, "ok": out["report"].ok, "state": out["report"].state,
+               "moves_at_drop": n, "moves_after": len(fake.state()["moves"])})
+    fake.stop()
+    os._exit(0)
+
+
+def test_lost_connection_mid_move_fails_cleanly_without_further_motion():
+    import multiprocessing as mp
+
+    ctx = mp.get_context("spawn")
+    q = ctx.Queue()
+    proc = ctx.Process(target=_lost_connection_scenario, args=(q,))
+    proc.start()
+    try:
+        res = q.get(timeout=60)
+    except Exception:
+        proc.kill()
+        raise AssertionError(f"the scenario did not report (exit code {proc.exitcode})")
+    proc.join(timeout=10)
+    assert res["moving"]
+    assert not res["ok"] and ("connection" in res["state"] or "rejected" in res["state"] or "robot error" in res["state"]), res
+    assert res["moves_after"] == res["moves_at_drop"]  # nothing more was sent after the drop
+
+
+def test_unsafe_commands_never_reach_the_controller(fake, robot):
+    below_table = make_transform(np.eye(3), (0.4, 0.0, -0.2))
+    with pytest.raises(SafetyViolation):
+        robot.move_l(below_table, 0.05, 0.5)
+    with pytest.raises(SafetyViolation):
+        robot.move_l(robot.tcp_pose(), 1.0, 0.5)  # faster than the cap
+    with pytest.raises(SafetyViolation):
+        robot.move_j(np.array(CELL.home_joints_rad) + [0, 0, 3.0, 0, 0, 0], 0.5, 0.5)
+    assert fake.state()["moves"] == []
