@@ -142,7 +142,7 @@ def test_lost_connection_mid_move_fails_cleanly_without_further_motion():
         res = q.get(timeout=60)
     except Exception:
         proc.kill()
-        raise AssertionError(f"the scenario did not report (exit code {proc.exitcode})")
+        raise AssertionError(f"the scenario did not report (exit code {proc.exitcode})") from None
     proc.join(timeout=10)
     assert res["moving"]
     assert not res["ok"] and ("connection" in res["state"] or "rejected" in res["state"] or "robot error" in res["state"]), res
