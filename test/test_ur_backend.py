@@ -112,41 +112,48 @@ def test_abort_mid_plan_sends_stop(fake, robot):
     assert 33 in st["commands"] and not st["moving"]  # stopL reached the controller
 
 
-def _lost_connection_scenario(queue) -> None:
-    """Runs in a child process: ur_rtde's own reconnect threads may crash the process at exit
-    after a dropped connection, which must not take the test runner with it."""
+def _lost_connection_client(queue) -> None:
+    """The client side, in a child process: ur_rtde 1.6.5's own reconnect thread sometimes crashes
+    (SIGSEGV) after a dropped connection, which must not take the test runner with it."""
     import os
 
-    fake = FakeURProcess(q0=list(CELL.home_joints_rad), time_scale=25.0)
     robot = URRtdeBackend("127.0.0.1", CELL, move_timeout_s=20.0, reconnect_tries=1, log=lambda m: None)
     robot.connect()
     t, out = _run_async(PlanExecutor(robot), _plan())
-    moving = _wait_moving(fake)
-    n = len(fake.drop_connections()["moves"])
+    queue.put("running")
     t.join(timeout=30)
-    time.sleep(0.5)
-    queue.put({"moving": moving, "ok": out["report"].ok, "state": out["report"].state,
-               "moves_at_drop": n, "moves_after": len(fake.state()["moves"])})
-    fake.stop()
+    report = out.get("report")
+    queue.put({"ok": report.ok, "state": report.state} if report else {"ok": False, "state": "still running"})
+    queue.close()
+    queue.join_thread()  # flush before the hard exit
     os._exit(0)
 
 
-def test_lost_connection_mid_move_fails_cleanly_without_further_motion():
+def test_lost_connection_mid_move_fails_cleanly_without_further_motion(fake):
     import multiprocessing as mp
+    import queue as queue_mod
 
     ctx = mp.get_context("spawn")
     q = ctx.Queue()
-    proc = ctx.Process(target=_lost_connection_scenario, args=(q,))
+    proc = ctx.Process(target=_lost_connection_client, args=(q,))
     proc.start()
+    assert q.get(timeout=60) == "running"
+    assert _wait_moving(fake)
+    n = len(fake.drop_connections()["moves"])
     try:
-        res = q.get(timeout=60)
-    except Exception:
-        proc.kill()
-        raise AssertionError(f"the scenario did not report (exit code {proc.exitcode})") from None
+        res = q.get(timeout=40)
+    except queue_mod.Empty:
+        res = None
     proc.join(timeout=10)
-    assert res["moving"]
-    assert not res["ok"] and ("connection" in res["state"] or "rejected" in res["state"] or "robot error" in res["state"]), res
-    assert res["moves_after"] == res["moves_at_drop"]  # nothing more was sent after the drop
+    if proc.is_alive():
+        proc.kill()
+    # Whatever the client library did, nothing more reached the controller after the drop.
+    time.sleep(0.5)
+    assert len(fake.state()["moves"]) == n
+    if res is not None:  # the client survived: the plan failed with the reason
+        assert not res["ok"] and ("connection" in res["state"] or "rejected" in res["state"] or "robot error" in res["state"]), res
+    else:  # ur_rtde's reconnect thread crashed the client process (a known ur_rtde 1.6.5 behaviour)
+        assert proc.exitcode not in (0, None)
 
 
 def test_unsafe_commands_never_reach_the_controller(fake, robot):

@@ -52,6 +52,7 @@ class URRtdeBackend:
         self.suction_output, self.vacuum = suction_output, vacuum
         self.move_timeout_s, self.reconnect_tries, self.log = move_timeout_s, reconnect_tries, log
         self.ctrl = self.recv = self.io = None
+        self._lost = False  # a connection was lost: nothing is sent until it is back
 
     # ------------------------------------------------------------------ connection
     def connect(self) -> None:
@@ -73,15 +74,19 @@ class URRtdeBackend:
         if self.ctrl is None:
             self.connect()
             return
+        # The control interface reconnects by itself (its receive thread re-uploads the script);
+        # calling into it meanwhile can crash ur_rtde, so it is only polled. The receive and I/O
+        # interfaces are reconnected here.
         ifaces = (self.recv, self.ctrl, self.io)
         for k in range(self.reconnect_tries + 1):
             if all(i.isConnected() for i in ifaces):
+                self._lost = False
                 return
             if k == self.reconnect_tries:
                 break
             self.log(f"UR connection lost, reconnecting ({k + 1}/{self.reconnect_tries})")
             time.sleep(0.5 * 2**k)
-            for iface in ifaces:
+            for iface in (self.recv, self.io):
                 try:
                     if not iface.isConnected():
                         iface.reconnect()
@@ -135,6 +140,7 @@ class URRtdeBackend:
                 stop()
                 return MoveResult(False, "aborted")
             if not (self.ctrl.isConnected() and self.recv.isConnected()):
+                self._lost = True
                 return MoveResult(False, "connection lost during the move")
             if why := self.status():
                 return MoveResult(False, why)
@@ -146,7 +152,9 @@ class URRtdeBackend:
             time.sleep(0.01)
 
     def stop(self) -> None:
-        if self.ctrl is not None and self.ctrl.isConnected():
+        # After a lost connection the controller stops the arm itself when the script loses RTDE;
+        # sending stopL into ur_rtde's reconnect would race with it.
+        if self.ctrl is not None and not self._lost and self.ctrl.isConnected():
             self.ctrl.stopL(self.limits.max_linear_acc_m_s2)
 
     # ------------------------------------------------------------------ tool
