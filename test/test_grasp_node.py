@@ -79,3 +79,47 @@ def test_pick_and_place_in_sim_with_state_and_plan(ros):
     finally:
         out = stop_node(proc)
     assert "Traceback" not in out, out
+
+
+def test_sim_with_a_bag_replays_it_and_judges_against_its_ground_truth(ros, tmp_path):
+    """sim:=true bag_path:=...: the node replays the bag (camera_info, ground truth) in-process and
+    the simulated seal is judged against the bag's ground-truth pose, not against our estimate."""
+    from c2f_pose_ros.ros.bag import BagWriter
+    from c2f_pose_ros.tools.record_bag import camera_info_msg
+
+    node, domain = ros
+    p = load_product("lunchbox")
+    T_true = resting_pose(p, p.class_id("bottom"), CELL.picking_area_xy_m, 0.2, 0.0)
+    T_cam_true = invert_transform(CELL.T_base_cam) @ T_true
+    bag = tmp_path / "cell_bag"
+    with BagWriter(bag) as w:
+        for k in range(40):  # 4 s of frames at 10 Hz
+            header = Header(frame_id=FRAME)
+            header.stamp.sec, header.stamp.nanosec = 1, 100_000_000 * (k % 10)
+            w.write("/camera/color/camera_info", camera_info_msg(CAM, header), 1_000_000_000 + 100_000_000 * k)
+            w.write("/ground_truth/pose", pose_stamped(T_cam_true, header), 1_000_000_000 + 100_000_000 * k)
+    proc = start_node("grasp_node", domain, {"product": "lunchbox", "sim": "true", "sim_time_scale": 0.0, "bag_path": str(bag),
+                                             "loop": "true"},
+                      remaps={"camera_info": "camera/color/camera_info"})
+    pose_pub = node.create_publisher(PoseStamped, "pose", 10)
+    pick = node.create_client(Trigger, "/grasp_node/pick_and_place")
+    try:
+        assert pick.wait_for_service(timeout_sec=60)
+        assert spin_until(node, lambda: pose_pub.get_subscription_count() > 0, 30, proc)
+        spin_until(node, lambda: False, 2.0)  # the replay reaches the node (camera_info, ground truth)
+        # An estimate 3 cm too high: planned fine, but the cup stops short of the true lid.
+        T_bad = T_cam_true.copy()
+        T_bad[:3, 3] += 0.03 * CELL.table_up_cam
+        for _ in range(3):
+            pose_pub.publish(pose_stamped(T_bad, Header(frame_id=FRAME)))
+            spin_until(node, lambda: False, 0.2)
+        res = _call(node, pick, proc)
+        assert not res.success and "no vacuum" in res.message, res.message
+        for _ in range(3):
+            pose_pub.publish(pose_stamped(T_cam_true, Header(frame_id=FRAME)))
+            spin_until(node, lambda: False, 0.2)
+        res = _call(node, pick, proc)
+        assert res.success, res.message
+    finally:
+        out = stop_node(proc)
+    assert "Traceback" not in out, out
