@@ -15,6 +15,7 @@ grasp_node:
     vacuum_analog: false
     vacuum_analog_threshold: 0.5
     move_timeout_s: 30.0
+    joint_state_rate_hz: 10.0
     cell.camera_xyz_m: [0.28, 0.0, 0.5]
     cell.camera_quat_xyzw: [-0.696364240320019, 0.696364240320019, -0.12278780396897285,
       0.12278780396897282]

@@ -3,7 +3,7 @@
 import pytest
 from geometry_msgs.msg import PoseStamped
 from ros_harness import ros_test_node, spin_until, start_node, stop_node
-from sensor_msgs.msg import CameraInfo
+from sensor_msgs.msg import CameraInfo, JointState
 from std_msgs.msg import Header, String
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import MarkerArray
@@ -48,8 +48,10 @@ def test_pick_and_place_in_sim_with_state_and_plan(ros):
     states, plans = [], []
     pose_pub = node.create_publisher(PoseStamped, "pose", 10)
     info_pub = node.create_publisher(CameraInfo, "camera_info", 10)
+    joints = []
     subs = [node.create_subscription(String, "/grasp_node/state", lambda m: states.append(m.data), 50),
-            node.create_subscription(MarkerArray, "/grasp_node/plan", plans.append, 10)]
+            node.create_subscription(MarkerArray, "/grasp_node/plan", plans.append, 10),
+            node.create_subscription(JointState, "joint_states", joints.append, 10)]
     pick = node.create_client(Trigger, "/grasp_node/pick_and_place")
     abort = node.create_client(Trigger, "/grasp_node/abort")
     try:
@@ -68,6 +70,10 @@ def test_pick_and_place_in_sim_with_state_and_plan(ros):
         assert spin_until(node, lambda: "done" in states and plans, 10, proc)
         assert any("re-grasp 1: wait for vacuum" in s for s in states) and any("shelf: place" in s for s in states)
         assert len(plans[-1].markers) == 5 and plans[-1].markers[0].header.frame_id == "base"
+        # The simulated arm ended at home, and says so on joint_states.
+        assert spin_until(node, lambda: len(joints) > 2, 5, proc)
+        assert list(joints[-1].position) == pytest.approx(list(CELL.home_joints_rad), abs=1e-6)
+        assert joints[-1].name[0] == "shoulder_pan_joint"
         res = _call(node, abort, proc)
         assert res.success and "nothing to abort" in res.message
         # A pose the arm cannot reach: refused before any motion.

@@ -4,8 +4,9 @@ Subscribes ``pose`` (geometry_msgs/PoseStamped of the product in the camera opti
 pose_node) and ``camera_info``; serves ``~/pick_and_place`` (std_srvs/Trigger: plan from the
 latest pose, check every waypoint, execute; answers when the run ends) and ``~/abort``
 (std_srvs/Trigger: stop the current move, keep a held product); publishes ``~/state``
-(std_msgs/String: every state of the plan's state machine) and ``~/plan`` (MarkerArray in the
-robot's ``base`` frame: the grasped faces' normals, suction points and the waypoints).
+(std_msgs/String: every state of the plan's state machine), ``~/plan`` (MarkerArray in the
+robot's ``base`` frame: the grasped faces' normals, suction points and the waypoints) and
+``joint_states`` (sensor_msgs/JointState of the UR5e, from either backend).
 
 ``backend:=sim`` (or ``sim:=true``) runs the simulated UR5e; with ``bag_path`` it also replays the
 bag's frames on the camera topics (an in-process frame_replay), and, when the bag has
@@ -24,7 +25,7 @@ import numpy as np
 from geometry_msgs.msg import Point, PoseStamped
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
 from rclpy.node import Node
-from sensor_msgs.msg import CameraInfo
+from sensor_msgs.msg import CameraInfo, JointState
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import Marker, MarkerArray
@@ -60,6 +61,7 @@ class GraspNodeConfig:
     vacuum_analog: bool = False
     vacuum_analog_threshold: float = 0.5
     move_timeout_s: float = 30.0
+    joint_state_rate_hz: float = 10.0
 
 
 NODE_SPECS = {
@@ -78,7 +80,9 @@ NODE_SPECS = {
     "vacuum_analog": ParamSpec("Read the vacuum sensor on an analog input instead of a digital one.", read_only=True),
     "vacuum_analog_threshold": ParamSpec("Analog vacuum reading (V or mA) at or above which the seal is OK.", (0.0, 24.0), read_only=True),
     "move_timeout_s": ParamSpec("Deadline per move; a move past it is stopped and the plan fails.", (1.0, 300.0), read_only=True),
+    "joint_state_rate_hz": ParamSpec("Rate of joint_states from the backend (0: off).", (0.0, 125.0), read_only=True),
 }
+UR_JOINT_NAMES = ("shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint")
 _CELL_DOC = {
     "camera_xyz_m": "T_base_cam translation (camera optical frame in UR's base frame), metres.",
     "camera_quat_xyzw": "T_base_cam rotation, quaternion x, y, z, w.",
@@ -159,6 +163,9 @@ class GraspNode(Node):
         self.create_subscription(PoseStamped, "ground_truth/pose", self._on_truth, qos, callback_group=inputs)
         self.state_pub = self.create_publisher(String, "~/state", 10)
         self.plan_pub = self.create_publisher(MarkerArray, "~/plan", 10)
+        self.joint_pub = self.create_publisher(JointState, "joint_states", 10)
+        if self.cfg.joint_state_rate_hz > 0:
+            self.create_timer(1.0 / self.cfg.joint_state_rate_hz, self._publish_joints, callback_group=MutuallyExclusiveCallbackGroup())
         services = ReentrantCallbackGroup()
         self.create_service(Trigger, "~/pick_and_place", self._on_pick, callback_group=services)
         self.create_service(Trigger, "~/abort", self._on_abort, callback_group=services)
@@ -191,6 +198,16 @@ class GraspNode(Node):
 
     def _on_truth(self, msg: PoseStamped) -> None:
         self._truth = self.cell.T_base_cam @ transform_from_pose(msg.pose)
+
+    def _publish_joints(self) -> None:
+        try:
+            q = self.backend.joints()
+        except Exception as exc:  # a lost connection: say so, do not stop the node
+            self.get_logger().warning(f"joint states unavailable: {exc}", throttle_duration_sec=5.0)
+            return
+        msg = JointState(name=list(UR_JOINT_NAMES), position=[float(v) for v in q])
+        msg.header.stamp = self.get_clock().now().to_msg()
+        self.joint_pub.publish(msg)
 
     def _publish_state(self, text: str) -> None:
         if self.context.ok():
