@@ -25,13 +25,13 @@ from c2f_pose_ros.products import SHIPPED, load_product
 from c2f_pose_ros.tools.bench_decoder import WEIGHTS_DIR
 
 
-def _plots(rows: list[dict], out: Path, title: str) -> None:
+def convergence_plot(res, out: Path, title: str) -> None:
+    """Loss across levels (the paper's Fig. 8) and the pose transition (Fig. 7) of one EstimateResult."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    res = rows[0]["_result"]
     fig, axes = plt.subplots(1, 2, figsize=(11, 3.6))
     loss = [h[2] for h in res.loss_history]
     axes[0].plot(loss)
@@ -108,7 +108,7 @@ def main(argv=None) -> int:
                 est = CoarseToFineEstimator(G, cfg)
                 rows = evaluate(est, product, frames, camera, keep_histories=True)
                 write_csv(args.out / f"{name}_{case}_{preset}.csv", rows)
-                _plots(rows, args.out / f"{name}_{case}_{preset}.png", f"{name} {case} {preset}")
+                convergence_plot(rows[0]["_result"], args.out / f"{name}_{case}_{preset}.png", f"{name} {case} {preset}")
                 s = summarize(rows, product.diameter_m)
                 cells = " | ".join(f"{s[k + '_mean']:.2f} ({s[k + '_std']:.2f})" for k in AXES)
                 lines.append(
