@@ -71,6 +71,7 @@ def test_pick_and_place_in_sim_with_state_and_plan(ros):
         assert any("re-grasp 1: wait for vacuum" in s for s in states) and any("shelf: place" in s for s in states)
         assert len(plans[-1].markers) == 5 and plans[-1].markers[0].header.frame_id == "base"
         # The simulated arm ended at home, and says so on joint_states.
+        joints.clear()  # those so far include the ones published during the run
         assert spin_until(node, lambda: len(joints) > 2, 5, proc)
         assert list(joints[-1].position) == pytest.approx(list(CELL.home_joints_rad), abs=1e-6)
         assert joints[-1].name[0] == "shoulder_pan_joint"
