@@ -30,7 +30,7 @@ class RunReport:
     ok: bool
     state: str  # the last state: "done", or "<step label>: <why>"
     steps_done: int = 0
-    grasp_attempts: int = 0
+    grasp_retries: int = 0  # grasps tried again after a vacuum failure
     log: list[str] = field(default_factory=list)
 
 
@@ -82,17 +82,17 @@ class PlanExecutor:
             if step.kind == "wait_vacuum" and not res.ok:
                 if step.retry_from is not None and retries.get(i, 0) < self.grasp_retries:
                     retries[i] = retries.get(i, 0) + 1
-                    report.grasp_attempts += 1
+                    report.grasp_retries += 1
                     self._state(report, f"{step.label}: no vacuum, retrying ({retries[i]}/{self.grasp_retries})")
                     be.set_suction(False)
-                    back = be.move_l(step.retreat, plan_speed(plan, step), plan_acc(plan), self._abort.is_set)
+                    back = be.move_l(step.retreat, step.speed, step.acc, self._abort.is_set)
                     if not back.ok:
                         return self._fail(report, step, f"backing off failed: {back.reason}")
                     i = step.retry_from
                     continue
                 if step.retry_from is not None:  # nothing held: let go and back off
                     be.set_suction(False)
-                    be.move_l(step.retreat, plan_speed(plan, step), plan_acc(plan), self._abort.is_set)
+                    be.move_l(step.retreat, step.speed, step.acc, self._abort.is_set)
                 return self._fail(report, step, res.reason or "no vacuum")
             if not res.ok:
                 return self._fail(report, step, res.reason)
@@ -133,14 +133,3 @@ class PlanExecutor:
             if time.monotonic() >= end:
                 return MoveResult(until_timeout, "" if until_timeout else "no vacuum")
             time.sleep(0.01)
-
-
-def plan_speed(plan: Plan, step: Step) -> float:
-    """The speed to back off with: the plan's slowest linear speed (the approach speed)."""
-    speeds = [s.speed for s in plan.steps if s.kind == "movel"]
-    return min(speeds) if speeds else 0.03
-
-
-def plan_acc(plan: Plan) -> float:
-    accs = [s.acc for s in plan.steps if s.kind == "movel"]
-    return min(accs) if accs else 0.5

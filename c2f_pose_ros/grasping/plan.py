@@ -48,7 +48,7 @@ class Step:
 
     Kinds: ``movej`` (``q``), ``movel`` (``T_base_tcp``, ``q`` its IK solution), ``suction``
     (``on``), ``wait_vacuum`` (expect ``on`` within ``timeout_s``; on failure back off to
-    ``retreat`` and restart at ``retry_from``), ``payload`` (``mass_kg``, ``cog_m``), ``wait``.
+    ``retreat`` at ``speed``/``acc`` and restart at ``retry_from``), ``payload`` (``mass_kg``, ``cog_m``), ``wait``.
     """
 
     kind: str
@@ -294,7 +294,7 @@ def _pick(b: _Builder, product: Product, grasp: Grasp, label: str) -> None:
     b.movel(_translated(T_contact, -n * cell.press_m), f"{label}: approach", speed=cell.approach_speed)
     b.add(Step("suction", f"{label}: suction on", on=True))
     b.add(Step("wait_vacuum", f"{label}: wait for vacuum", on=True, timeout_s=cell.vacuum_timeout_s,
-               retry_from=approach_at, retreat=pre))
+               retry_from=approach_at, retreat=pre, speed=cell.approach_speed, acc=cell.linear_acc))
     b.add(Step("payload", f"{label}: payload with product", mass_kg=cell.tool_mass_kg + product.suction.mass_kg,
                cog_m=tuple(cell.tool_cog_m)))
     b.movel(_translated(b.T, UP * cell.lift_m), f"{label}: lift", speed=cell.approach_speed)

@@ -18,9 +18,12 @@ import numpy as np
 from shapely.geometry import Point
 
 from c2f_pose_ros.core.geometry import invert_transform, make_transform, rotation_about
+from c2f_pose_ros.core.metrics import rotation_error_deg
 from c2f_pose_ros.grasping.backend import MoveResult, check_move_j, check_move_l
 from c2f_pose_ros.grasping.cell import CellConfig
+from c2f_pose_ros.grasping.executor import PlanExecutor
 from c2f_pose_ros.grasping.faces import planar_faces
+from c2f_pose_ros.grasping.plan import PlanningError, plan_pick_and_place
 from c2f_pose_ros.grasping.robot import UR5eKinematics
 from c2f_pose_ros.products.model import Product
 
@@ -67,7 +70,6 @@ class SimWorld:
             R = rotation_about(axis / s, np.arctan2(s, c)) @ R
         z = floor_z_m - float(np.min(self.product.mesh.vertices @ R[2]))
         self.T_base_obj = make_transform(R, (*self.T_base_obj[:2, 3], z))
-        self.resting_on = self.product.resting_classes[k]
 
 
 class SimArm:
@@ -189,8 +191,6 @@ def judge_shelf(product: Product, cell: CellConfig, T_base_obj: np.ndarray, T_ta
     Correct: standing on its display face, within 20 deg of the target orientation about the
     vertical (up to the product's symmetries) and 2 cm of the slot.
     """
-    from c2f_pose_ros.core.metrics import rotation_error_deg
-
     err_deg = rotation_error_deg(T_base_obj, T_target, product.symmetry_transforms())
     err_m = float(np.linalg.norm(T_base_obj[:3, 3] - T_target[:3, 3]))
     return err_deg <= 20.0 and err_m <= 0.02, err_deg, err_m
@@ -199,9 +199,6 @@ def judge_shelf(product: Product, cell: CellConfig, T_base_obj: np.ndarray, T_ta
 def simulate_pick_and_place(product: Product, T_base_obj_true: np.ndarray, cell: CellConfig, camera,
                             T_base_obj_est: np.ndarray | None = None, policy: str = "fewest_regrasps") -> EpisodeResult:
     """Plan from the estimate (default: the truth), run it on a :class:`SimArm` holding the truth, judge the shelf."""
-    from c2f_pose_ros.grasping.executor import PlanExecutor
-    from c2f_pose_ros.grasping.plan import PlanningError, plan_pick_and_place
-
     T_est = T_base_obj_true if T_base_obj_est is None else T_base_obj_est
     try:
         plan = plan_pick_and_place(product, T_est, cell, T_cam_obj=invert_transform(cell.T_base_cam) @ T_est, camera=camera, policy=policy)
@@ -210,6 +207,6 @@ def simulate_pick_and_place(product: Product, T_base_obj_true: np.ndarray, cell:
     world = SimWorld(product, T_base_obj_true, cell)
     arm = SimArm(cell, world)
     report = PlanExecutor(arm, cell.grasp_retries).run(plan)
-    first_ok = not any("no vacuum, retrying" in s for s in report.log) and any("hold check" in s for s in report.log)
+    first_ok = report.grasp_retries == 0 and any("hold check" in s for s in report.log)
     placed, e_deg, e_m = judge_shelf(product, cell, world.T_base_obj, plan.T_base_obj_shelf)
     return EpisodeResult(True, first_ok, plan.regrasps, report.ok and placed, report.state, e_deg, e_m)

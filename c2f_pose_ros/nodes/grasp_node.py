@@ -25,6 +25,7 @@ import numpy as np
 from geometry_msgs.msg import Point, PoseStamped
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
 from rclpy.node import Node
+from rclpy.parameter import Parameter
 from sensor_msgs.msg import CameraInfo, JointState
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
@@ -35,6 +36,7 @@ from c2f_pose_ros.grasping.executor import PlanExecutor
 from c2f_pose_ros.grasping.plan import Plan, PlanningError, plan_pick_and_place
 from c2f_pose_ros.grasping.robot import SafetyLimits
 from c2f_pose_ros.grasping.sim import SimArm, SimWorld
+from c2f_pose_ros.nodes.frame_replay import FrameReplay
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import camera_from_info, transform_from_pose
 from c2f_pose_ros.ros.params import ParamSpec, declare_from_config
@@ -132,8 +134,7 @@ LIMIT_SPECS = {
 def declare_cell(node: Node) -> CellConfig:
     """The cell from the node's ``cell.*`` and ``limits.*`` parameters (validated by CellConfig)."""
     limits = declare_from_config(node, SafetyLimits(), LIMIT_SPECS, prefix="limits.")
-    default = CellConfig()
-    cell = declare_from_config(node, dataclasses.replace(default, limits=SafetyLimits()), CELL_SPECS, prefix="cell.")
+    cell = declare_from_config(node, CellConfig(), CELL_SPECS, prefix="cell.")
     return dataclasses.replace(cell, limits=limits)
 
 
@@ -170,10 +171,6 @@ class GraspNode(Node):
         self.create_service(Trigger, "~/pick_and_place", self._on_pick, callback_group=services)
         self.create_service(Trigger, "~/abort", self._on_abort, callback_group=services)
         if self.cfg.backend == "sim" and self.cfg.bag_path:
-            from rclpy.parameter import Parameter
-
-            from c2f_pose_ros.nodes.frame_replay import FrameReplay
-
             self.extra_nodes.append(FrameReplay(parameter_overrides=[Parameter("bag_path", value=self.cfg.bag_path)]))
         self._publish_state("idle")
         self.get_logger().info(f"grasp_node ready: product={self.product.name}, backend={self.cfg.backend}")

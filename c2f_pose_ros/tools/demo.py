@@ -53,13 +53,11 @@ def _listen(node, mask_topic: str):
     return seen, subs
 
 
-def _overlay(rgb: np.ndarray, product, T_est, T_gt, camera) -> np.ndarray:
+def _overlay(rgb: np.ndarray, product, renderer, T_est, T_gt, camera) -> np.ndarray:
     """``rgb`` with the estimate's surface labels blended in and the true silhouette outlined (white)."""
     import cv2
 
-    from c2f_pose_ros.rendering.raycast import LabelRenderer
-
-    r = LabelRenderer(product)
+    r = renderer
     out = rgb.astype(np.float32)
     if T_est is not None:
         est = r.render_labels(T_est, camera)
@@ -80,6 +78,7 @@ def run_bag(bag: Path, out: Path, masks: str, mode: str, domain: int, timeout_s:
 
     from c2f_pose_ros.core.metrics import rotation_error_deg
     from c2f_pose_ros.products import load_product
+    from c2f_pose_ros.rendering.raycast import LabelRenderer
     from c2f_pose_ros.ros.bag import read_bag
     from c2f_pose_ros.ros.conversions import camera_from_info, image_to_rgb, stamp_seconds, transform_from_pose
     from c2f_pose_ros.ros.processes import spin_until, start_node, stop_node
@@ -121,6 +120,7 @@ def run_bag(bag: Path, out: Path, masks: str, mode: str, domain: int, timeout_s:
         for text in outputs:
             log("\n".join("    " + line for line in text.strip().splitlines()[-8:]))
     rows, prev_pose_t = [], -np.inf
+    renderer = LabelRenderer(product)
     (out / "overlays").mkdir(parents=True, exist_ok=True)
     for stamp, f in sorted(frames.items()):
         T_gt = transform_from_pose(f["/ground_truth/pose"].pose)
@@ -140,7 +140,7 @@ def run_bag(bag: Path, out: Path, masks: str, mode: str, domain: int, timeout_s:
                        status=diag[1])
         img = f.get("/camera/color/image_raw")
         if img is not None:
-            over = _overlay(image_to_rgb(img), product, T_est, T_gt, camera)
+            over = _overlay(image_to_rgb(img), product, renderer, T_est, T_gt, camera)
             cv2.imwrite(str(out / "overlays" / f"{product.name}_{stamp:.3f}.png"), cv2.cvtColor(over, cv2.COLOR_RGB2BGR))
         rows.append(row)
         log(_row_text(row))
