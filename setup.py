@@ -41,6 +41,7 @@ setup(
             "c2f_train_decoder = c2f_pose_ros.tools.train_decoder:main",
             "c2f_train_segmenter = c2f_pose_ros.tools.train_segmenter:main",
             "c2f_bench_decoder = c2f_pose_ros.tools.bench_decoder:main",
+            "c2f_bench_segmenter = c2f_pose_ros.tools.bench_segmenter:main",
             "c2f_evaluate = c2f_pose_ros.tools.evaluate:main",
         ],
     },

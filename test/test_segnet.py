@@ -92,3 +92,65 @@ def test_tiny_training_lowers_the_loss_and_checkpoints_roundtrip(tmp_path):
     with torch.no_grad():
         a, b = net(x[:2]).argmax(1), again(x[:2]).argmax(1)
     assert (a == b).float().mean() > 0.99
+
+
+def test_product_box_takes_the_largest_region():
+    from c2f_pose_ros.models.segnet import product_box
+
+    m = np.zeros((100, 120), bool)
+    m[10:12, 5:7] = True  # a speck
+    m[40:70, 50:90] = True
+    assert product_box(m) == (50, 40, 40, 30)
+    assert product_box(np.zeros((10, 10), bool)) is None
+
+
+class _BrightIsProduct(Segmenter):
+    """A segmenter whose 'network' labels bright pixels class 1 (tests the two-pass geometry)."""
+
+    def __init__(self, size: int) -> None:
+        super().__init__(SegNet(SegNetConfig(product="x", num_classes=2, input_px=size, channels=(4, 8))))
+        self.inputs = []
+
+    def segment_input(self, rgb_square):
+        self.inputs.append(rgb_square)
+        return (rgb_square.mean(-1) > 128).astype(np.uint8)
+
+
+def test_two_passes_land_the_labels_on_the_product():
+    img = np.zeros((480, 640, 3), np.uint8)
+    img[300:340, 420:500] = 255  # an 80 x 40 px product off-centre
+    seg = _BrightIsProduct(64)
+    labels = seg.segment(img)
+    assert len(seg.inputs) == 2
+    # The second pass sees the product large: its box with the margin fills most of the input.
+    assert (seg.inputs[1].mean(-1) > 128).mean() > 0.2 > 0.05 > (seg.inputs[0].mean(-1) > 128).mean()
+    gt = img.mean(-1) > 128
+    iou = np.logical_and(labels == 1, gt).sum() / np.logical_or(labels == 1, gt).sum()
+    assert iou > 0.9
+    first = seg.segment(img, refine=False)
+    assert np.logical_and(first == 1, gt).sum() / np.logical_or(first == 1, gt).sum() < iou
+    # Nothing found in the first pass: no second pass, all background.
+    seg.inputs.clear()
+    assert seg.segment(np.zeros((480, 640, 3), np.uint8)).max() == 0 and len(seg.inputs) == 1
+
+
+def test_training_views_match_their_labels_and_black_out_the_outside():
+    from c2f_pose_ros.models.segnet_training import default_camera, synthesizer, training_view
+    from c2f_pose_ros.products import load_product
+    from c2f_pose_ros.rendering.rgb import RGBConfig
+
+    p = load_product("riceball")
+    synth = synthesizer(p, RGBConfig.training(max_distractors=0))
+    rng = np.random.default_rng(3)
+    cam = default_camera()
+    fg = []
+    for _ in range(12):
+        f = training_view(synth, cam, 64, rng, full_view_prob=0.0, border_prob=0.5)
+        assert f.rgb.shape == (64, 64, 3) and f.labels.shape == (64, 64) and f.labels.max() < p.num_classes
+        black = (f.rgb == 0).all(-1)
+        assert not (black & (f.labels > 0)).any()
+        fg.append((f.labels > 0).mean())
+    # Views around the product: it fills a large share of the square (a whole frame: a few %).
+    assert np.median(fg) > 0.15
+    full = training_view(synth, cam, 64, rng, full_view_prob=1.0, border_prob=0.0)
+    assert (full.labels > 0).mean() < 0.15

@@ -176,7 +176,8 @@ class CoarseToFineEstimator:
         from c2f_pose_ros.products import load_product
 
         self._mean_area_m2 = load_product(decoder.cfg.product).mesh.area / 4.0
-        self._codebook = self._build_codebook() if (config.preset == "ours" and config.codebook_size) else None
+        use_codebook = config.preset == "ours" and config.codebook_size and decoder.cfg.architecture != "paper"
+        self._codebook = self._build_codebook() if use_codebook else None
 
     @torch.inference_mode()
     def _build_codebook(self) -> tuple[torch.Tensor, torch.Tensor]:
@@ -189,8 +190,7 @@ class CoarseToFineEstimator:
         crops = []
         for i in range(0, len(R), 250):
             with torch.autocast("cpu", dtype=torch.bfloat16):
-                logits = self.G.net(R[i : i + 250], d[i : i + 250], max_level=src)[src]
-            crops.append(torch.softmax(logits.float(), dim=1).half())  # half the memory; scored in float
+                crops.append(self.G.crops(R[i : i + 250], d[i : i + 250], src).half())  # half the memory; scored in float
         return R, torch.cat(crops)
 
     @torch.inference_mode()

@@ -5,7 +5,10 @@ face and half free, in the picking area, each with a destination mask in the nat
 
 * case ``"gt"``: the rendered ground-truth labels;
 * case ``"corrupted"``: those labels damaged the way a segmenter errs: boundary noise,
-  missing chunks and wrong-class blobs (:func:`corrupt_labels`).
+  missing chunks and wrong-class blobs (:func:`corrupt_labels`);
+* case ``"segmenter"``: the labels a trained segmenter gives on an RGB frame of the pose
+  rendered with the held-out appearance (textures, backgrounds, lights and distractor
+  products its training never saw).
 """
 
 from __future__ import annotations
@@ -88,10 +91,20 @@ def corrupt_labels(labels: np.ndarray, num_classes: int, rng: np.random.Generato
     return out
 
 
-def make_test_set(product: Product, camera: PinholeCamera, n: int = 51, case: str = "gt", seed: int = 2024, area: PickingArea | None = None) -> list[TestFrame]:
-    """``n`` frames of ``product`` (half resting, half free) with destination masks of ``case``."""
-    if case not in ("gt", "corrupted"):
-        raise ValueError(f"case must be 'gt' or 'corrupted', got {case!r}")
+CASES = ("gt", "corrupted", "segmenter")
+
+
+def make_test_set(product: Product, camera: PinholeCamera, n: int = 51, case: str = "gt", seed: int = 2024, area: PickingArea | None = None,
+                  segmenter=None) -> list[TestFrame]:
+    """``n`` frames of ``product`` (half resting, half free) with destination masks of ``case``.
+
+    Args:
+        segmenter: a :class:`~c2f_pose_ros.models.segnet.Segmenter` of ``product`` (case ``"segmenter"``).
+    """
+    if case not in CASES:
+        raise ValueError(f"case must be one of {CASES}, got {case!r}")
+    if case == "segmenter" and segmenter is None:
+        raise ValueError("case 'segmenter' needs a segmenter")
     rng = np.random.default_rng(seed)
     area = area or PickingArea()
     n_rest = n // 2
@@ -99,8 +112,16 @@ def make_test_set(product: Product, camera: PinholeCamera, n: int = 51, case: st
     r = LabelRenderer(product)
     frames = []
     crng = np.random.default_rng(seed + 1)
+    if case == "segmenter":
+        from c2f_pose_ros.models.segnet_training import synthesizer
+        from c2f_pose_ros.rendering.rgb import RGBConfig
+
+        synth = synthesizer(product, RGBConfig.heldout())
     for i, Ti in enumerate(T):
-        mask = r.render_labels(Ti, camera)
+        if case == "segmenter":
+            mask = segmenter.segment(synth.render(Ti, camera, crng).rgb)
+        else:
+            mask = r.render_labels(Ti, camera)
         if case == "corrupted":
             mask = corrupt_labels(mask, product.num_classes, crng)
         frames.append(TestFrame(i, Ti, mask, i < n_rest))

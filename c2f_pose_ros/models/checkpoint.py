@@ -7,6 +7,14 @@ from pathlib import Path
 import torch
 import yaml
 
+# The shipped weights: <product>_<kind>.pt + .yaml (kind: "crop" or "paper" decoders, "segnet").
+WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"
+
+
+def weights_path(product: str, kind: str, folder: str | Path | None = None) -> Path:
+    """``<folder>/<product>_<kind>.pt``; ``folder`` empty or None: the shipped weights."""
+    return (Path(folder) if folder else WEIGHTS_DIR) / f"{product}_{kind}.pt"
+
 
 def save_checkpoint(path: str | Path, state_dict: dict, config: dict, extra: dict | None = None, half: bool = False) -> Path:
     """Write ``path`` (.pt: weights, optimiser state in ``extra``) and ``path.with_suffix('.yaml')``.

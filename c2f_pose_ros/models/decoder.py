@@ -1,6 +1,6 @@
 """The pose decoder G(q, t): label images at the five levels 20/40/80/160/320 px from a pose.
 
-Two architectures behind one interface (:class:`PoseDecoder`):
+Three generators behind one interface (:class:`PoseDecoder`):
 
 * ``"crop"`` (our default): the network learns only the *appearance* of the product as an
   object-centred crop (8/16/32/64/128 px) from the allocentric rotation (as a flattened
@@ -10,6 +10,9 @@ Two architectures behind one interface (:class:`PoseDecoder`):
 * ``"paper"``: Fig. 3 and Sec. III-C of the paper: FC layers, reshape, conv blocks of four
   3x3 convs (ReLU after the first three), unpooling, the first FC output concatenated to
   each resolution's features, full-frame outputs at 20..320 px.
+* ``"exact"``: no network: the differentiable soft rasteriser of the product's labelled mesh
+  (:mod:`c2f_pose_ros.models.exact`); needs no training and is the reference the learned
+  decoders are measured against.
 
 Both output class *probabilities* (softmax over C classes, channel 0 = background) in the
 square view of the configured camera: ``G(q, t, level) -> (B, C, N, N)``. As in the paper,
@@ -26,10 +29,11 @@ import torch.nn as nn
 import torch.nn.functional as F
 
 from c2f_pose_ros.core.camera import PinholeCamera
-from c2f_pose_ros.core.geometry import quat_to_matrix
-from c2f_pose_ros.models.warp import allocentric, warp_crops
+from c2f_pose_ros.core.geometry import matrix_to_quat, quat_to_matrix
+from c2f_pose_ros.models.warp import allocentric, crop_camera, warp_crops
 
 LEVELS_PX = (20, 40, 80, 160, 320)
+ARCHITECTURES = ("crop", "paper", "exact")
 
 
 @dataclass(frozen=True)
@@ -39,7 +43,7 @@ class DecoderConfig:
     Attributes:
         product: product name the decoder was trained for.
         num_classes: label classes including background.
-        architecture: ``"crop"`` (default) or ``"paper"``.
+        architecture: ``"crop"`` (default), ``"paper"`` or ``"exact"`` (no weights).
         diameter_m: product diameter (sets the crop camera).
         camera: the native camera as ``[width, height, fx, fy, cx, cy]``; levels are its square views.
         levels_px: output sides of the levels.
@@ -63,8 +67,8 @@ class DecoderConfig:
     fc_dim: int = 512
 
     def __post_init__(self) -> None:
-        if self.architecture not in ("crop", "paper"):
-            raise ValueError(f"architecture must be 'crop' or 'paper', got {self.architecture!r}")
+        if self.architecture not in ARCHITECTURES:
+            raise ValueError(f"architecture must be one of {ARCHITECTURES}, got {self.architecture!r}")
         if len(self.levels_px) != len(self.crop_px):
             raise ValueError("levels_px and crop_px must have one entry per level")
         if any(b != 2 * a for a, b in zip(self.crop_px, self.crop_px[1:])) or self.crop_px[0] % 2:
@@ -209,12 +213,29 @@ class PoseDecoder(nn.Module):
     def __init__(self, cfg: DecoderConfig) -> None:
         super().__init__()
         self.cfg = cfg
-        self.net = CropDecoder(cfg) if cfg.architecture == "crop" else PaperDecoder(cfg)
         self._cams = [cfg.level_camera(i) for i in range(len(cfg.levels_px))]
+        if cfg.architecture == "exact":
+            from c2f_pose_ros.models.exact import SoftRasterizer
+            from c2f_pose_ros.products import load_product
+
+            product = load_product(cfg.product)
+            self.net = SoftRasterizer(product.mesh.vertices, product.mesh.faces, product.face_labels, cfg.num_classes)
+        else:
+            self.net = CropDecoder(cfg) if cfg.architecture == "crop" else PaperDecoder(cfg)
+        # The exact generator renders the coarse levels at up to 8x and area-pools them, so its
+        # output is the area-downsampled label image the targets are (not point samples).
+        top = cfg.levels_px[-1]
+        self._supersample = [max(1, min(8, top // n)) for n in cfg.levels_px]
+        self._fine_cams = [cfg.native_camera.square_view(n * k) for n, k in zip(cfg.levels_px, self._supersample)]
 
     def forward(self, q: torch.Tensor, t: torch.Tensor, level: int) -> torch.Tensor:
         if q.ndim != 2 or q.shape[-1] != 4 or t.shape != (q.shape[0], 3):
             raise ValueError(f"q must be (B, 4) and t (B, 3), got {tuple(q.shape)} and {tuple(t.shape)}")
+        if self.cfg.architecture == "exact":
+            with torch.autocast(q.device.type, enabled=False):  # vertex positions need float32
+                img = self.net(q.float(), t.float(), self._fine_cams[level])
+            k = self._supersample[level]
+            return F.avg_pool2d(img, k) if k > 1 else img
         if self.cfg.architecture == "paper":
             return torch.softmax(self.net(q, t, max_level=level)[level].float(), dim=1)
         R = quat_to_matrix(q)
@@ -222,6 +243,36 @@ class PoseDecoder(nn.Module):
         # Below the top level, warp the next finer crop at twice the size and area-pool: the
         # output is then the area-downsampled label image, as the paper's targets are.
         src = min(level + 1, len(self._cams) - 1)
-        crop = torch.softmax(self.net(R_allo, t.norm(dim=-1), max_level=src)[src].float(), dim=1)
-        img = warp_crops(crop, t, self._cams[src], self.cfg.diameter_m, self.cfg.fill)
+        img = warp_crops(self.crops(R_allo, t.norm(dim=-1), src), t, self._cams[src], self.cfg.diameter_m, self.cfg.fill)
         return F.avg_pool2d(img, 2) if src != level else img
+
+    def crops(self, R_allo: torch.Tensor, distance_m: torch.Tensor, level: int) -> torch.Tensor:
+        """(B, C, S, S) class probabilities of the object-centred crop of ``level`` (S = ``crop_px[level]``).
+
+        The product at allocentric rotation ``R_allo`` (B, 3, 3) and distance ``distance_m`` (B,)
+        seen by the virtual crop camera (:func:`~c2f_pose_ros.models.warp.crop_camera`); what the
+        crop architecture learns and the exact one renders (not the paper architecture's).
+        """
+        if self.cfg.architecture == "crop":
+            return torch.softmax(self.net(R_allo, distance_m, max_level=level)[level].float(), dim=1)
+        if self.cfg.architecture == "paper":
+            raise ValueError("the paper architecture renders full frames, not object-centred crops")
+        S = self.cfg.crop_px[level]
+        q = torch.as_tensor(matrix_to_quat(R_allo.double()), dtype=torch.float32)
+        out = torch.empty(len(R_allo), self.cfg.num_classes, S, S)
+        dist = distance_m.detach().double()
+        for d in torch.unique(dist).tolist():  # one virtual camera per distance
+            sel = dist == d
+            t = torch.tensor([[0.0, 0.0, d]]).expand(int(sel.sum()), 3)
+            with torch.autocast(R_allo.device.type, enabled=False):
+                out[sel] = self.net(q[sel], t, crop_camera(d, S, self.cfg.diameter_m, self.cfg.fill))
+        return out
+
+
+def exact_decoder(product) -> PoseDecoder:
+    """The exact generator of ``product`` (a :class:`~c2f_pose_ros.products.Product` or its name), ready to use."""
+    from c2f_pose_ros.models.decoder_training import decoder_config_for
+    from c2f_pose_ros.products import load_product
+
+    p = load_product(product) if isinstance(product, str) else product
+    return PoseDecoder(decoder_config_for(p, "exact")).eval()

@@ -39,13 +39,17 @@ class SegNetConfig:
         input_px: side of the square network input.
         channels: encoder channels per stage (the decoder mirrors them).
         convs_per_stage: conv-BN-ReLU layers per stage.
+        roi_margin: margin per side (fraction of the box side) of the second pass's square
+            around the product found by the first pass (:meth:`Segmenter.segment`); 0 = one
+            pass over the centred view only (for networks not trained on product views).
     """
 
     product: str
     num_classes: int
-    input_px: int = 320
+    input_px: int = 128
     channels: tuple[int, ...] = (16, 32, 64, 96)
     convs_per_stage: int = 2
+    roi_margin: float = 0.2
 
     def __post_init__(self) -> None:
         if self.input_px % (2 ** len(self.channels)):
@@ -164,8 +168,25 @@ class SegmenterInput:
         return out
 
 
+def product_box(mask: np.ndarray) -> tuple[int, int, int, int] | None:
+    """``(x, y, w, h)`` pixel box of the largest connected region of a boolean (H, W) mask, or None."""
+    n, _, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
+    if n < 2:
+        return None
+    i = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
+    x, y, w, h = (int(v) for v in stats[i, :4])
+    return x, y, w, h
+
+
 class Segmenter:
-    """Runs a trained :class:`SegNet` on camera images."""
+    """Runs a trained :class:`SegNet` on camera images, in two passes.
+
+    The product covers a few percent of a camera frame, too few pixels to tell its faces apart
+    (a network trained on whole frames learnt the silhouette but not the faces: held-out surface
+    IoU 0.08). So the first pass finds the product in the centred square view, and the second
+    segments a square around it (``cfg.roi_margin`` per side) at the full network resolution;
+    the network is trained on both kinds of view.
+    """
 
     def __init__(self, net: SegNet, bf16: bool = True) -> None:
         self.net = net.eval()
@@ -187,19 +208,28 @@ class Segmenter:
             logits = self.net(x)
         return logits.float().argmax(1)[0].numpy().astype(np.uint8)
 
-    def segment(self, rgb: np.ndarray, roi: tuple[int, int, int, int] | None = None) -> np.ndarray:
+    def segment(self, rgb: np.ndarray, roi: tuple[int, int, int, int] | None = None, refine: bool = True) -> np.ndarray:
         """(H, W) uint8 surface labels of a camera image (H, W, 3) uint8 RGB.
 
         Args:
-            roi: optional detector box ``(x, y, w, h)`` in pixels; default: the centred square crop.
-                The network view's intrinsics are ``SegmenterInput.camera(camera)`` either way.
+            roi: optional detector box ``(x, y, w, h)`` in pixels: one pass around it instead of
+                the two passes (centred view, then around the product found there).
+            refine: run the second pass (False: the first pass's labels, e.g. to measure it).
 
         Raises:
-            ValueError: the image is not (H, W, 3) uint8 RGB.
+            ValueError: the image is not (H, W, 3) uint8 RGB, or ``roi`` is empty.
         """
         if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.dtype != np.uint8:
             raise ValueError(f"image must be (H, W, 3) uint8 RGB, got {rgb.shape} {rgb.dtype}")
         h, w = rgb.shape[:2]
-        inp = SegmenterInput.centred(w, h, self.cfg.input_px) if roi is None else SegmenterInput.around_roi(roi, self.cfg.input_px)
-        labels = self.segment_input(inp.crop(rgb))
-        return inp.uncrop_labels(labels, w, h)
+        margin = self.cfg.roi_margin
+        if roi is None:
+            inp = SegmenterInput.centred(w, h, self.cfg.input_px)
+            labels = inp.uncrop_labels(self.segment_input(inp.crop(rgb)), w, h)
+            if margin <= 0 or not refine:
+                return labels
+            roi = product_box(labels > 0)
+            if roi is None:
+                return labels
+        inp = SegmenterInput.around_roi(roi, self.cfg.input_px, margin=max(margin, 0.15))
+        return inp.uncrop_labels(self.segment_input(inp.crop(rgb)), w, h)

@@ -1,9 +1,11 @@
 """Training data, loss, evaluation and the training run of the SegNet surface segmenter.
 
-Frames come from :class:`~c2f_pose_ros.rendering.rgb.RGBSynthesizer` in the network's view
-(the 320 px square view of the camera) with the *training* appearance (texture families,
-backgrounds, lighting); the held-out evaluation uses the *held-out* appearance, which training
-never renders. Rendering a frame costs ~50 ms, so a pool of frames is kept and a few are
+Frames come from :class:`~c2f_pose_ros.rendering.rgb.RGBSynthesizer` with the *training*
+appearance (texture families, backgrounds, lighting), rendered directly in the two views the
+network sees (:class:`~c2f_pose_ros.models.segnet.Segmenter`): the centred square view of the
+camera (first pass) and a square around the product, its box jittered the way a first pass errs
+(second pass). The held-out evaluation runs both passes on whole camera frames with the
+*held-out* appearance, which training never renders. A pool of frames is kept and a few are
 replaced every step.
 """
 
@@ -18,17 +20,19 @@ import torch.nn.functional as F
 
 from c2f_pose_ros.core.camera import PinholeCamera
 from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
-from c2f_pose_ros.models.segnet import Segmenter, SegNet, SegNetConfig, normalize
+from c2f_pose_ros.models.segnet import Segmenter, SegmenterInput, SegNet, SegNetConfig, normalize
 from c2f_pose_ros.models.training import LoopConfig, RunState, resumed_config, run_budgeted
 from c2f_pose_ros.products import SHIPPED, Product, load_product
-from c2f_pose_ros.rendering.rgb import RGBConfig, RGBSynthesizer
-
-DEFAULT_CAMERA = (640, 480, 615.0, 615.0, 319.5, 239.5)
+from c2f_pose_ros.rendering.rgb import RGBConfig, RGBSynthesizer, SyntheticFrame
 
 
 @dataclass(frozen=True)
 class SegTrainConfig:
-    """Segmenter training hyper-parameters (saved in the checkpoint's YAML)."""
+    """Segmenter training hyper-parameters (saved in the checkpoint's YAML).
+
+    ``full_view_prob`` of the frames are the centred square view (the first pass); the rest
+    are squares around the product (the second pass).
+    """
 
     batch: int = 8
     lr: float = 2e-3
@@ -40,6 +44,7 @@ class SegTrainConfig:
     pool_size: int = 384
     refresh_per_step: int = 2
     bf16: bool = True
+    full_view_prob: float = 0.3
     seed: int = 0
     eval_every_s: float = 300.0
     checkpoint_every_s: float = 120.0
@@ -52,8 +57,38 @@ def synthesizer(product: Product, config: RGBConfig) -> RGBSynthesizer:
     return RGBSynthesizer(product, config, distractors=others)
 
 
+def training_view(synth: RGBSynthesizer, camera: PinholeCamera, size: int, rng: np.random.Generator, full_view_prob: float,
+                  border_prob: float = 0.15) -> SyntheticFrame:
+    """One ``size`` px frame the network sees of a random pose in ``camera`` (the full camera).
+
+    With ``full_view_prob`` the centred square view; otherwise the square
+    :meth:`SegmenterInput.around_roi` makes around the product's projected box, with the box
+    grown, shrunk and shifted by up to ~20% and a random margin, as a first pass misses it.
+    Pixels of the square outside the camera image are black background, as at run time.
+    """
+    T = synth.sample_pose(camera, rng, border_prob=border_prob)
+    if rng.random() < full_view_prob:
+        return synth.render(T, SegmenterInput.centred(camera.width, camera.height, size).camera(camera), rng)
+    hull = synth.product.mesh.convex_hull.vertices
+    uv = camera.project(hull @ T[:3, :3].T + T[:3, 3])
+    lo = np.clip(np.nanmin(uv, axis=0), 0, [camera.width - 1, camera.height - 1])
+    hi = np.clip(np.nanmax(uv, axis=0), 0, [camera.width - 1, camera.height - 1])
+    side = np.maximum(hi - lo, 4.0) * rng.uniform(0.8, 1.2, 2)
+    centre = (lo + hi) / 2 + rng.uniform(-0.1, 0.1, 2) * side
+    box = (*(centre - side / 2).round().astype(int), *np.ceil(side).astype(int))
+    inp = SegmenterInput.around_roi(box, size, margin=rng.uniform(0.1, 0.45))
+    frame = synth.render(T, inp.camera(camera), rng)
+    # Network pixel -> camera pixel (the map of SegmenterInput.crop): black outside the image.
+    c = inp.x0 + (np.arange(size) + 0.5) * inp.side / size - 0.5
+    r = inp.y0 + (np.arange(size) + 0.5) * inp.side / size - 0.5
+    outside = ((r < -0.5) | (r > camera.height - 0.5))[:, None] | ((c < -0.5) | (c > camera.width - 0.5))[None, :]
+    frame.rgb[outside] = 0
+    frame.labels[outside] = 0
+    return frame
+
+
 def render_frames(product: Product, cam: PinholeCamera, n: int, rng: np.random.Generator, config: RGBConfig) -> tuple[np.ndarray, np.ndarray]:
-    """``(rgb (n, S, S, 3) uint8, labels (n, S, S) uint8)`` in the network view ``cam``."""
+    """``(rgb (n, H, W, 3) uint8, labels (n, H, W) uint8)`` of random poses seen by ``cam``."""
     synth = synthesizer(product, config)
     frames = [synth.sample(cam, rng, border_prob=0.15) for _ in range(n)]
     return np.stack([f.rgb for f in frames]), np.stack([f.labels for f in frames])
@@ -92,23 +127,38 @@ def surface_iou(pred: np.ndarray, gt: np.ndarray, num_classes: int) -> float:
     return float(np.mean(ious)) if ious else 0.0
 
 
-def heldout_set(product: Product, cfg: SegNetConfig, n: int, seed: int = 777) -> tuple[np.ndarray, np.ndarray]:
-    """The held-out evaluation frames: appearance families, backgrounds and lights training never uses."""
-    cam = PinholeCamera(*DEFAULT_CAMERA[:2], *DEFAULT_CAMERA[2:]).square_view(cfg.input_px)
-    return render_frames(product, cam, n, np.random.default_rng(seed), RGBConfig.heldout())
+def heldout_set(product: Product, n: int, seed: int = 777) -> tuple[np.ndarray, np.ndarray]:
+    """Held-out whole camera frames (640 x 480): appearance families, backgrounds and lights training never uses."""
+    return render_frames(product, default_camera(), n, np.random.default_rng(seed), RGBConfig.heldout())
+
+
+def default_camera() -> PinholeCamera:
+    """The 640 x 480 camera training and evaluation render with (the decoders' native camera)."""
+    return PinholeCamera.realsense_d435_color()
+
+
+def silhouette_iou(pred: np.ndarray, gt: np.ndarray) -> float:
+    """IoU of the product's pixels (any surface class) over a set of label images."""
+    union = np.logical_or(pred > 0, gt > 0).sum()
+    return float(np.logical_and(pred > 0, gt > 0).sum() / union) if union else 0.0
 
 
 @torch.inference_mode()
-def evaluate_segmenter(net: SegNet, product: Product, rgb: np.ndarray, labels: np.ndarray) -> dict:
-    """Held-out mean surface IoU and per-class IoU of ``net`` on ``(rgb, labels)``."""
+def evaluate_segmenter(net: SegNet, product: Product, rgb: np.ndarray, labels: np.ndarray, refine: bool = True) -> dict:
+    """Mean surface IoU, per-class IoU and silhouette IoU of ``net`` on camera frames ``(rgb, labels)``.
+
+    Args:
+        refine: both passes of :meth:`Segmenter.segment` (False: the first pass only).
+    """
     net.eval()
     seg = Segmenter(net)
-    pred = np.stack([seg.segment_input(x) for x in rgb])
+    pred = np.stack([seg.segment(x, refine=refine) for x in rgb])
     per_class = {}
     for c in range(1, product.num_classes):
         u = np.logical_or(pred == c, labels == c).sum()
         per_class[product.class_names[c]] = float(np.logical_and(pred == c, labels == c).sum() / u) if u else None
-    return {"mean_surface_iou": surface_iou(pred, labels, product.num_classes), "per_class": per_class}
+    return {"mean_surface_iou": surface_iou(pred, labels, product.num_classes), "per_class": per_class,
+            "silhouette_iou": silhouette_iou(pred, labels)}
 
 
 def load_segmenter(path: str | Path, device: str = "cpu") -> SegNet:
@@ -150,16 +200,20 @@ def train_segmenter(
         net.load_state_dict(weights)
         if "optimizer" in extra:
             opt.load_state_dict(extra["optimizer"])
-    cam = PinholeCamera(*DEFAULT_CAMERA[:2], *DEFAULT_CAMERA[2:]).square_view(net_cfg.input_px)
+    cam = default_camera()
     synth = synthesizer(product, RGBConfig.training())
+
+    def view() -> SyntheticFrame:
+        return training_view(synth, cam, net_cfg.input_px, rng, train.full_view_prob)
+
     log(f"rendering a pool of {train.pool_size} training frames")
-    pool = [synth.sample(cam, rng, border_prob=0.15) for _ in range(train.pool_size)]
-    held_rgb, held_lab = heldout_set(product, net_cfg, train.eval_frames)
+    pool = [view() for _ in range(train.pool_size)]
+    held_rgb, held_lab = heldout_set(product, train.eval_frames)
     out = Path(out)
 
     def step() -> list[float]:
         for _ in range(train.refresh_per_step):
-            pool[int(rng.integers(len(pool)))] = synth.sample(cam, rng, border_prob=0.15)
+            pool[int(rng.integers(len(pool)))] = view()
         idx = rng.choice(len(pool), train.batch, replace=False)
         x = normalize(np.stack([pool[i].rgb for i in idx])).contiguous(memory_format=torch.channels_last)
         y = torch.from_numpy(np.stack([pool[i].labels for i in idx]).astype(np.int64))

@@ -33,6 +33,7 @@ from visualization_msgs.msg import Marker
 
 from c2f_pose_ros.core.geometry import matrix_to_quat
 from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimateResult, EstimatorConfig
+from c2f_pose_ros.models.checkpoint import weights_path
 from c2f_pose_ros.models.decoder_training import load_decoder
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import camera_from_info, mask_from_image, pose_stamped, product_marker, stamp_seconds
@@ -40,7 +41,6 @@ from c2f_pose_ros.ros.mailbox import FrameWorker
 from c2f_pose_ros.ros.params import ParamSpec, declare_from_config
 from c2f_pose_ros.ros.runtime import run_node, stream_qos
 
-WEIGHTS_DIR = Path(__file__).resolve().parent.parent / "models" / "weights"
 MODES = ("continuous", "on_demand", "tracking")
 RUNTIME_PARAMS = ("product", "mode", "min_confidence", "stamp_tolerance_s", "estimate_timeout_s")
 
@@ -112,8 +112,7 @@ class PoseNode(Node):
 
     # ------------------------------------------------------------------ model
     def _weights(self, product: str) -> Path:
-        folder = Path(self.cfg.weights_dir) if self.cfg.weights_dir else WEIGHTS_DIR
-        return folder / f"{load_product(product).name}_crop.pt"
+        return weights_path(load_product(product).name, "crop", self.cfg.weights_dir)
 
     def _load(self, product: str) -> None:
         """Load product, decoder and estimator (raises on a missing product or weights)."""

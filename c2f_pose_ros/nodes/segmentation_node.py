@@ -21,6 +21,7 @@ from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
 from sensor_msgs.msg import Image
 
+from c2f_pose_ros.models.checkpoint import weights_path
 from c2f_pose_ros.models.segnet import Segmenter
 from c2f_pose_ros.models.segnet_training import load_segmenter
 from c2f_pose_ros.products import load_product
@@ -28,8 +29,6 @@ from c2f_pose_ros.ros.conversions import image_from_array, image_to_rgb
 from c2f_pose_ros.ros.mailbox import FrameWorker
 from c2f_pose_ros.ros.params import ParamSpec, declare_from_config
 from c2f_pose_ros.ros.runtime import run_node, stream_qos
-
-WEIGHTS_DIR = Path(__file__).resolve().parent.parent / "models" / "weights"
 
 
 @dataclass(frozen=True)
@@ -56,8 +55,7 @@ SPECS = {
 
 def segmenter_weights(product: str, weights_dir: str = "") -> Path:
     """Path of a product's segmenter weights."""
-    folder = Path(weights_dir) if weights_dir else WEIGHTS_DIR
-    return folder / f"{load_product(product).name}_segnet.pt"
+    return weights_path(load_product(product).name, "segnet", weights_dir)
 
 
 class SegmentationNode(Node):

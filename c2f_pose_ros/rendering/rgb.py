@@ -231,8 +231,8 @@ class RGBSynthesizer:
         rgb = self._post(color, rng, cfg)
         return SyntheticFrame(rgb=rgb, labels=labels, depth_m=np.where(np.isfinite(depth), depth, 0).astype(np.float32), T_cam_obj=T_cam_obj)
 
-    def sample(self, camera: PinholeCamera, rng: np.random.Generator, area: PickingArea | None = None, border_prob: float = 0.1) -> SyntheticFrame:
-        """Render a frame at a random pose in ``area``; with ``border_prob`` the product is cut by the image border."""
+    def sample_pose(self, camera: PinholeCamera, rng: np.random.Generator, area: PickingArea | None = None, border_prob: float = 0.1) -> np.ndarray:
+        """(4, 4) ``T_cam_obj`` in ``area`` (resting or free); with ``border_prob`` the product is cut by ``camera``'s border."""
         area = area or PickingArea()
         if rng.random() < area.resting_fraction and self.product.resting_classes:
             T = area.sample_resting(1, rng, self.product.resting_normals)[0]
@@ -245,4 +245,8 @@ class RGBSynthesizer:
             edge_px = float(rng.choice([-0.5, size - 0.5]))
             jitter = rng.uniform(-0.3, 0.3) * self.product.diameter_m
             T[axis, 3] = (edge_px - c) / f * T[2, 3] + jitter
-        return self.render(T, camera, rng)
+        return T
+
+    def sample(self, camera: PinholeCamera, rng: np.random.Generator, area: PickingArea | None = None, border_prob: float = 0.1) -> SyntheticFrame:
+        """Render a frame at a random pose (:meth:`sample_pose`)."""
+        return self.render(self.sample_pose(camera, rng, area, border_prob), camera, rng)

@@ -20,12 +20,11 @@ import torch
 from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat, quat_to_matrix
 from c2f_pose_ros.core.metrics import per_axis_errors, rotation_error_deg
 from c2f_pose_ros.estimation.estimator import eq1_loss
+from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR
 from c2f_pose_ros.models.decoder import PoseDecoder
 from c2f_pose_ros.models.decoder_training import DecoderData, decoder_config_for, evaluate_decoder, load_decoder
 from c2f_pose_ros.products import SHIPPED, load_product
 from c2f_pose_ros.rendering.raycast import one_hot
-
-WEIGHTS_DIR = Path(__file__).resolve().parent.parent / "models" / "weights"
 
 
 def fwd_bwd_ms(model: PoseDecoder, level: int, batch: int, repeats: int = 5, bf16: bool = True) -> float:

@@ -24,10 +24,10 @@ from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorCo
 from c2f_pose_ros.grasping.cell import CellConfig
 from c2f_pose_ros.grasping.plan import resting_pose
 from c2f_pose_ros.grasping.sim import EpisodeResult, simulate_pick_and_place
+from c2f_pose_ros.models.checkpoint import weights_path
 from c2f_pose_ros.models.decoder_training import load_decoder
 from c2f_pose_ros.products import SHIPPED, load_product
 from c2f_pose_ros.rendering.raycast import LabelRenderer
-from c2f_pose_ros.tools.bench_decoder import WEIGHTS_DIR
 
 
 def perturb(T: np.ndarray, rng: np.random.Generator, rot_deg: float, trans_m: float) -> np.ndarray:
@@ -59,7 +59,7 @@ def main(argv=None) -> int:
         p = load_product(name)
         estimator = renderer = None
         if args.estimate:
-            estimator = CoarseToFineEstimator(load_decoder(WEIGHTS_DIR / f"{name}_crop.pt"), EstimatorConfig())
+            estimator = CoarseToFineEstimator(load_decoder(weights_path(name, "crop")), EstimatorConfig())
             renderer = LabelRenderer(p)
         rows = {}
         for i in range(args.placements):

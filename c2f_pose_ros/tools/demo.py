@@ -161,17 +161,17 @@ HEADER = f"{'product':10s} {'stamp':>8s} {'rot deg':>8s} {'trans mm':>9s} {'conf
 def convergence(bag: Path, out: Path) -> None:
     """An in-process estimate of the bag's first ground-truth mask, plotted (loss across levels, pose transition)."""
     from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig
+    from c2f_pose_ros.models.checkpoint import weights_path
     from c2f_pose_ros.models.decoder_training import load_decoder
     from c2f_pose_ros.ros.bag import read_bag
     from c2f_pose_ros.ros.conversions import camera_from_info, mask_from_image
-    from c2f_pose_ros.tools.bench_decoder import WEIGHTS_DIR
     from c2f_pose_ros.tools.evaluate import convergence_plot
 
     first = {}
     for topic, _, m in read_bag(bag, ["/ground_truth/product", "/camera/color/camera_info", "/ground_truth/surface_mask"]):
         first.setdefault(topic, m)
     name = first["/ground_truth/product"].data
-    est = CoarseToFineEstimator(load_decoder(WEIGHTS_DIR / f"{name}_crop.pt"), EstimatorConfig())
+    est = CoarseToFineEstimator(load_decoder(weights_path(name, "crop")), EstimatorConfig())
     res = est.estimate(mask_from_image(first["/ground_truth/surface_mask"]), camera_from_info(first["/camera/color/camera_info"]))
     convergence_plot(res, out / f"convergence_{name}.png", f"{name}, first frame")
 

@@ -1,7 +1,8 @@
 """Evaluate the estimator like the paper's Tables III and IV (``c2f_evaluate``).
 
 For each product with shipped decoder weights: a 51-frame test set (half resting, half free),
-destination masks from rendered labels (``gt``) and/or corrupted labels (``corrupted``), the
+destination masks from rendered labels (``gt``), corrupted labels (``corrupted``) and/or the
+shipped segmenter on RGB frames with the held-out appearance (``segmenter``), the
 estimator with our defaults and/or the paper's preset, then per-axis errors (mean and std),
 BOP recalls, failures, iterations and time, next to the paper's Table III row. Writes
 ``report.md``, one CSV per run and the convergence plots (Fig. 7 and Fig. 8 of the paper).
@@ -19,10 +20,12 @@ import numpy as np
 import torch
 
 from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig
-from c2f_pose_ros.estimation.evaluation import AXES, PAPER_TABLE3, evaluate, make_test_set, summarize, write_csv
+from c2f_pose_ros.estimation.evaluation import AXES, CASES, PAPER_TABLE3, evaluate, make_test_set, summarize, write_csv
+from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR, weights_path
 from c2f_pose_ros.models.decoder_training import load_decoder
+from c2f_pose_ros.models.segnet import Segmenter
+from c2f_pose_ros.models.segnet_training import load_segmenter
 from c2f_pose_ros.products import SHIPPED, load_product
-from c2f_pose_ros.tools.bench_decoder import WEIGHTS_DIR
 
 
 def convergence_plot(res, out: Path, title: str) -> None:
@@ -77,7 +80,7 @@ def _tracking_row(name: str, G, n: int) -> str:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--products", nargs="*", default=list(SHIPPED))
-    ap.add_argument("--cases", nargs="*", default=["gt", "corrupted"], choices=["gt", "corrupted"])
+    ap.add_argument("--cases", nargs="*", default=["gt", "corrupted"], choices=list(CASES))
     ap.add_argument("--presets", nargs="*", default=["ours"], choices=["ours", "paper"])
     ap.add_argument("--frames", type=int, default=51)
     ap.add_argument("--weights-dir", type=Path, default=WEIGHTS_DIR)
@@ -91,7 +94,7 @@ def main(argv=None) -> int:
     lines = ["# Estimator evaluation", "", f"Command: `c2f_evaluate {' '.join(argv or [])}`" if argv else "", ""]
     lines += ["| product | case | method | Rx | Ry | Rz | tx | ty | tz | fail >30° | ADD-S@10% | MSSD | MSPD | iters | median s |", "|" + "---|" * 15]
     for name in args.products:
-        path = args.weights_dir / f"{name}_crop.pt"
+        path = weights_path(name, "crop", args.weights_dir)
         if not path.is_file():
             print(f"{name}: no decoder weights at {path}, skipped")
             continue
@@ -102,7 +105,14 @@ def main(argv=None) -> int:
         if paper:
             lines.append(f"| {name} | real images | paper (Table III) | " + " | ".join(f"{v:.2f}" for v in paper) + " | | | | | | |")
         for case in args.cases:
-            frames = make_test_set(product, camera, n=args.frames, case=case)
+            segmenter = None
+            if case == "segmenter":
+                seg_path = weights_path(name, "segnet", args.weights_dir)
+                if not seg_path.is_file():
+                    print(f"{name}: no segmenter weights at {seg_path}, case 'segmenter' skipped")
+                    continue
+                segmenter = Segmenter(load_segmenter(seg_path))
+            frames = make_test_set(product, camera, n=args.frames, case=case, segmenter=segmenter)
             for preset in args.presets:
                 cfg = EstimatorConfig() if preset == "ours" else EstimatorConfig.paper()
                 est = CoarseToFineEstimator(G, cfg)
@@ -120,7 +130,7 @@ def main(argv=None) -> int:
         lines += ["", "## Tracking mode (warm start from the previous pose; first frame estimated from scratch)", "",
                   "| product | frames | rot deg mean | tx mm | ty mm | tz mm | median s per frame |", "|---|---|---|---|---|---|---|"]
         for name in args.products:
-            path = args.weights_dir / f"{name}_crop.pt"
+            path = weights_path(name, "crop", args.weights_dir)
             if path.is_file():
                 lines.append(_tracking_row(name, load_decoder(path), args.tracking_frames))
                 print(lines[-1], flush=True)

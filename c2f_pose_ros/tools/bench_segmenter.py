@@ -1,0 +1,86 @@
+"""Benchmark the surface segmenters (``c2f_bench_segmenter``).
+
+For every product with shipped (or given) weights, on whole 640 x 480 camera frames rendered
+with the *held-out* appearance (texture families, backgrounds and lighting training never
+uses): the mean IoU over surface classes and per class (both passes of
+:class:`~c2f_pose_ros.models.segnet.Segmenter`), the silhouette IoU, the same with the first
+pass only (what the second pass adds), and the inference time per frame at batch 1: the
+network alone at its input size (frames per second), and both passes on a camera frame.
+
+Example:
+    c2f_bench_segmenter --products sandwich lunchbox --frames 64
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR, weights_path
+from c2f_pose_ros.models.segnet import Segmenter
+from c2f_pose_ros.models.segnet_training import evaluate_segmenter, heldout_set, load_segmenter
+from c2f_pose_ros.products import SHIPPED, load_product
+
+
+def median_ms(fn, repeats: int) -> float:
+    """Median wall time of ``fn()`` in ms after one warm-up call."""
+    fn()
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return float(np.median(times) * 1000)
+
+
+def bench_product(path: Path, frames: int, seed: int, repeats: int = 20) -> dict:
+    """Scores and timings of the segmenter at ``path`` on ``frames`` held-out camera frames."""
+    net = load_segmenter(path)
+    product = load_product(net.cfg.product)
+    rgb, gt = heldout_set(product, frames, seed)
+    seg = Segmenter(net)
+    both = evaluate_segmenter(net, product, rgb, gt)
+    first = evaluate_segmenter(net, product, rgb, gt, refine=False)
+    S = net.cfg.input_px
+    square = np.ascontiguousarray(rgb[0, :S, :S])
+    return {
+        "product": product.name,
+        "surface_iou": both["mean_surface_iou"],
+        "silhouette_iou": both["silhouette_iou"],
+        "first_pass_surface_iou": first["mean_surface_iou"],
+        "per_class": both["per_class"],
+        "net_ms": median_ms(lambda: seg.segment_input(square), repeats),
+        "frame_ms": median_ms(lambda: seg.segment(rgb[0]), repeats),
+        "input_px": S,
+    }
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--products", nargs="*", default=list(SHIPPED))
+    ap.add_argument("--weights-dir", type=Path, default=WEIGHTS_DIR, help="folder of <product>_segnet.pt")
+    ap.add_argument("--frames", type=int, default=64, help="held-out camera frames per product")
+    ap.add_argument("--seed", type=int, default=2024, help="seed of the held-out frames (training evaluates on 777)")
+    ap.add_argument("--threads", type=int, default=2)
+    args = ap.parse_args(argv)
+    torch.set_num_threads(args.threads)
+    print(f"held-out appearance, {args.frames} frames of 640x480 per product, batch 1, {args.threads} threads")
+    print(f"{'product':<10} {'surface IoU':>11} {'silhouette':>10} {'1st pass':>8} {'net ms':>7} {'fps':>5} {'frame ms':>8}  per class")
+    for name in args.products:
+        path = weights_path(name, "segnet", args.weights_dir)
+        if not path.is_file():
+            print(f"{name:<10} no weights at {path}")
+            continue
+        r = bench_product(path, args.frames, args.seed)
+        classes = " ".join(f"{k}={v:.2f}" if v is not None else f"{k}=-" for k, v in r["per_class"].items())
+        print(f"{name:<10} {r['surface_iou']:>11.3f} {r['silhouette_iou']:>10.3f} {r['first_pass_surface_iou']:>8.3f} "
+              f"{r['net_ms']:>7.1f} {1000 / r['net_ms']:>5.0f} {r['frame_ms']:>8.1f}  {classes}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
