@@ -222,10 +222,11 @@ class PoseDecoder(nn.Module):
             self.net = SoftRasterizer(product.mesh.vertices, product.mesh.faces, product.face_labels, cfg.num_classes)
         else:
             self.net = CropDecoder(cfg) if cfg.architecture == "crop" else PaperDecoder(cfg)
-        # The exact generator renders the coarse levels at up to 8x and area-pools them, so its
-        # output is the area-downsampled label image the targets are (not point samples).
+        # The exact generator renders the levels below the top at 2x and area-pools them, so its
+        # output is close to the area-downsampled label image the targets are, not point samples
+        # (sandwich, face IoU at 20/40/80 px: 0.37/0.67/0.86 point-sampled, 0.87/0.95/0.97 at 2x).
         top = cfg.levels_px[-1]
-        self._supersample = [max(1, min(8, top // n)) for n in cfg.levels_px]
+        self._supersample = [2 if 2 * n <= top else 1 for n in cfg.levels_px]
         self._fine_cams = [cfg.native_camera.square_view(n * k) for n, k in zip(cfg.levels_px, self._supersample)]
 
     def forward(self, q: torch.Tensor, t: torch.Tensor, level: int) -> torch.Tensor:

@@ -50,10 +50,10 @@ class SoftRasterConfig:
         margin_px: pixels rasterised around the projected box.
     """
 
-    softness_px: float = 0.35
+    softness_px: float = 0.15
     depth_softness: float = 0.005
     outside_decay: float = 10.0
-    max_faces: int = 2000
+    max_faces: int = 300
     margin_px: int = 2
 
 
@@ -186,7 +186,7 @@ class SoftRasterizer(torch.nn.Module):
         else:  # the hard z-buffer: the nearest triangle under the pixel centre
             w = F.one_hot(torch.where(seen & (dist > 0), izp, torch.full_like(izp, -1e9)).argmax(1), izp.shape[1]).transpose(1, 2).to(dtype)
         cls = torch.einsum("bfp,fc->bcp", w, onehot) * fg[:, None]  # (B, C-1, P)
-        box = torch.cat([1.0 - cls.sum(1, keepdim=True), cls], dim=1).reshape(B, self.num_classes, hb, wb)
+        box = torch.cat([(1.0 - cls.sum(1, keepdim=True)).clamp_min(0.0), cls], dim=1).reshape(B, self.num_classes, hb, wb)
         for i in range(B):
             out[i, :, int(y0[i]) : int(y0[i]) + hb, int(x0[i]) : int(x0[i]) + wb] = box[i]
         return out

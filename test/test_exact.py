@@ -1,0 +1,102 @@
+"""The exact generator: the soft rasteriser against the ray cast, its gradients, its outputs."""
+
+import numpy as np
+import pytest
+import torch
+
+from c2f_pose_ros.core.camera import PinholeCamera
+from c2f_pose_ros.core.geometry import matrix_to_quat
+from c2f_pose_ros.core.sampling import PickingArea
+from c2f_pose_ros.estimation.estimator import eq1_loss
+from c2f_pose_ros.models.decoder import downsample_labels, exact_decoder
+from c2f_pose_ros.models.exact import SoftRasterizer
+from c2f_pose_ros.products import SHIPPED, load_product
+from c2f_pose_ros.rendering.raycast import LabelRenderer, one_hot
+
+
+def _poses(n, seed):
+    T = PickingArea().sample_free(n, np.random.default_rng(seed))
+    return T, torch.tensor(matrix_to_quat(T[:, :3, :3])), torch.tensor(T[:, :3, 3])
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_hard_limit_is_the_ray_cast(name):
+    p = load_product(name)
+    sr = SoftRasterizer(p.mesh.vertices, p.mesh.faces, p.face_labels, p.num_classes)
+    cam = PinholeCamera.realsense_d435_color().square_view(160)
+    T, q, t = _poses(4, 11)
+    hard = sr(q, t, cam, softness_px=0.0, depth_softness=0.0).argmax(1).numpy()
+    ref = np.stack([LabelRenderer(p).render_labels(Ti, cam) for Ti in T])
+    seen = (ref > 0) | (hard > 0)
+    agree = (hard[seen] == ref[seen]).mean()
+    # Exact for meshes under the decimation limit; the cup soup (576 faces) is decimated to 300.
+    assert agree > (0.999 if len(p.mesh.faces) <= sr.config.max_faces else 0.97), agree
+
+
+def test_soft_output_is_a_probability_image_close_to_the_ray_cast():
+    p = load_product("lunchbox")
+    G = exact_decoder(p)
+    T, q, t = _poses(3, 5)
+    top = np.stack([LabelRenderer(p).render_labels(Ti, G.cfg.level_camera(4)) for Ti in T])
+    for level, n in enumerate(G.cfg.levels_px):
+        out = G(q.float(), t.float(), level)
+        assert out.shape == (3, p.num_classes, n, n)
+        assert float(out.min()) >= 0 and float(out.max()) <= 1 + 1e-6
+        torch.testing.assert_close(out.sum(1), torch.ones(3, n, n), atol=1e-5, rtol=0)
+        gt = downsample_labels(top, p.num_classes, n)
+        pred = out.argmax(1).numpy()
+        seen = (gt > 0) | (pred > 0)
+        assert (pred[seen] == gt[seen]).mean() > (0.85 if n <= 40 else 0.95), n
+
+
+def test_gradients_match_finite_differences():
+    p = load_product("sandwich")
+    sr = SoftRasterizer(p.mesh.vertices, p.mesh.faces, p.face_labels, p.num_classes)
+    cam = PinholeCamera.realsense_d435_color().square_view(40)
+    _, q, t = _poses(1, 2)
+    weights = torch.rand(1, p.num_classes, 40, 40, dtype=torch.float64, generator=torch.Generator().manual_seed(0))
+
+    def f(q, t):
+        return (sr(q, t, cam, softness_px=0.6, depth_softness=0.02) * weights).sum()
+
+    qq, tt = q.clone().requires_grad_(True), t.clone().requires_grad_(True)
+    gq, gt = torch.autograd.grad(f(qq, tt), (qq, tt))
+    num_q, num_t = torch.zeros_like(q), torch.zeros_like(t)
+    for i in range(4):
+        e = torch.zeros_like(q)
+        e[0, i] = 1e-6
+        num_q[0, i] = (f(q + e, t) - f(q - e, t)) / 2e-6
+    for i in range(3):
+        e = torch.zeros_like(t)
+        e[0, i] = 1e-7
+        num_t[0, i] = (f(q, t + e) - f(q, t - e)) / 2e-7
+    assert gq.abs().max() > 0 and gt.abs().max() > 0
+    torch.testing.assert_close(gq, num_q, rtol=2e-3, atol=1e-3 * float(gq.abs().max()))
+    torch.testing.assert_close(gt, num_t, rtol=2e-3, atol=1e-3 * float(gt.abs().max()))
+
+
+def test_loss_minimum_at_the_truth():
+    """Descending Eq. 1 from the true pose at 320 px stays there (the learned decoders drift ~2 mm in depth)."""
+    p = load_product("riceball")
+    G = exact_decoder(p)
+    T, q, t = _poses(2, 8)
+    for i in range(2):
+        tgt = torch.from_numpy(one_hot(LabelRenderer(p).render_labels(T[i], G.cfg.level_camera(4)), p.num_classes))
+        qq, tt = q[i : i + 1].float().clone().requires_grad_(True), t[i : i + 1].float().clone().requires_grad_(True)
+        opt = torch.optim.Adam([{"params": [qq], "lr": 2e-3}, {"params": [tt], "lr": 3e-4}])
+        for _ in range(20):
+            loss = eq1_loss(G(qq, tt, 4), tgt)
+            opt.zero_grad()
+            loss.sum().backward()
+            opt.step()
+        assert float((tt.detach() - t[i : i + 1].float()).abs().max()) < 1.5e-3
+
+
+def test_outside_the_image_is_background_and_classes_are_checked():
+    p = load_product("sandwich")
+    sr = SoftRasterizer(p.mesh.vertices, p.mesh.faces, p.face_labels, p.num_classes)
+    cam = PinholeCamera.realsense_d435_color().square_view(40)
+    out = sr(torch.tensor([[0.0, 0.0, 0.0, 1.0]]), torch.tensor([[2.0, 0.0, 0.5]]), cam)
+    assert torch.equal(out[:, 0], torch.ones(1, 40, 40))
+    with pytest.raises(ValueError, match="face classes"):
+        SoftRasterizer(p.mesh.vertices, p.mesh.faces, np.zeros(len(p.mesh.faces), int), p.num_classes)
