@@ -2,6 +2,7 @@
 pose_node:
   ros__parameters:
     product: sandwich
+    generator: auto
     weights_dir: ''
     mode: continuous
     stamp_tolerance_s: 0.02

@@ -129,3 +129,44 @@ def test_on_demand_service_and_bad_input(ros, tmp_path):
         client.close()
         out = stop_node(proc)
     assert "Traceback" not in out, out
+
+
+def test_a_product_added_from_a_mesh_is_estimated_without_training(ros, tmp_path):
+    """c2f_add_product on a scanned-like mesh (noisy, finely subdivided: decimated by the exact
+    generator), then pose_node with no weights for it: generator auto falls back to exact."""
+    import shutil
+    import subprocess
+
+    import numpy as np
+    import trimesh
+
+    from c2f_pose_ros.products.model import load_product_folder
+
+    mesh = trimesh.creation.box(extents=(130.0, 85.0, 45.0))  # millimetres, as scans often are
+    for _ in range(3):
+        mesh = mesh.subdivide()
+    mesh.vertices += np.random.default_rng(0).normal(0, 0.15, mesh.vertices.shape)
+    mesh.export(tmp_path / "scan.obj")
+    out = subprocess.run([shutil.which("c2f_add_product"), "--mesh", str(tmp_path / "scan.obj"), "--name", "scanned_box", "--out", str(tmp_path)],
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    folder = tmp_path / "scanned_box"
+    p = load_product_folder(folder)
+    assert len(p.mesh.faces) == 768 and p.num_classes == 7
+    node, domain = ros
+    proc = start_node("pose_node", domain, {"product": str(folder), **FAST})
+    client = _Client(node)
+    try:
+        assert _connected(client, proc), stop_node(proc)
+        T = make_transform(rotation_about([0.3, 1.0, 0.2], 0.8), [0.02, -0.01, 0.47])
+        client.send(LabelRenderer(p).render_labels(T, CAM), 300.0)
+        assert spin_until(node, lambda: len(client.poses) >= 1, 120, proc), stop_node(proc)
+        est = transform_from_pose(client.poses[0].pose)
+        S = p.symmetry_transforms()
+        e = per_axis_errors(est, T, S)
+        assert rotation_error_deg(est, T, S) < 3.0, e
+        assert max(e["tx_mm"], e["ty_mm"]) < 2.0 and e["tz_mm"] < 5.0, e
+    finally:
+        client.close()
+        out = stop_node(proc)
+    assert "generator=exact" in out and "Traceback" not in out, out

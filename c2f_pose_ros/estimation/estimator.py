@@ -173,9 +173,7 @@ class CoarseToFineEstimator:
         self.num_classes = decoder.cfg.num_classes
         self._last: np.ndarray | None = None
         # Mean projected area of the product at unit distance (Cauchy: surface area / 4 for a convex body).
-        from c2f_pose_ros.products import load_product
-
-        self._mean_area_m2 = load_product(decoder.cfg.product).mesh.area / 4.0
+        self._mean_area_m2 = decoder.product.mesh.area / 4.0
         use_codebook = config.preset == "ours" and config.codebook_size and decoder.cfg.architecture != "paper"
         self._codebook = self._build_codebook() if use_codebook else None
 

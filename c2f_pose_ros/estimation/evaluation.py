@@ -6,9 +6,9 @@ face and half free, in the picking area, each with a destination mask in the nat
 * case ``"gt"``: the rendered ground-truth labels;
 * case ``"corrupted"``: those labels damaged the way a segmenter errs: boundary noise,
   missing chunks and wrong-class blobs (:func:`corrupt_labels`);
-* case ``"segmenter"``: the labels a trained segmenter gives on an RGB frame of the pose
-  rendered with the held-out appearance (textures, backgrounds, lights and distractor
-  products its training never saw).
+* case ``"segmenter"``: the labels a trained segmenter gives on an RGB frame of the pose: the
+  product in its own design, with backgrounds, lights and distractor textures its training
+  never saw.
 """
 
 from __future__ import annotations
@@ -116,7 +116,7 @@ def make_test_set(product: Product, camera: PinholeCamera, n: int = 51, case: st
         from c2f_pose_ros.models.segnet_training import synthesizer
         from c2f_pose_ros.rendering.rgb import RGBConfig
 
-        synth = synthesizer(product, RGBConfig.heldout())
+        synth = synthesizer(product, RGBConfig.heldout(look_prob=1.0))
     for i, Ti in enumerate(T):
         if case == "segmenter":
             mask = segmenter.segment(synth.render(Ti, camera, crng).rgb)

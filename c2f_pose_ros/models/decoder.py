@@ -210,16 +210,24 @@ class PoseDecoder(nn.Module):
     norm; normalised inside) and ``t`` (B, 3) metres in the camera optical frame.
     """
 
-    def __init__(self, cfg: DecoderConfig) -> None:
+    def __init__(self, cfg: DecoderConfig, product=None) -> None:
+        """``product``: the :class:`~c2f_pose_ros.products.Product` (default: ``cfg.product`` from the catalogue)."""
         super().__init__()
         self.cfg = cfg
+        self._product = product
         self._cams = [cfg.level_camera(i) for i in range(len(cfg.levels_px))]
         if cfg.architecture == "exact":
             from c2f_pose_ros.models.exact import SoftRasterizer
-            from c2f_pose_ros.products import load_product
 
-            product = load_product(cfg.product)
-            self.net = SoftRasterizer(product.mesh.vertices, product.mesh.faces, product.face_labels, cfg.num_classes)
+            from c2f_pose_ros.models.exact import SoftRasterConfig
+
+            p = self.product
+            self.net = SoftRasterizer(p.mesh.vertices, p.mesh.faces, p.face_labels, cfg.num_classes)
+            # A coarser mesh for renders up to 80 px, where 300 triangles are mostly sub-pixel (the cup soup,
+            # 20 px, 12 hypotheses: 232 -> 41 ms, and a better IoU); the same mesh when it is small already.
+            coarse = SoftRasterConfig(max_faces=64)
+            self.net_coarse = SoftRasterizer(p.mesh.vertices, p.mesh.faces, p.face_labels, cfg.num_classes, coarse) \
+                if len(p.mesh.faces) > coarse.max_faces else self.net
         else:
             self.net = CropDecoder(cfg) if cfg.architecture == "crop" else PaperDecoder(cfg)
         # The exact generator renders the levels below the top at 2x and area-pools them, so its
@@ -229,12 +237,23 @@ class PoseDecoder(nn.Module):
         self._supersample = [2 if 2 * n <= top else 1 for n in cfg.levels_px]
         self._fine_cams = [cfg.native_camera.square_view(n * k) for n, k in zip(cfg.levels_px, self._supersample)]
 
+    @property
+    def product(self):
+        """The product this generator renders."""
+        if self._product is None:
+            from c2f_pose_ros.products import load_product
+
+            self._product = load_product(self.cfg.product)
+        return self._product
+
     def forward(self, q: torch.Tensor, t: torch.Tensor, level: int) -> torch.Tensor:
         if q.ndim != 2 or q.shape[-1] != 4 or t.shape != (q.shape[0], 3):
             raise ValueError(f"q must be (B, 4) and t (B, 3), got {tuple(q.shape)} and {tuple(t.shape)}")
         if self.cfg.architecture == "exact":
+            cam = self._fine_cams[level]
+            net = self.net_coarse if cam.width <= 80 else self.net
             with torch.autocast(q.device.type, enabled=False):  # vertex positions need float32
-                img = self.net(q.float(), t.float(), self._fine_cams[level])
+                img = net(q.float(), t.float(), cam)
             k = self._supersample[level]
             return F.avg_pool2d(img, k) if k > 1 else img
         if self.cfg.architecture == "paper":
@@ -276,4 +295,4 @@ def exact_decoder(product) -> PoseDecoder:
     from c2f_pose_ros.products import load_product
 
     p = load_product(product) if isinstance(product, str) else product
-    return PoseDecoder(decoder_config_for(p, "exact")).eval()
+    return PoseDecoder(decoder_config_for(p, "exact"), product=p).eval()

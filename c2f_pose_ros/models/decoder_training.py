@@ -211,15 +211,53 @@ def build_decoder(cfg: DecoderConfig) -> PoseDecoder:
     return model.to(memory_format=torch.channels_last)
 
 
-def load_decoder(path: str | Path, device: str = "cpu") -> PoseDecoder:
-    """Load a trained decoder (frozen, eval mode) from ``<stem>.pt`` + ``<stem>.yaml``."""
+def load_decoder(path: str | Path, device: str = "cpu", product: Product | None = None) -> PoseDecoder:
+    """Load a trained decoder (frozen, eval mode) from ``<stem>.pt`` + ``<stem>.yaml``.
+
+    Args:
+        product: its product when it is not in the catalogue (e.g. loaded from a folder).
+    """
     weights, config, _ = load_checkpoint(path, device)
-    model = PoseDecoder(DecoderConfig.from_dict(config["decoder"]))
+    model = PoseDecoder(DecoderConfig.from_dict(config["decoder"]), product=product)
     model.load_state_dict(weights)
     model.eval()
     for p in model.parameters():
         p.requires_grad_(False)
     return model.to(device)
+
+
+GENERATORS = ("auto", "learned", "exact")
+
+
+def load_generator(product: str | Product, generator: str = "auto", weights_dir: str | Path | None = None) -> PoseDecoder:
+    """The G(q, t) the estimator uses for ``product`` (a catalogue name, a product folder or a Product).
+
+    Args:
+        generator: ``"learned"`` (the trained crop decoder ``<product>_crop.pt``), ``"exact"``
+            (the soft rasteriser of the mesh, no weights) or ``"auto"``: learned weights where
+            they exist, else exact, so a product just added from a mesh is estimated at once.
+        weights_dir: folder of the learned weights (None or empty: the shipped ones).
+
+    Raises:
+        FileNotFoundError: ``"learned"`` without weights; ValueError: an unknown generator or
+            weights of another product.
+    """
+    from c2f_pose_ros.models.checkpoint import weights_path
+    from c2f_pose_ros.models.decoder import exact_decoder
+    from c2f_pose_ros.products import load_product
+
+    if generator not in GENERATORS:
+        raise ValueError(f"generator must be one of {GENERATORS}, got {generator!r}")
+    p = load_product(product) if isinstance(product, (str, Path)) else product
+    path = weights_path(p.name, "crop", weights_dir)
+    if generator == "exact" or (generator == "auto" and not path.is_file()):
+        return exact_decoder(p)
+    if not path.is_file():
+        raise FileNotFoundError(f"no decoder weights for {p.name!r} at {path}; train them with c2f_train_decoder or use generator 'exact'")
+    G = load_decoder(path, product=p)
+    if G.cfg.product != p.name:
+        raise ValueError(f"{path} was trained for {G.cfg.product!r}, not {p.name!r}")
+    return G
 
 
 def train_decoder(

@@ -48,6 +48,8 @@ class SoftRasterConfig:
             (distance / softness)^2, so that depth only decides between covering triangles.
         max_faces: decimate meshes with more triangles than this.
         margin_px: pixels rasterised around the projected box.
+        tile_px: with more than ``dense_max_faces`` visible triangles, the box is cut into tiles
+            of this side and each tile is shaded only by the triangles near it.
     """
 
     softness_px: float = 0.15
@@ -55,6 +57,8 @@ class SoftRasterConfig:
     outside_decay: float = 10.0
     max_faces: int = 300
     margin_px: int = 2
+    tile_px: int = 8
+    dense_max_faces: int = 32
 
 
 def decimated(vertices: np.ndarray, faces: np.ndarray, face_classes: np.ndarray, max_faces: int):
@@ -144,49 +148,87 @@ class SoftRasterizer(torch.nn.Module):
         if not bool(keep.any()):
             return out
         a, b, c, area2, iz, facing = a[:, keep], b[:, keep], c[:, keep], area2[:, keep], iz[:, keep], facing[:, keep]
-        onehot = self.class_onehot[keep].to(dtype)
+        onehot = self.class_onehot[keep].to(dtype)  # (F, C-1)
+        sgn = torch.sign(area2)
         py, px = torch.meshgrid(torch.arange(hb, dtype=dtype), torch.arange(wb, dtype=dtype), indexing="ij")
-        p = torch.stack([px.reshape(-1), py.reshape(-1)], dim=-1)[None] + torch.stack([x0, y0], -1).to(dtype)[:, None]  # (B, P, 2)
-        sgn = torch.sign(area2)[..., None]  # (B, F, 1)
+        origin = torch.stack([x0, y0], -1).to(dtype)  # (B, 2)
+        ts = cfg.tile_px
+        nF = a.shape[1]
+        if nF <= cfg.dense_max_faces or hb * wb <= ts * ts:
+            # Every visible triangle against every pixel of the box: (B, 1, F, P).
+            pix = (torch.stack([px.reshape(-1), py.reshape(-1)], dim=-1)[None] + origin[:, None])[:, None]  # (B, 1, P, 2)
+            g = lambda x: x[:, None]  # noqa: E731
+            cls = self._shade(g(a), g(b), g(c), g(iz), g(sgn), g(facing), onehot[None, None], pix, sigma, gamma)  # (B, 1, C-1, P)
+            cls = cls[:, 0].reshape(B, -1, hb, wb)
+        else:
+            # Tiles of ts x ts pixels, each against the triangles whose box (grown by the distance
+            # where a triangle's weight vanishes) overlaps it: (B, T, K, P) with K << F.
+            nty, ntx = -(-hb // ts), -(-wb // ts)
+            ty, tx = torch.meshgrid(torch.arange(nty), torch.arange(ntx), indexing="ij")
+            t0 = torch.stack([tx.reshape(-1), ty.reshape(-1)], -1).to(dtype) * ts  # (T, 2) tile corner in box pixels
+            with torch.no_grad():
+                reach = 12.0 * max(sigma, 0.05) + 0.5
+                tri_lo = torch.minimum(torch.minimum(a, b), c) - origin[:, None] - reach  # (B, F, 2)
+                tri_hi = torch.maximum(torch.maximum(a, b), c) - origin[:, None] + reach
+                over = ((tri_hi[:, None] >= t0[None, :, None]) & (tri_lo[:, None] <= t0[None, :, None] + ts - 1)).all(-1)  # (B, T, F)
+                over &= facing[:, None]
+                K = max(int(over.sum(-1).max()), 1)
+                order = torch.argsort((~over).to(torch.int8), dim=-1, stable=True)[..., :K]  # (B, T, K) overlapping first
+                valid = torch.gather(over, -1, order)
+            bi = torch.arange(B)[:, None, None]
+            lp = torch.stack(torch.meshgrid(torch.arange(ts, dtype=dtype), torch.arange(ts, dtype=dtype), indexing="ij")[::-1], -1).reshape(-1, 2)
+            pix = origin[:, None, None] + t0[None, :, None] + lp[None, None]  # (B, T, P, 2)
+            cls = self._shade(a[bi, order], b[bi, order], c[bi, order], iz[bi, order], sgn[bi, order], valid, onehot[order], pix, sigma, gamma)
+            cls = cls.reshape(B, nty, ntx, -1, ts, ts).permute(0, 3, 1, 4, 2, 5).reshape(B, -1, nty * ts, ntx * ts)[:, :, :hb, :wb]
+        box = torch.cat([(1.0 - cls.sum(1, keepdim=True)).clamp_min(0.0), cls], dim=1)
+        for i in range(B):
+            out[i, :, int(y0[i]) : int(y0[i]) + hb, int(x0[i]) : int(x0[i]) + wb] = box[i]
+        return out
+
+    def _shade(self, a, b, c, iz, sgn, valid, onehot, p, sigma: float, gamma: float) -> torch.Tensor:
+        """Class probabilities (B, T, C-1, P) of pixels ``p`` (B, T, P, 2) under triangles (B, T, K, ...).
+
+        ``a, b, c``: (B, T, K, 2) screen corners; ``iz``: (B, T, K, 3) their inverse depths; ``sgn``:
+        (B, T, K) orientation; ``valid``: (B, T, K) triangles that count; ``onehot``: (B|1, T|1, K, C-1).
+        """
+        px, py = p[:, :, None, :, 0], p[:, :, None, :, 1]  # (B, T, 1, P)
+        s = sgn[..., None]
 
         def edge(e0, e1):
-            """Signed distance (B, F, P) of the pixels to the line e0 -> e1, positive on the inside."""
+            """Signed distance (B, T, K, P) of the pixels to the line e0 -> e1, positive on the inside."""
             d = e1 - e0
-            cross = d[..., None, 0] * (p[:, None, :, 1] - e0[..., None, 1]) - d[..., None, 1] * (p[:, None, :, 0] - e0[..., None, 0])
-            return sgn * cross / d.norm(dim=-1).clamp_min(1e-9)[..., None]
+            cross = d[..., 0, None] * (py - e0[..., 1, None]) - d[..., 1, None] * (px - e0[..., 0, None])
+            return s * cross / d.norm(dim=-1).clamp_min(1e-9)[..., None]
 
         e_bc, e_ca, e_ab = edge(b, c), edge(c, a), edge(a, b)
-        dist = torch.minimum(torch.minimum(e_bc, e_ca), e_ab)  # (B, F, P) inside > 0
+        dist = torch.minimum(torch.minimum(e_bc, e_ca), e_ab)  # inside > 0
         # Barycentrics from the edge functions, clamped to the triangle so that a triangle's depth
         # at a pixel outside it is its nearest point's, not an extrapolation.
-        lens = torch.stack([(c - b).norm(dim=-1), (a - c).norm(dim=-1), (b - a).norm(dim=-1)], dim=-1)  # (B, F, 3)
-        denom = area2.abs()[..., None].clamp_min(1e-9)
-        lam = torch.stack([e_bc * lens[..., 0:1], e_ca * lens[..., 1:2], e_ab * lens[..., 2:3]], dim=-1) / denom[..., None]  # (B, F, P, 3)
+        lens = torch.stack([(c - b).norm(dim=-1), (a - c).norm(dim=-1), (b - a).norm(dim=-1)], dim=-1)  # (B, T, K, 3)
+        area2 = ((b[..., 0] - a[..., 0]) * (c[..., 1] - a[..., 1]) - (b[..., 1] - a[..., 1]) * (c[..., 0] - a[..., 0])).abs().clamp_min(1e-9)
+        lam = torch.stack([e_bc * lens[..., 0:1], e_ca * lens[..., 1:2], e_ab * lens[..., 2:3]], dim=-1) / area2[..., None, None]  # (B, T, K, P, 3)
         lam = lam.clamp_min(0)
         lam = lam / lam.sum(-1, keepdim=True).clamp_min(1e-9)
-        izp = (lam * iz[:, :, None, :]).sum(-1)  # (B, F, P)
-        neg = torch.finfo(dtype).min / 4
-        seen = facing[..., None]
+        izp = (lam * iz[..., None, :]).sum(-1)  # (B, T, K, P)
+        neg = torch.finfo(dist.dtype).min / 4
+        seen = valid[..., None]
         if sigma > 0:
             cov = torch.sigmoid(dist / sigma)
             # Depth may only decide between triangles that cover the pixel: outside a triangle its
             # weight also falls quadratically with the distance, so a nearer neighbour does not
             # win pixels past the edge they share (a triangle 1 px away is e^-80 behind).
-            log_w = F.logsigmoid(dist / sigma) - cfg.outside_decay * torch.relu(-dist / sigma) ** 2
+            log_w = F.logsigmoid(dist / sigma) - self.config.outside_decay * torch.relu(-dist / sigma) ** 2
         else:
-            cov = (dist > 0).to(dtype)
+            cov = (dist > 0).to(dist.dtype)
             log_w = torch.where(dist > 0, torch.zeros_like(dist), torch.full_like(dist, neg))
         cov = torch.where(seen, cov, torch.zeros_like(cov))
         log_w = torch.where(seen, log_w, torch.full_like(log_w, neg))
         # Foreground: the sum of the coverages, so two triangles meeting at an edge cover it fully
         # (a union 1 - prod(1 - D) would leave a seam); overlaps (concave parts) clamp at 1.
-        fg = cov.sum(1).clamp_max(1.0)  # (B, P)
+        fg = cov.sum(2).clamp_max(1.0)  # (B, T, P)
         if gamma > 0:
-            w = torch.softmax(log_w + izp / gamma, dim=1)  # (B, F, P) the soft z-buffer
+            w = torch.softmax(log_w + izp / gamma, dim=2)  # the soft z-buffer
         else:  # the hard z-buffer: the nearest triangle under the pixel centre
-            w = F.one_hot(torch.where(seen & (dist > 0), izp, torch.full_like(izp, -1e9)).argmax(1), izp.shape[1]).transpose(1, 2).to(dtype)
-        cls = torch.einsum("bfp,fc->bcp", w, onehot) * fg[:, None]  # (B, C-1, P)
-        box = torch.cat([(1.0 - cls.sum(1, keepdim=True)).clamp_min(0.0), cls], dim=1).reshape(B, self.num_classes, hb, wb)
-        for i in range(B):
-            out[i, :, int(y0[i]) : int(y0[i]) + hb, int(x0[i]) : int(x0[i]) + wb] = box[i]
-        return out
+            w = F.one_hot(torch.where(seen & (dist > 0), izp, torch.full_like(izp, -1e9)).argmax(2), izp.shape[2]).movedim(-1, 2).to(dist.dtype)
+        oh = onehot.expand(*w.shape[:3], onehot.shape[-1]).to(w.dtype)
+        return torch.einsum("btkp,btkc->btcp", w, oh) * fg[:, :, None]

@@ -31,7 +31,9 @@ class SegTrainConfig:
     """Segmenter training hyper-parameters (saved in the checkpoint's YAML).
 
     ``full_view_prob`` of the frames are the centred square view (the first pass); the rest
-    are squares around the product (the second pass).
+    are squares around the product (the second pass). Each surface shows the product's own
+    design (:func:`~c2f_pose_ros.rendering.textures.product_look`) with ``look_prob``, else a
+    random texture of its appearance.
     """
 
     batch: int = 8
@@ -45,6 +47,7 @@ class SegTrainConfig:
     refresh_per_step: int = 2
     bf16: bool = True
     full_view_prob: float = 0.3
+    look_prob: float = 0.8
     seed: int = 0
     eval_every_s: float = 300.0
     checkpoint_every_s: float = 120.0
@@ -127,9 +130,14 @@ def surface_iou(pred: np.ndarray, gt: np.ndarray, num_classes: int) -> float:
     return float(np.mean(ious)) if ious else 0.0
 
 
-def heldout_set(product: Product, n: int, seed: int = 777) -> tuple[np.ndarray, np.ndarray]:
-    """Held-out whole camera frames (640 x 480): appearance families, backgrounds and lights training never uses."""
-    return render_frames(product, default_camera(), n, np.random.default_rng(seed), RGBConfig.heldout())
+def heldout_set(product: Product, n: int, seed: int = 777, look: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    """Held-out whole camera frames (640 x 480): backgrounds, lights and distractor textures training never uses.
+
+    Args:
+        look: the product shows its own design (the deployed case); False: every surface gets a
+            texture family training never used (unseen products).
+    """
+    return render_frames(product, default_camera(), n, np.random.default_rng(seed), RGBConfig.heldout(look_prob=1.0 if look else 0.0))
 
 
 def default_camera() -> PinholeCamera:
@@ -201,7 +209,7 @@ def train_segmenter(
         if "optimizer" in extra:
             opt.load_state_dict(extra["optimizer"])
     cam = default_camera()
-    synth = synthesizer(product, RGBConfig.training())
+    synth = synthesizer(product, RGBConfig.training(look_prob=train.look_prob))
 
     def view() -> SyntheticFrame:
         return training_view(synth, cam, net_cfg.input_px, rng, train.full_view_prob)

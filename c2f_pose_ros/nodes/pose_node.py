@@ -18,7 +18,6 @@ import dataclasses
 import threading
 from collections import deque
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import torch
@@ -33,8 +32,7 @@ from visualization_msgs.msg import Marker
 
 from c2f_pose_ros.core.geometry import matrix_to_quat
 from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimateResult, EstimatorConfig
-from c2f_pose_ros.models.checkpoint import weights_path
-from c2f_pose_ros.models.decoder_training import load_decoder
+from c2f_pose_ros.models.decoder_training import GENERATORS, load_generator
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import camera_from_info, mask_from_image, pose_stamped, product_marker, stamp_seconds
 from c2f_pose_ros.ros.mailbox import FrameWorker
@@ -50,6 +48,7 @@ class PoseNodeConfig:
     """pose_node's own settings (the estimator's are :class:`EstimatorConfig`)."""
 
     product: str = "sandwich"
+    generator: str = "auto"
     weights_dir: str = ""
     mode: str = "continuous"
     stamp_tolerance_s: float = 0.02
@@ -62,6 +61,8 @@ class PoseNodeConfig:
 
 NODE_SPECS = {
     "product": ParamSpec("Product to estimate (a catalogue name or folder); may change at run time."),
+    "generator": ParamSpec("G(q, t): learned (trained decoder), exact (soft rasteriser of the mesh, no weights) or auto "
+                           "(learned where weights exist, else exact).", read_only=True, choices=GENERATORS),
     "weights_dir": ParamSpec("Folder of <product>_crop.pt decoder weights; empty: the shipped ones.", read_only=True),
     "mode": ParamSpec("When to estimate.", choices=MODES),
     "stamp_tolerance_s": ParamSpec("Most stamp difference between a mask and its camera_info, s.", (0.0, 10.0)),
@@ -108,19 +109,14 @@ class PoseNode(Node):
         self.create_service(Trigger, "~/estimate", self._on_estimate, callback_group=ReentrantCallbackGroup())
         self.add_on_set_parameters_callback(self._on_params)
         self._worker = FrameWorker(self, self._handle, "pose_estimation")
-        self.get_logger().info(f"pose_node ready: product={self.cfg.product}, mode={self.cfg.mode}, preset={self.est_cfg.preset}")
+        self.get_logger().info(f"pose_node ready: product={self.cfg.product}, mode={self.cfg.mode}, preset={self.est_cfg.preset}, "
+                               f"generator={self.estimator.G.cfg.architecture}")
 
     # ------------------------------------------------------------------ model
-    def _weights(self, product: str) -> Path:
-        return weights_path(load_product(product).name, "crop", self.cfg.weights_dir)
-
     def _load(self, product: str) -> None:
         """Load product, decoder and estimator (raises on a missing product or weights)."""
         p = load_product(product)
-        path = self._weights(product)
-        decoder = load_decoder(path)
-        if decoder.cfg.product != p.name:
-            raise ValueError(f"{path} was trained for {decoder.cfg.product!r}, not {p.name!r}")
+        decoder = load_generator(p, self.cfg.generator, self.cfg.weights_dir)
         est = CoarseToFineEstimator(decoder, self.est_cfg)
         tris = p.mesh.triangles
         colors = p.palette[p.face_labels]
@@ -244,7 +240,8 @@ class PoseNode(Node):
 
     def _diagnose(self, res: EstimateResult | None, header, level, message: str) -> None:
         st = DiagnosticStatus(level=level, name="c2f_pose_ros: pose_node", message=message, hardware_id=self.product.name)
-        values = {"frame_id": header.frame_id, "stamp": f"{stamp_seconds(header):.6f}", "dropped_frames": str(self._worker.slot.dropped)}
+        values = {"frame_id": header.frame_id, "stamp": f"{stamp_seconds(header):.6f}", "dropped_frames": str(self._worker.slot.dropped),
+                  "generator": self.estimator.G.cfg.architecture}
         if res is not None:
             values.update({"loss": f"{res.loss:.5f}", "iou": f"{res.iou:.4f}", "face_iou": f"{res.face_iou:.4f}",
                            "confidence": f"{res.confidence:.4f}", "iterations": str(sum(res.iterations.values())),

@@ -27,6 +27,7 @@ from c2f_pose_ros.rendering.textures import (
     appearance_styles,
     background,
     procedural_texture,
+    product_look,
 )
 
 
@@ -51,6 +52,10 @@ class RGBConfig:
         noise_std: (low, high) additive sensor noise std (0..1 scale).
         jitter_prob: chance of brightness/contrast/saturation/hue jitter.
         jpeg_prob: chance of JPEG re-compression at quality 40..95.
+        look_prob: chance each surface of the target shows the product's own design
+            (:func:`~c2f_pose_ros.rendering.textures.product_look`, printed once across the face)
+            instead of a random texture of its appearance.
+        look_seed: seed of the procedural design when the product has no photos.
     """
 
     texture_split: str = "all"
@@ -68,6 +73,8 @@ class RGBConfig:
     noise_std: tuple[float, float] = (0.0, 0.04)
     jitter_prob: float = 0.8
     jpeg_prob: float = 0.3
+    look_prob: float = 0.0
+    look_seed: int = 0
 
     @classmethod
     def training(cls, **overrides) -> RGBConfig:
@@ -116,6 +123,23 @@ class RGBSynthesizer:
     def __post_init__(self) -> None:
         self._casters = {id(p): MeshRaycaster(p.mesh) for p in (self.product, *self.distractors)}
         self._images = ImageBank(self.config.image_dirs)
+        self._look = product_look(self.product, self.config.look_seed) if self.config.look_prob > 0 else None
+        self._look_placement = self._placements(self.product) if self._look is not None else {}
+
+    @staticmethod
+    def _placements(product: Product) -> dict[int, tuple[float, np.ndarray]]:
+        """Per class, ``(scale_m, offset)`` of the box mapping that spans the design once across the face."""
+        mesh = product.mesh
+        labels = np.asarray(product.face_labels)
+        out = {}
+        for c in product.classes:
+            faces = np.nonzero(labels == c.id)[0]
+            axis = np.bincount(np.argmax(np.abs(mesh.face_normals[faces]), axis=1), minlength=3).argmax()
+            pts = mesh.triangles[faces].reshape(-1, 3)[:, [[1, 2], [0, 2], [0, 1]][axis]]
+            lo, hi = pts.min(0), pts.max(0)
+            scale = float(max((hi - lo).max(), 1e-6))
+            out[c.id] = (scale, -lo / scale)
+        return out
 
     # ------------------------------------------------------------------ pieces
     def _texture(self, rng: np.random.Generator, appearance: str = "any") -> np.ndarray:
@@ -150,9 +174,14 @@ class RGBSynthesizer:
         appearance = {c.id: c.appearance for c in product.classes}
         for c in np.unique(cls):
             sel = cls == c
-            tex = self._texture(rng, appearance[int(c)])
-            scale = rng.uniform(*cfg.texture_scale_m)
-            off = rng.random(2)
+            if self._look is not None and product is self.product and rng.random() < cfg.look_prob:
+                # The product's design, printed once across the face (its extent in the mapped plane).
+                tex = self._look[int(c)]
+                scale, off = self._look_placement[int(c)]
+            else:
+                tex = self._texture(rng, appearance[int(c)])
+                scale = rng.uniform(*cfg.texture_scale_m)
+                off = rng.random(2)
             tx = ((uv[sel] / scale + off) % 1.0 * (tex.shape[1] - 1)).astype(int)
             albedo[sel] = tex[tx[:, 1], tx[:, 0]]
         key_dir, key, ambient, spec, shininess = light

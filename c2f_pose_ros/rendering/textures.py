@@ -201,3 +201,32 @@ class ImageBank:
         ch, cw = int(h * rng.uniform(0.4, 1.0)), int(w * rng.uniform(0.4, 1.0))
         y0, x0 = int(rng.integers(0, h - ch + 1)), int(rng.integers(0, w - cw + 1))
         return cv2.resize(img[y0 : y0 + ch, x0 : x0 + cw], (width, height), interpolation=cv2.INTER_AREA)
+
+
+LOOK_FOLDER = "look"
+
+
+def product_look(product, seed: int = 0, size: int = 256) -> dict[int, np.ndarray]:
+    """The product's own printed design: one (size, size, 3) float32 texture per surface class.
+
+    A real SKU looks the same every time; its faces differ by print, not only by shape. The
+    texture of class ``c`` is the photo ``<product folder>/look/<c>.png`` (or ``.jpg``) when the
+    user supplied one, else a procedural texture of the class's appearance (training styles),
+    seeded by ``seed`` and the class id, so the shipped products have a fixed, reproducible look.
+    """
+    look = {}
+    root = getattr(product, "root", None)
+    for c in product.classes:
+        photo = None
+        if root is not None:
+            for ext in (".png", ".jpg", ".jpeg"):
+                path = Path(root) / LOOK_FOLDER / f"{c.id}{ext}"
+                if path.is_file():
+                    photo = cv2.imread(str(path), cv2.IMREAD_COLOR)
+                    break
+        if photo is not None:
+            look[c.id] = cv2.resize(photo[..., ::-1], (size, size), interpolation=cv2.INTER_AREA).astype(np.float32) / 255.0
+        else:
+            rng = np.random.default_rng([seed, c.id])
+            look[c.id] = procedural_texture(rng, size=size, styles=appearance_styles(c.appearance, "train"))
+    return look

@@ -1,11 +1,12 @@
 """Benchmark the surface segmenters (``c2f_bench_segmenter``).
 
-For every product with shipped (or given) weights, on whole 640 x 480 camera frames rendered
-with the *held-out* appearance (texture families, backgrounds and lighting training never
-uses): the mean IoU over surface classes and per class (both passes of
+For every product with shipped (or given) weights, on whole 640 x 480 camera frames with
+held-out backgrounds, lighting and distractor textures, the product in its own design: the
+mean IoU over surface classes and per class (both passes of
 :class:`~c2f_pose_ros.models.segnet.Segmenter`), the silhouette IoU, the same with the first
-pass only (what the second pass adds), and the inference time per frame at batch 1: the
-network alone at its input size (frames per second), and both passes on a camera frame.
+pass only (what the second pass adds); the surface IoU when the product's surfaces carry
+texture families training never used (an unseen product); and the inference time per frame at
+batch 1: the network alone at its input size (frames per second), and both passes on a frame.
 
 Example:
     c2f_bench_segmenter --products sandwich lunchbox --frames 64
@@ -45,6 +46,7 @@ def bench_product(path: Path, frames: int, seed: int, repeats: int = 20) -> dict
     seg = Segmenter(net)
     both = evaluate_segmenter(net, product, rgb, gt)
     first = evaluate_segmenter(net, product, rgb, gt, refine=False)
+    unseen = evaluate_segmenter(net, product, *heldout_set(product, frames, seed, look=False))
     S = net.cfg.input_px
     square = np.ascontiguousarray(rgb[0, :S, :S])
     return {
@@ -52,6 +54,7 @@ def bench_product(path: Path, frames: int, seed: int, repeats: int = 20) -> dict
         "surface_iou": both["mean_surface_iou"],
         "silhouette_iou": both["silhouette_iou"],
         "first_pass_surface_iou": first["mean_surface_iou"],
+        "unseen_textures_surface_iou": unseen["mean_surface_iou"],
         "per_class": both["per_class"],
         "net_ms": median_ms(lambda: seg.segment_input(square), repeats),
         "frame_ms": median_ms(lambda: seg.segment(rgb[0]), repeats),
@@ -68,8 +71,8 @@ def main(argv=None) -> int:
     ap.add_argument("--threads", type=int, default=2)
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
-    print(f"held-out appearance, {args.frames} frames of 640x480 per product, batch 1, {args.threads} threads")
-    print(f"{'product':<10} {'surface IoU':>11} {'silhouette':>10} {'1st pass':>8} {'net ms':>7} {'fps':>5} {'frame ms':>8}  per class")
+    print(f"held-out backgrounds/lights/distractors, {args.frames} frames of 640x480 per product, batch 1, {args.threads} threads")
+    print(f"{'product':<10} {'surface IoU':>11} {'silhouette':>10} {'1st pass':>8} {'unseen tex':>10} {'net ms':>7} {'fps':>5} {'frame ms':>8}  per class")
     for name in args.products:
         path = weights_path(name, "segnet", args.weights_dir)
         if not path.is_file():
@@ -77,7 +80,7 @@ def main(argv=None) -> int:
             continue
         r = bench_product(path, args.frames, args.seed)
         classes = " ".join(f"{k}={v:.2f}" if v is not None else f"{k}=-" for k, v in r["per_class"].items())
-        print(f"{name:<10} {r['surface_iou']:>11.3f} {r['silhouette_iou']:>10.3f} {r['first_pass_surface_iou']:>8.3f} "
+        print(f"{name:<10} {r['surface_iou']:>11.3f} {r['silhouette_iou']:>10.3f} {r['first_pass_surface_iou']:>8.3f} {r['unseen_textures_surface_iou']:>10.3f} "
               f"{r['net_ms']:>7.1f} {1000 / r['net_ms']:>5.0f} {r['frame_ms']:>8.1f}  {classes}")
     return 0
 

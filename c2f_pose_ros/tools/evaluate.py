@@ -1,14 +1,16 @@
 """Evaluate the estimator like the paper's Tables III and IV (``c2f_evaluate``).
 
-For each product with shipped decoder weights: a 51-frame test set (half resting, half free),
+For each product: a 51-frame test set (half resting, half free),
 destination masks from rendered labels (``gt``), corrupted labels (``corrupted``) and/or the
 shipped segmenter on RGB frames with the held-out appearance (``segmenter``), the
-estimator with our defaults and/or the paper's preset, then per-axis errors (mean and std),
+estimator with our defaults and/or the paper's preset, with the learned decoder and/or the
+exact generator (the soft rasteriser, the reference), then per-axis errors (mean and std),
 BOP recalls, failures, iterations and time, next to the paper's Table III row. Writes
 ``report.md``, one CSV per run and the convergence plots (Fig. 7 and Fig. 8 of the paper).
 
 Example:
     c2f_evaluate --products sandwich --cases gt corrupted --presets ours paper --out docs/eval
+    c2f_evaluate --cases gt --generators learned exact --out docs/eval/exact
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ import torch
 from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig
 from c2f_pose_ros.estimation.evaluation import AXES, CASES, PAPER_TABLE3, evaluate, make_test_set, summarize, write_csv
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR, weights_path
-from c2f_pose_ros.models.decoder_training import load_decoder
+from c2f_pose_ros.models.decoder_training import load_decoder, load_generator
 from c2f_pose_ros.models.segnet import Segmenter
 from c2f_pose_ros.models.segnet_training import load_segmenter
 from c2f_pose_ros.products import SHIPPED, load_product
@@ -82,6 +84,8 @@ def main(argv=None) -> int:
     ap.add_argument("--products", nargs="*", default=list(SHIPPED))
     ap.add_argument("--cases", nargs="*", default=["gt", "corrupted"], choices=list(CASES))
     ap.add_argument("--presets", nargs="*", default=["ours"], choices=["ours", "paper"])
+    ap.add_argument("--generators", nargs="*", default=["learned"], choices=["learned", "exact"],
+                    help="G(q, t): the learned crop decoder and/or the exact soft rasteriser, side by side")
     ap.add_argument("--frames", type=int, default=51)
     ap.add_argument("--weights-dir", type=Path, default=WEIGHTS_DIR)
     ap.add_argument("--out", type=Path, default=Path("eval_report"))
@@ -94,13 +98,16 @@ def main(argv=None) -> int:
     lines = ["# Estimator evaluation", "", f"Command: `c2f_evaluate {' '.join(argv or [])}`" if argv else "", ""]
     lines += ["| product | case | method | Rx | Ry | Rz | tx | ty | tz | fail >30° | ADD-S@10% | MSSD | MSPD | iters | median s |", "|" + "---|" * 15]
     for name in args.products:
-        path = weights_path(name, "crop", args.weights_dir)
-        if not path.is_file():
-            print(f"{name}: no decoder weights at {path}, skipped")
-            continue
         product = load_product(name)
-        G = load_decoder(path)
-        camera = G.cfg.native_camera
+        generators = {}
+        for gen in args.generators:
+            try:
+                generators[gen] = load_generator(name, gen, args.weights_dir)
+            except FileNotFoundError as exc:
+                print(f"{name}: {exc}; skipped")
+        if not generators:
+            continue
+        camera = next(iter(generators.values())).cfg.native_camera
         paper = PAPER_TABLE3[name] if name in PAPER_TABLE3 else None
         if paper:
             lines.append(f"| {name} | real images | paper (Table III) | " + " | ".join(f"{v:.2f}" for v in paper) + " | | | | | | |")
@@ -113,19 +120,22 @@ def main(argv=None) -> int:
                     continue
                 segmenter = Segmenter(load_segmenter(seg_path))
             frames = make_test_set(product, camera, n=args.frames, case=case, segmenter=segmenter)
-            for preset in args.presets:
-                cfg = EstimatorConfig() if preset == "ours" else EstimatorConfig.paper()
-                est = CoarseToFineEstimator(G, cfg)
-                rows = evaluate(est, product, frames, camera, keep_histories=True)
-                write_csv(args.out / f"{name}_{case}_{preset}.csv", rows)
-                convergence_plot(rows[0]["_result"], args.out / f"{name}_{case}_{preset}.png", f"{name} {case} {preset}")
-                s = summarize(rows, product.diameter_m)
-                cells = " | ".join(f"{s[k + '_mean']:.2f} ({s[k + '_std']:.2f})" for k in AXES)
-                lines.append(
-                    f"| {name} | {case} | {preset} | {cells} | {100 * s['failure_rate_30deg']:.0f}% | {s['adds_recall_10pct']:.2f} | "
-                    f"{s['mssd_recall']:.2f} | {s['mspd_recall']:.2f} | {s['iterations_mean']:.0f} | {s['time_s_median']:.2f} |"
-                )
-                print(lines[-1], flush=True)
+            for gen, G in generators.items():
+                for preset in args.presets:
+                    cfg = EstimatorConfig() if preset == "ours" else EstimatorConfig.paper()
+                    est = CoarseToFineEstimator(G, cfg)
+                    rows = evaluate(est, product, frames, camera, keep_histories=True)
+                    stem = f"{name}_{case}_{preset}" + ("" if gen == "learned" else f"_{gen}")
+                    write_csv(args.out / f"{stem}.csv", rows)
+                    convergence_plot(rows[0]["_result"], args.out / f"{stem}.png", f"{name} {case} {preset} {gen}")
+                    s = summarize(rows, product.diameter_m)
+                    cells = " | ".join(f"{s[k + '_mean']:.2f} ({s[k + '_std']:.2f})" for k in AXES)
+                    method = preset if gen == "learned" else f"{preset}, exact G"
+                    lines.append(
+                        f"| {name} | {case} | {method} | {cells} | {100 * s['failure_rate_30deg']:.0f}% | {s['adds_recall_10pct']:.2f} | "
+                        f"{s['mssd_recall']:.2f} | {s['mspd_recall']:.2f} | {s['iterations_mean']:.0f} | {s['time_s_median']:.2f} |"
+                    )
+                    print(lines[-1], flush=True)
     if args.tracking_frames:
         lines += ["", "## Tracking mode (warm start from the previous pose; first frame estimated from scratch)", "",
                   "| product | frames | rot deg mean | tx mm | ty mm | tz mm | median s per frame |", "|---|---|---|---|---|---|---|"]
