@@ -3,7 +3,9 @@
 import cv2
 import numpy as np
 import pytest
+import trimesh
 
+from c2f_pose_ros.core.camera import PinholeCamera
 from c2f_pose_ros.core.geometry import make_transform, rotation_about, transform_points
 from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.products import SHIPPED, load_product
@@ -128,3 +130,37 @@ def test_training_and_heldout_appearances_do_not_overlap():
     assert not set(BACKGROUND_SPLIT["train"]) & set(BACKGROUND_SPLIT["heldout"])
     tr, ho = RGBConfig.training(), RGBConfig.heldout()
     assert tr.ambient[0] > ho.ambient[1], "held-out lighting must be outside the training range"
+
+
+def test_product_look_is_fixed_and_takes_the_users_photos(tmp_path):
+    import cv2
+
+    from c2f_pose_ros.rendering.rgb import RGBConfig, RGBSynthesizer
+    from c2f_pose_ros.rendering.textures import product_look
+    from c2f_pose_ros.tools.add_product import product_from_mesh
+
+    box = trimesh.creation.box(extents=(0.12, 0.08, 0.05))
+    p = product_from_mesh(box, "look_box")
+    folder = p.save(tmp_path / "look_box")
+    (folder / "look").mkdir()
+    cv2.imwrite(str(folder / "look" / "1.png"), np.full((40, 60, 3), (0, 0, 255), np.uint8))  # BGR red
+    from c2f_pose_ros.products.model import load_product_folder
+
+    p = load_product_folder(folder)
+    a, b = product_look(p, seed=3), product_look(p, seed=3)
+    assert set(a) == {c.id for c in p.classes}
+    np.testing.assert_allclose(a[1], np.broadcast_to([1.0, 0.0, 0.0], a[1].shape))  # the photo, as RGB
+    assert all(np.array_equal(a[k], b[k]) for k in a)  # reproducible
+    assert not np.array_equal(product_look(p, seed=4)[2], a[2])
+    # With look_prob 1 the face shows the photo: class 1 (one of the two large faces) renders red.
+    synth = RGBSynthesizer(p, RGBConfig(look_prob=1.0, jitter_prob=0, blur_prob=0, noise_std=(0, 0), jpeg_prob=0, specular_prob=0))
+    cam = PinholeCamera.realsense_d435_color().square_view(160)
+    seen = 0
+    for flip in (np.eye(3), rotation_about([1.0, 0.0, 0.0], np.pi)):
+        f = synth.render(make_transform(flip, [0.0, 0.0, 0.4]), cam, np.random.default_rng(0))
+        front = f.labels == 1
+        if front.sum() > 50:
+            rgb = f.rgb[front].astype(float)
+            assert (rgb[:, 0] > 3 * rgb[:, 1] + 1).mean() > 0.95
+            seen += 1
+    assert seen == 1

@@ -11,9 +11,19 @@ import yaml
 WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"
 
 
-def weights_path(product: str, kind: str, folder: str | Path | None = None) -> Path:
-    """``<folder>/<product>_<kind>.pt``; ``folder`` empty or None: the shipped weights."""
-    return (Path(folder) if folder else WEIGHTS_DIR) / f"{product}_{kind}.pt"
+def weights_path(product, kind: str, folder: str | Path | None = None) -> Path:
+    """``<folder>/<name>_<kind>.pt`` of a product (its name, or a Product).
+
+    ``folder`` empty or None: the product's own folder when it holds such a file (a product added
+    with ``c2f_add_product --train-*`` keeps its weights there), else the shipped weights.
+    """
+    name = product if isinstance(product, str) else product.name
+    if folder:
+        return Path(folder) / f"{name}_{kind}.pt"
+    root = getattr(product, "root", None)
+    if root is not None and (Path(root) / f"{name}_{kind}.pt").is_file():
+        return Path(root) / f"{name}_{kind}.pt"
+    return WEIGHTS_DIR / f"{name}_{kind}.pt"
 
 
 def save_checkpoint(path: str | Path, state_dict: dict, config: dict, extra: dict | None = None, half: bool = False) -> Path:

@@ -217,9 +217,7 @@ class PoseDecoder(nn.Module):
         self._product = product
         self._cams = [cfg.level_camera(i) for i in range(len(cfg.levels_px))]
         if cfg.architecture == "exact":
-            from c2f_pose_ros.models.exact import SoftRasterizer
-
-            from c2f_pose_ros.models.exact import SoftRasterConfig
+            from c2f_pose_ros.models.exact import SoftRasterConfig, SoftRasterizer
 
             p = self.product
             self.net = SoftRasterizer(p.mesh.vertices, p.mesh.faces, p.face_labels, cfg.num_classes)

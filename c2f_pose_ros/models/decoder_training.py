@@ -249,7 +249,7 @@ def load_generator(product: str | Product, generator: str = "auto", weights_dir:
     if generator not in GENERATORS:
         raise ValueError(f"generator must be one of {GENERATORS}, got {generator!r}")
     p = load_product(product) if isinstance(product, (str, Path)) else product
-    path = weights_path(p.name, "crop", weights_dir)
+    path = weights_path(p, "crop", weights_dir)
     if generator == "exact" or (generator == "auto" and not path.is_file()):
         return exact_decoder(p)
     if not path.is_file():

@@ -55,7 +55,7 @@ SPECS = {
 
 def segmenter_weights(product: str, weights_dir: str = "") -> Path:
     """Path of a product's segmenter weights."""
-    return weights_path(load_product(product).name, "segnet", weights_dir)
+    return weights_path(load_product(product), "segnet", weights_dir)
 
 
 class SegmentationNode(Node):

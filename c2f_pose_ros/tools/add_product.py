@@ -6,15 +6,24 @@ bounding-box centre, labels the surfaces (from a sidecar file with one class id 
 or automatically from the face normals), detects symmetries, and writes the product
 folder plus a label preview sheet to check by eye.
 
+The product is usable at once: pose_node's default ``generator:=auto`` renders it with the exact
+generator when it has no trained decoder. ``--train-decoder-min`` / ``--train-segmenter-min``
+also train its decoder and segmenter into the product folder (progress bars, time budgets,
+checkpoints that ``c2f_train_decoder --resume`` / ``c2f_train_segmenter --resume`` continue).
+Photos of the product's faces in ``<folder>/look/<class id>.png`` give the segmenter's training
+images the product's real print.
+
 Example:
     c2f_add_product --mesh cracker_box.obj --name cracker_box --units mm --out ~/products
     export C2F_PRODUCT_PATH=~/products
+    c2f_add_product --mesh cracker_box.obj --name cracker_box --out ~/products --train-segmenter-min 30
 """
 
 from __future__ import annotations
 
 import argparse
 import re
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -103,6 +112,8 @@ def main(argv=None) -> int:
     ap.add_argument("--no-symmetry", action="store_true", help="do not detect symmetries")
     ap.add_argument("--edge-margin-m", type=float, default=0.012, help="suction edge margin, metres")
     ap.add_argument("--mass-kg", type=float, default=0.2, help="product mass for the payload, kg")
+    ap.add_argument("--train-decoder-min", type=float, default=0.0, help="also train its decoder for this many minutes (0: no)")
+    ap.add_argument("--train-segmenter-min", type=float, default=0.0, help="also train its segmenter for this many minutes (0: no)")
     args = ap.parse_args(argv)
     try:
         if args.labels is not None:
@@ -133,6 +144,19 @@ def main(argv=None) -> int:
     print(f"wrote {folder}: {len(product.mesh.faces)} faces, {product.num_classes - 1} surface classes, "
           f"front class {product.front_class}, symmetries {[s.kind + ' ' + str(s.angle_deg) for s in product.symmetries]}")
     print(f"check the labels in {folder / 'labels_preview.png'}; edit {folder / 'product.yaml'} to rename classes")
+    progress = sys.stderr.isatty()
+    if args.train_decoder_min > 0:
+        from c2f_pose_ros.models.decoder_training import train_decoder
+
+        path = train_decoder(str(folder), folder / f"{product.name}_crop.pt", budget_s=args.train_decoder_min * 60, progress=progress,
+                             command=f"c2f_add_product --train-decoder-min {args.train_decoder_min}")
+        print(f"decoder: {path} (pose_node finds it in the product folder)")
+    if args.train_segmenter_min > 0:
+        from c2f_pose_ros.models.segnet_training import train_segmenter
+
+        path = train_segmenter(str(folder), folder / f"{product.name}_segnet.pt", args.train_segmenter_min * 60, progress=progress,
+                               command=f"c2f_add_product --train-segmenter-min {args.train_segmenter_min}")
+        print(f"segmenter: {path} (segmentation_node finds it in the product folder)")
     return 0
 
 
