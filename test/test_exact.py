@@ -100,3 +100,23 @@ def test_outside_the_image_is_background_and_classes_are_checked():
     assert torch.equal(out[:, 0], torch.ones(1, 40, 40))
     with pytest.raises(ValueError, match="face classes"):
         SoftRasterizer(p.mesh.vertices, p.mesh.faces, np.zeros(len(p.mesh.faces), int), p.num_classes)
+
+
+def test_load_generator_chooses_learned_or_exact(tmp_path):
+    from dataclasses import replace
+
+    from c2f_pose_ros.models.decoder_training import load_generator
+    from c2f_pose_ros.products.model import load_product_folder
+
+    assert load_generator("sandwich").cfg.architecture == "crop"  # shipped weights
+    assert load_generator("sandwich", "exact").cfg.architecture == "exact"
+    assert load_generator("sandwich", "auto", weights_dir=tmp_path).cfg.architecture == "exact"  # no weights there
+    with pytest.raises(FileNotFoundError, match="generator 'exact'"):
+        load_generator("sandwich", "learned", weights_dir=tmp_path)
+    with pytest.raises(ValueError, match="generator must be"):
+        load_generator("sandwich", "magic")
+    # A product can ask for the exact generator in its product.yaml; "auto" follows it.
+    folder = replace(load_product("lunchbox"), generator="exact").save(tmp_path / "lunchbox")
+    p = load_product_folder(folder)
+    assert p.generator == "exact" and load_generator(p).cfg.architecture == "exact"
+    assert load_generator(p, "learned").cfg.architecture == "crop"

@@ -234,7 +234,8 @@ def load_generator(product: str | Product, generator: str = "auto", weights_dir:
 
     Args:
         generator: ``"learned"`` (the trained crop decoder ``<product>_crop.pt``), ``"exact"``
-            (the soft rasteriser of the mesh, no weights) or ``"auto"``: learned weights where
+            (the soft rasteriser of the mesh, no weights) or ``"auto"``: the product's own choice
+            (``generator`` in its product.yaml), and when that is auto too, learned weights where
             they exist, else exact, so a product just added from a mesh is estimated at once.
         weights_dir: folder of the learned weights (None or empty: the shipped ones).
 
@@ -249,6 +250,8 @@ def load_generator(product: str | Product, generator: str = "auto", weights_dir:
     if generator not in GENERATORS:
         raise ValueError(f"generator must be one of {GENERATORS}, got {generator!r}")
     p = load_product(product) if isinstance(product, (str, Path)) else product
+    if generator == "auto":
+        generator = p.generator
     path = weights_path(p, "crop", weights_dir)
     if generator == "exact" or (generator == "auto" and not path.is_file()):
         return exact_decoder(p)

@@ -93,6 +93,9 @@ class Product:
             the aisle (0: the first resting class perpendicular to the front, else the one opposite it).
         suction: grasp metadata.
         description: free text.
+        generator: the pose decoder G(q, t) to use for it: ``"auto"`` (the learned decoder where
+            weights exist, else the exact generator), ``"learned"`` or ``"exact"``; pose_node's
+            ``generator`` parameter overrides it unless that is ``auto``.
         root: folder the product was loaded from (None when built in memory).
     """
 
@@ -106,6 +109,7 @@ class Product:
     display_class: int = 0
     suction: SuctionSpec = field(default_factory=lambda: SuctionSpec(graspable_classes=()))
     description: str = ""
+    generator: str = "auto"
     root: Path | None = None
 
     def __post_init__(self) -> None:
@@ -123,6 +127,8 @@ class Product:
         for cid in (self.front_class, *self.resting_classes, *self.suction.graspable_classes):
             if cid not in ids:
                 raise ValueError(f"product {self.name!r}: unknown class id {cid}")
+        if self.generator not in ("auto", "learned", "exact"):
+            raise ValueError(f"product {self.name!r}: generator must be auto, learned or exact, got {self.generator!r}")
         if self.display_class and self.display_class not in self.resting_classes:
             raise ValueError(f"product {self.name!r}: display_class {self.display_class} is not a resting class {self.resting_classes}")
 
@@ -255,6 +261,7 @@ class Product:
             "symmetries": [{"kind": s.kind, "axis": list(s.axis), "angle_deg": s.angle_deg} for s in self.symmetries],
             "resting_classes": list(self.resting_classes),
             **({"display_class": self.display_class} if self.display_class else {}),
+            **({"generator": self.generator} if self.generator != "auto" else {}),
             "dimensions_m": [round(float(v), 6) for v in self.extents_m],
             "suction": {
                 "graspable_classes": list(self.suction.graspable_classes),
@@ -313,5 +320,6 @@ def load_product_folder(folder: str | Path) -> Product:
             mass_kg=float(suction.get("mass_kg", 0.2)),
         ),
         description=str(meta.get("description", "")),
+        generator=str(meta.get("generator", "auto")),
         root=folder,
     )

@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import re
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -112,6 +113,8 @@ def main(argv=None) -> int:
     ap.add_argument("--no-symmetry", action="store_true", help="do not detect symmetries")
     ap.add_argument("--edge-margin-m", type=float, default=0.012, help="suction edge margin, metres")
     ap.add_argument("--mass-kg", type=float, default=0.2, help="product mass for the payload, kg")
+    ap.add_argument("--generator", default="auto", choices=("auto", "learned", "exact"),
+                    help="the G(q, t) pose_node uses for it (auto: learned once trained, exact until then)")
     ap.add_argument("--train-decoder-min", type=float, default=0.0, help="also train its decoder for this many minutes (0: no)")
     ap.add_argument("--train-segmenter-min", type=float, default=0.0, help="also train its segmenter for this many minutes (0: no)")
     args = ap.parse_args(argv)
@@ -139,6 +142,7 @@ def main(argv=None) -> int:
         )
     except (ValueError, KeyError, OSError) as exc:
         ap.exit(2, f"c2f_add_product: error: {exc}\n")
+    product = replace(product, generator=args.generator)
     folder = product.save(args.out / args.name)
     save_rgb(folder / "labels_preview.png", label_sheet(product))
     print(f"wrote {folder}: {len(product.mesh.faces)} faces, {product.num_classes - 1} surface classes, "

@@ -6,6 +6,7 @@ area-downsampled to the level, on held-out poses; the "loss minimum at the truth
 (gradient descent through G from the true pose at 320 px: median rotation and per-axis
 translation drift); and forward+backward time w.r.t. (q, t) for 1 and 20 poses at every
 level, for the crop and the paper architecture in the same run (the ratio is the figure).
+The exact generator (no weights) is scored and timed beside them as the reference.
 """
 
 from __future__ import annotations
@@ -16,12 +17,13 @@ from pathlib import Path
 
 import numpy as np
 import torch
+import yaml
 
 from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat, quat_to_matrix
 from c2f_pose_ros.core.metrics import per_axis_errors, rotation_error_deg
 from c2f_pose_ros.estimation.estimator import eq1_loss
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR
-from c2f_pose_ros.models.decoder import PoseDecoder
+from c2f_pose_ros.models.decoder import PoseDecoder, exact_decoder
 from c2f_pose_ros.models.decoder_training import DecoderData, decoder_config_for, evaluate_decoder, load_decoder
 from c2f_pose_ros.products import SHIPPED, load_product
 from c2f_pose_ros.rendering.raycast import one_hot
@@ -86,17 +88,18 @@ def main(argv=None) -> int:
     drift_rows = []
     for name in args.products:
         product = load_product(name)
-        for arch in ("crop", "paper"):
-            path = args.weights_dir / f"{name}_{arch}.pt"
-            if not path.is_file():
-                continue
-            model = load_decoder(path)
+        for arch in ("crop", "paper", "exact"):
+            if arch == "exact":
+                model, trained = exact_decoder(product), "none"
+            else:
+                path = args.weights_dir / f"{name}_{arch}.pt"
+                if not path.is_file():
+                    continue
+                model = load_decoder(path)
+                trained = f"{yaml.safe_load(open(path.with_suffix('.yaml'))).get('train_time_s', 0) / 60:.0f} min"
             scores = evaluate_decoder(model, product, n=args.poses)
-            import yaml
-
-            meta = yaml.safe_load(open(path.with_suffix(".yaml")))
             cells = " | ".join(f"{s['silhouette_iou']:.3f} / {s['face_iou']:.3f}" for s in scores)
-            print(f"| {name} | {arch} | {cells} | {meta.get('train_time_s', 0) / 60:.0f} min |")
+            print(f"| {name} | {arch} | {cells} | {trained} |", flush=True)
             drift_rows.append((name, arch, truth_drift(model, product, n=args.drift_poses)))
     print("\n## Loss minimum at the truth (Adam from the true pose, 30 iterations at 320 px; medians)\n")
     print("| product | arch | rotation deg | tx mm | ty mm | tz mm |")
@@ -104,15 +107,18 @@ def main(argv=None) -> int:
     for name, arch, d in drift_rows:
         print(f"| {name} | {arch} | {d['rot_deg']:.2f} | {d['tx_mm']:.2f} | {d['ty_mm']:.2f} | {d['tz_mm']:.2f} |")
     print("\n## Forward + backward w.r.t. (q, t), bf16, ms (same run, same product config)\n")
-    print("| level px | crop 1 pose | crop 20 poses | paper 1 pose | paper 20 poses | paper / crop (20) |")
-    print("|---|---|---|---|---|---|")
     product = load_product(args.products[0])
+    print(f"\n{product.name}; the exact generator's cost grows with the visible triangles and the image area")
+    print("| level px | crop 1 pose | crop 20 poses | paper 1 pose | paper 20 poses | paper / crop (20) | exact 1 pose | exact 20 poses |")
+    print("|---|---|---|---|---|---|---|---|")
     crop = PoseDecoder(decoder_config_for(product, "crop")).eval()
     paper = PoseDecoder(decoder_config_for(product, "paper")).eval()
+    exact = exact_decoder(product)
     for lv, px in enumerate(crop.cfg.levels_px):
         c1, c20 = fwd_bwd_ms(crop, lv, 1), fwd_bwd_ms(crop, lv, 20)
         p1, p20 = fwd_bwd_ms(paper, lv, 1), fwd_bwd_ms(paper, lv, 20)
-        print(f"| {px} | {c1:.1f} | {c20:.1f} | {p1:.1f} | {p20:.1f} | {p20 / c20:.1f}x |")
+        e1, e20 = fwd_bwd_ms(exact, lv, 1), fwd_bwd_ms(exact, lv, 20)
+        print(f"| {px} | {c1:.1f} | {c20:.1f} | {p1:.1f} | {p20:.1f} | {p20 / c20:.1f}x | {e1:.1f} | {e20:.1f} |")
     return 0
 
 

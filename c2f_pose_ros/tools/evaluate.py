@@ -81,7 +81,7 @@ def _tracking_row(name: str, G, n: int) -> str:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--products", nargs="*", default=list(SHIPPED))
+    ap.add_argument("--products", nargs="*", default=list(SHIPPED), help="catalogue names or product folders")
     ap.add_argument("--cases", nargs="*", default=["gt", "corrupted"], choices=list(CASES))
     ap.add_argument("--presets", nargs="*", default=["ours"], choices=["ours", "paper"])
     ap.add_argument("--generators", nargs="*", default=["learned"], choices=["learned", "exact"],
@@ -97,12 +97,13 @@ def main(argv=None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     lines = ["# Estimator evaluation", "", f"Command: `c2f_evaluate {' '.join(argv or [])}`" if argv else "", ""]
     lines += ["| product | case | method | Rx | Ry | Rz | tx | ty | tz | fail >30° | ADD-S@10% | MSSD | MSPD | iters | median s |", "|" + "---|" * 15]
-    for name in args.products:
-        product = load_product(name)
+    for arg in args.products:
+        product = load_product(arg)  # a catalogue name or a product folder
+        name = product.name
         generators = {}
         for gen in args.generators:
             try:
-                generators[gen] = load_generator(name, gen, args.weights_dir)
+                generators[gen] = load_generator(product, gen, args.weights_dir)
             except FileNotFoundError as exc:
                 print(f"{name}: {exc}; skipped")
         if not generators:
