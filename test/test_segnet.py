@@ -154,3 +154,26 @@ def test_training_views_match_their_labels_and_black_out_the_outside():
     assert np.median(fg) > 0.15
     full = training_view(synth, cam, 64, rng, full_view_prob=1.0, border_prob=0.0)
     assert (full.labels > 0).mean() < 0.15
+
+
+def test_segmenter_case_and_benchmark_run_on_a_saved_network(tmp_path):
+    import shutil
+    import subprocess
+
+    from c2f_pose_ros.estimation.evaluation import make_test_set
+    from c2f_pose_ros.models.checkpoint import save_checkpoint
+    from c2f_pose_ros.products import load_product
+
+    p = load_product("riceball")
+    cfg = SegNetConfig(product="riceball", num_classes=p.num_classes, input_px=64, channels=(8, 16, 16))
+    save_checkpoint(tmp_path / "riceball_segnet.pt", SegNet(cfg).state_dict(), {"segnet": cfg.to_dict()}, half=True)
+    cam = PinholeCamera.realsense_d435_color()
+    frames = make_test_set(p, cam, n=2, case="segmenter", segmenter=Segmenter(SegNet(cfg)))
+    assert [f.mask.shape for f in frames] == [(480, 640)] * 2 and all(f.mask.dtype == np.uint8 for f in frames)
+    with pytest.raises(ValueError, match="needs a segmenter"):
+        make_test_set(p, cam, n=2, case="segmenter")
+    out = subprocess.run([shutil.which("c2f_bench_segmenter"), "--products", "riceball", "sandwich", "--weights-dir", str(tmp_path), "--frames", "2"],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    row = next(line for line in out.stdout.splitlines() if line.startswith("riceball"))
+    assert len(row.split()) >= 8 and "no weights" in out.stdout  # sandwich has none there
