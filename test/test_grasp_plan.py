@@ -148,3 +148,44 @@ def test_no_command_outside_the_limits_is_ever_sent():
     with pytest.raises(SafetyViolation):
         arm.move_j(np.array([0, -1.57, 4.0, 0, 0, 0]), 0.5, 0.5)  # elbow past its limit
     assert arm.commands == []
+
+
+def test_cell_recording_and_poses_bag_drive_the_grasp_benchmark(tmp_path):
+    """c2f_record_bag --cell puts products on the cell's table in its camera's view; a poses bag
+    (what c2f_demo --poses-bag writes) replays in c2f_bench_grasp: a frame without a pose fails
+    without motion, the others are judged against the recording's ground truth."""
+    import shutil
+    import subprocess
+
+    from c2f_pose_ros.grasping.cell import CellConfig
+    from c2f_pose_ros.ros.bag import read_bag
+    from c2f_pose_ros.ros.conversions import transform_from_pose
+    from c2f_pose_ros.tools.bench_grasp import POSE_TOPIC, resting_class
+    from c2f_pose_ros.tools.demo import write_poses_bag
+
+    rec = subprocess.run([shutil.which("c2f_record_bag"), "--cell", "--products", "lunchbox", "--frames", "3", "--out", str(tmp_path / "cell")],
+                         capture_output=True, text=True, timeout=120)
+    assert rec.returncode == 0, rec.stderr
+    cell, p = CellConfig(), load_product("lunchbox")
+    msgs = list(read_bag(tmp_path / "cell"))
+    gts = [m for topic, _, m in msgs if topic == "/ground_truth/pose"]
+    masks = [m for topic, _, m in msgs if topic == "/ground_truth/surface_mask"]
+    assert len(gts) == 3 and all(np.frombuffer(bytes(m.data), np.uint8).astype(bool).sum() > 2000 for m in masks)
+    rests = []
+    for m in gts:
+        T_base = cell.T_base_cam @ transform_from_pose(m.pose)
+        lowest = (T_base[:3, :3] @ p.mesh.vertices.T + T_base[:3, 3:4])[2].min()
+        assert abs(lowest - cell.limits.table_z_m) < 1e-6  # resting on the table
+        rests.append(resting_class(p, T_base))
+    assert rests == list(p.resting_classes[:3])
+    # A poses bag: the truth as the estimate for two frames, no pose for the third.
+    rows = [{"product": "lunchbox", "stamp": m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec, "_gt_msg": m, "_pose_msg": m if i < 2 else None}
+            for i, m in enumerate(gts)]
+    write_poses_bag(tmp_path / "poses", rows)
+    assert sum(topic == POSE_TOPIC for topic, _, _ in read_bag(tmp_path / "poses")) == 2
+    out = subprocess.run([shutil.which("c2f_bench_grasp"), "--poses-bag", str(tmp_path / "poses")], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    total = next(line for line in out.stdout.splitlines() if line.startswith("TOTAL")).split()
+    assert total[1:3] == ["3", "2"] and total[4] == "2"  # three frames, two plans and placements; no pose: no plan
+
+

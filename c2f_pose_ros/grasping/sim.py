@@ -23,7 +23,7 @@ from c2f_pose_ros.grasping.backend import MoveResult, check_move_j, check_move_l
 from c2f_pose_ros.grasping.cell import CellConfig
 from c2f_pose_ros.grasping.executor import PlanExecutor
 from c2f_pose_ros.grasping.faces import planar_faces
-from c2f_pose_ros.grasping.plan import PlanningError, plan_pick_and_place
+from c2f_pose_ros.grasping.plan import PlanningError, plan_pick_and_place, resting_pose
 from c2f_pose_ros.grasping.robot import UR5eKinematics
 from c2f_pose_ros.products.model import Product
 
@@ -194,6 +194,21 @@ def judge_shelf(product: Product, cell: CellConfig, T_base_obj: np.ndarray, T_ta
     err_deg = rotation_error_deg(T_base_obj, T_target, product.symmetry_transforms())
     err_m = float(np.linalg.norm(T_base_obj[:3, 3] - T_target[:3, 3]))
     return err_deg <= 20.0 and err_m <= 0.02, err_deg, err_m
+
+
+def cell_placements(product: Product, cell: CellConfig, n: int, rng: np.random.Generator) -> list[tuple[int, np.ndarray]]:
+    """``n`` random placements ``(resting class, T_base_obj)`` on the cell's table.
+
+    Each of the product's resting faces in turn (front face down included), at a random yaw and
+    within 5 cm of the picking area's centre: the test placements of the grasp benchmark and of
+    ``c2f_record_bag --cell``.
+    """
+    out = []
+    for i in range(n):
+        rest = product.resting_classes[i % len(product.resting_classes)]
+        xy = np.asarray(cell.picking_area_xy_m) + rng.uniform(-0.05, 0.05, 2)
+        out.append((rest, resting_pose(product, rest, xy, rng.uniform(0, 2 * np.pi), cell.limits.table_z_m)))
+    return out
 
 
 def simulate_pick_and_place(product: Product, T_base_obj_true: np.ndarray, cell: CellConfig, camera,

@@ -10,6 +10,9 @@ Writes ``OUT/report.md`` (the table), ``OUT/overlays/*.png`` (each image with th
 surface labels blended in and the true outline) and ``OUT/convergence_<product>.png`` (the loss
 across levels and the pose transition of an in-process run on the first frame).
 
+``--poses-bag OUT`` also writes what pose_node published, with the ground truth, into a bag
+that ``c2f_bench_grasp --poses-bag`` replays in the simulated grasp cell.
+
 Example (the README's demo): ``c2f_demo --bags test/data/bags/* --out demo_report``
 """
 
@@ -127,7 +130,8 @@ def run_bag(bag: Path, out: Path, masks: str, mode: str, domain: int, timeout_s:
         got = seen["pose"].get(stamp)
         diag = seen["diag"].get(stamp)
         T_est = transform_from_pose(got[1].pose) if got else None
-        row = {"product": product.name, "stamp": stamp, "published": got is not None}
+        row = {"product": product.name, "stamp": stamp, "published": got is not None,
+               "_gt_msg": f["/ground_truth/pose"], "_pose_msg": got[1] if got else None}
         if T_est is not None:
             row.update(rot_deg=rotation_error_deg(T_est, T_gt, product.symmetry_transforms()),
                        trans_mm=1000 * float(np.linalg.norm(T_est[:3, 3] - T_gt[:3, 3])))
@@ -161,8 +165,7 @@ HEADER = f"{'product':10s} {'stamp':>8s} {'rot deg':>8s} {'trans mm':>9s} {'conf
 def convergence(bag: Path, out: Path) -> None:
     """An in-process estimate of the bag's first ground-truth mask, plotted (loss across levels, pose transition)."""
     from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig
-    from c2f_pose_ros.models.checkpoint import weights_path
-    from c2f_pose_ros.models.decoder_training import load_decoder
+    from c2f_pose_ros.models.decoder_training import load_generator
     from c2f_pose_ros.ros.bag import read_bag
     from c2f_pose_ros.ros.conversions import camera_from_info, mask_from_image
     from c2f_pose_ros.tools.evaluate import convergence_plot
@@ -171,9 +174,24 @@ def convergence(bag: Path, out: Path) -> None:
     for topic, _, m in read_bag(bag, ["/ground_truth/product", "/camera/color/camera_info", "/ground_truth/surface_mask"]):
         first.setdefault(topic, m)
     name = first["/ground_truth/product"].data
-    est = CoarseToFineEstimator(load_decoder(weights_path(name, "crop")), EstimatorConfig())
+    est = CoarseToFineEstimator(load_generator(name), EstimatorConfig())
     res = est.estimate(mask_from_image(first["/ground_truth/surface_mask"]), camera_from_info(first["/camera/color/camera_info"]))
     convergence_plot(res, out / f"convergence_{name}.png", f"{name}, first frame")
+
+
+def write_poses_bag(path: Path, rows: list[dict]) -> None:
+    """The pose node's output beside the ground truth: ``/pose_node/pose``, ``/ground_truth/pose``, ``/ground_truth/product``."""
+    from std_msgs.msg import String
+
+    from c2f_pose_ros.ros.bag import BagWriter
+
+    with BagWriter(path) as bag:
+        for r in rows:
+            t_ns = int(round(r["stamp"] * 1e9))
+            bag.write("/ground_truth/product", String(data=r["product"]), t_ns)
+            bag.write("/ground_truth/pose", r["_gt_msg"], t_ns)
+            if r["_pose_msg"] is not None:
+                bag.write("/pose_node/pose", r["_pose_msg"], t_ns)
 
 
 def main(argv=None) -> int:
@@ -185,6 +203,8 @@ def main(argv=None) -> int:
     ap.add_argument("--mode", choices=("continuous", "tracking"), default="continuous")
     ap.add_argument("--domain-id", type=int, default=77)
     ap.add_argument("--timeout-s", type=float, default=120.0, help="per bag")
+    ap.add_argument("--poses-bag", type=Path, default=None,
+                    help="also write what pose_node published, with the ground truth, into this new bag (for c2f_bench_grasp --poses-bag)")
     args = ap.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     print(HEADER)
@@ -202,6 +222,9 @@ def main(argv=None) -> int:
         print(s)
     text = ["# c2f_demo report", "", f"masks: {args.masks}, mode: {args.mode}", "", "```", HEADER, *map(_row_text, rows), "```", "", *summary, ""]
     (args.out / "report.md").write_text("\n".join(text))
+    if args.poses_bag is not None:
+        write_poses_bag(args.poses_bag, rows)
+        print(f"poses bag: {args.poses_bag}")
     print(f"report: {args.out / 'report.md'}, overlays: {args.out / 'overlays'}")
     return 0 if rows and all(r["published"] for r in rows) else 1
 

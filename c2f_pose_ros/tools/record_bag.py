@@ -9,8 +9,13 @@ camera), rendered as RGB by the synthesizer. Topics (the camera driver's names):
 * ``/ground_truth/surface_mask`` (sensor_msgs/Image, mono8 class ids);
 * ``/ground_truth/product`` (std_msgs/String).
 
+With ``--cell`` every frame is instead a product placed on the grasp cell's table (each resting
+face in turn, front face down included), seen by the cell's calibrated camera: replayed through
+pose_node (``c2f_demo --poses-bag``) it gives ``c2f_bench_grasp --poses-bag`` its input.
+
 Example:
     c2f_record_bag --products sandwich riceball --frames 3 --camera 320x240 --out test/data/ci_bag
+    c2f_record_bag --cell --frames 12 --out runs/cell_bag
 """
 
 from __future__ import annotations
@@ -23,7 +28,7 @@ from sensor_msgs.msg import CameraInfo
 from std_msgs.msg import Header, String
 
 from c2f_pose_ros.core.camera import PinholeCamera
-from c2f_pose_ros.core.geometry import make_transform, rotation_about
+from c2f_pose_ros.core.geometry import invert_transform, make_transform, rotation_about
 from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.products import SHIPPED, load_product
 from c2f_pose_ros.rendering.rgb import RGBConfig, RGBSynthesizer
@@ -61,8 +66,15 @@ def sequence_poses(product, n: int, rng: np.random.Generator, area: PickingArea)
     return np.stack(out)
 
 
-def record(out: Path, products: list[str], frames: int, camera: PinholeCamera, rate_hz: float = 5.0, seed: int = 0, storage: str = "sqlite3") -> int:
-    """Write the bag; returns the number of frames."""
+def record(out: Path, products: list[str], frames: int, camera: PinholeCamera, rate_hz: float = 5.0, seed: int = 0, storage: str = "sqlite3",
+           cell=None) -> int:
+    """Write the bag; returns the number of frames.
+
+    Args:
+        cell: a :class:`~c2f_pose_ros.grasping.cell.CellConfig`: instead of drifting sequences,
+            each frame is a product placed on the cell's table (``cell_placements``) seen by the
+            cell's calibrated camera, so the grasp benchmark can replay the estimates in the cell.
+    """
     rng = np.random.default_rng(seed)
     area = PickingArea()
     t_ns = 1_000_000_000
@@ -74,7 +86,13 @@ def record(out: Path, products: list[str], frames: int, camera: PinholeCamera, r
             product = load_product(name)
             others = tuple(load_product(n) for n in SHIPPED if n != product.name)
             synth = RGBSynthesizer(product, RGBConfig(max_distractors=1), distractors=others)
-            for T in sequence_poses(product, frames, rng, area):
+            if cell is None:
+                poses = sequence_poses(product, frames, rng, area)
+            else:
+                from c2f_pose_ros.grasping.sim import cell_placements
+
+                poses = [invert_transform(cell.T_base_cam) @ T for _, T in cell_placements(product, cell, frames, rng)]
+            for T in poses:
                 frame = synth.render(T, camera, rng)
                 header = Header(frame_id=FRAME_ID)
                 header.stamp.sec, header.stamp.nanosec = divmod(t_ns, 1_000_000_000)
@@ -97,11 +115,18 @@ def main(argv=None) -> int:
     ap.add_argument("--rate-hz", type=float, default=5.0)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--storage", choices=("sqlite3", "mcap"), default="sqlite3")
+    ap.add_argument("--cell", action="store_true",
+                    help="placements on the grasp cell's table seen by its camera (CellConfig defaults, as c2f_bench_grasp) instead of drifting sequences")
     args = ap.parse_args(argv)
     try:
         w, h = (int(v) for v in args.camera.lower().split("x"))
         camera = PinholeCamera.realsense_d435_color(w, h)
-        n = record(args.out, args.products, args.frames, camera, args.rate_hz, args.seed, args.storage)
+        cell = None
+        if args.cell:
+            from c2f_pose_ros.grasping.cell import CellConfig
+
+            cell = CellConfig()
+        n = record(args.out, args.products, args.frames, camera, args.rate_hz, args.seed, args.storage, cell)
     except (ValueError, KeyError, FileExistsError) as exc:
         ap.exit(2, f"c2f_record_bag: error: {exc}\n")
     print(f"wrote {n} frames to {args.out}")
