@@ -17,5 +17,6 @@ pose_node:
     estimator.beam: [12, 6, 4, 2, 1]
     estimator.codebook_size: 1000
     estimator.min_mask_px: 150
+    estimator.retries: 1
     estimator.track_iters: 6
     estimator.bf16: true

@@ -54,8 +54,13 @@ def test_another_products_mask_gives_low_confidence(decoder, native_camera):
     other = load_product("lunchbox")
     T = make_transform(rotation_about([1.0, 0.0, 0.0], 0.5), [0.0, 0.0, 0.42])
     mask = LabelRenderer(other).render_labels(T, native_camera)
-    res = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=200, max_iters=(10, 5, 4, 3, 3))).estimate(mask, native_camera)
+    cfg = EstimatorConfig(codebook_size=200, max_iters=(10, 5, 4, 3, 3), retries=0)
+    res = CoarseToFineEstimator(decoder, cfg).estimate(mask, native_camera)
     assert res.confidence < 0.6 and res.failed
+    # A flagged estimate is run again from the codebook's next-best starts; the lower loss is kept.
+    again = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=200, max_iters=(10, 5, 4, 3, 3), retries=1)).estimate(mask, native_camera)
+    assert sum(again.iterations.values()) > sum(res.iterations.values())
+    assert again.loss <= res.loss and again.failed
 
 
 def test_bad_inputs_raise_clear_errors(decoder, native_camera):

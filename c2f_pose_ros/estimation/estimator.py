@@ -59,6 +59,10 @@ class EstimatorConfig:
         patience: ... for this many iterations (ours; early exit).
         min_mask_px: fewer foreground pixels in the 320 px view than this: no estimate.
         confidence_min: results with a lower confidence are flagged as failures.
+        retries: a full estimate that comes out flagged is run again this many times from the
+            codebook's next-best starts (the ones the previous attempt did not use); the attempt
+            with the lowest loss is kept (ours). Failed searches have 3-10x the loss of good ones,
+            so this costs time only where it is needed.
         runner_up_ratio: a distinct hypothesis (> 30 deg away) within this loss ratio is reported.
         track_levels: levels a tracking update runs (ours).
         track_iters: iterations per tracking level.
@@ -80,6 +84,7 @@ class EstimatorConfig:
     patience: int = 3
     min_mask_px: int = 150
     confidence_min: float = 0.6
+    retries: int = 1
     runner_up_ratio: float = 1.5
     track_levels: tuple[int, ...] = (3,)
     track_iters: int = 6
@@ -192,8 +197,11 @@ class CoarseToFineEstimator:
         return R, torch.cat(crops)
 
     @torch.inference_mode()
-    def _codebook_starts(self, t_init: np.ndarray, target: torch.Tensor, n: int) -> np.ndarray:
-        """(n, 4) quaternions: the codebook rotations with the lowest Eq. 1 at ``codebook_level``."""
+    def _codebook_starts(self, t_init: np.ndarray, target: torch.Tensor, n: int, skip: int = 0) -> np.ndarray:
+        """(n, 4) quaternions: the codebook rotations with the lowest Eq. 1 at ``codebook_level``.
+
+        ``skip``: leave out the first ``skip`` distinct ones (a retry explores the next best).
+        """
         from c2f_pose_ros.models.warp import ray_rotation, warp_crops
 
         R_allo, crops = self._codebook
@@ -213,9 +221,9 @@ class CoarseToFineEstimator:
         for i in torch.argsort(loss).tolist():
             if all(np.degrees(geodesic_angle(R[i], R[j])) > 15.0 for j in chosen):
                 chosen.append(i)
-            if len(chosen) == n:
+            if len(chosen) == n + skip:
                 break
-        return matrix_to_quat(R[chosen])
+        return matrix_to_quat(R[chosen[skip:] or chosen[-n:]])
 
     # ------------------------------------------------------------------ inputs
     def prepare_target(self, mask: np.ndarray, camera: PinholeCamera) -> np.ndarray:
@@ -294,6 +302,13 @@ class CoarseToFineEstimator:
             res = self._estimate_ours(targets, target320, warm=self._last)
         else:
             res = self._estimate_ours(targets, target320)
+            for attempt in range(1, self.cfg.retries + 1):
+                if not res.failed or self._codebook is None:
+                    break
+                again = self._estimate_ours(targets, target320, skip=attempt * self.cfg.num_starts)
+                if again.loss < res.loss:
+                    again.iterations = {k: again.iterations.get(k, 0) + res.iterations.get(k, 0) for k in {**res.iterations, **again.iterations}}
+                    res = again
         res.time_s = time.perf_counter() - t0
         self._last = None if res.failed else res.T_cam_obj.copy()
         return res
@@ -303,7 +318,7 @@ class CoarseToFineEstimator:
         self._last = None
 
     # ------------------------------------------------------------------ ours
-    def _estimate_ours(self, targets, target320, warm: np.ndarray | None = None) -> EstimateResult:
+    def _estimate_ours(self, targets, target320, warm: np.ndarray | None = None, skip: int = 0) -> EstimateResult:
         cfg = self.cfg
         rng = np.random.default_rng(cfg.seed)
         if warm is not None:
@@ -314,7 +329,7 @@ class CoarseToFineEstimator:
         else:
             t_init = self._init_translation(target320)
             if self._codebook is not None:
-                q0 = self._codebook_starts(t_init, targets[cfg.codebook_level][0], cfg.num_starts)
+                q0 = self._codebook_starts(t_init, targets[cfg.codebook_level][0], cfg.num_starts, skip)
             else:
                 q0 = self._initial_rotations(cfg.num_starts, rng)
             t0 = np.repeat(t_init[None], len(q0), axis=0)
