@@ -107,7 +107,7 @@ def make_test_set(product: Product, camera: PinholeCamera, n: int = 51, case: st
         raise ValueError("case 'segmenter' needs a segmenter")
     rng = np.random.default_rng(seed)
     area = area or PickingArea()
-    n_rest = n // 2
+    n_rest = n // 2 if product.resting_classes else 0  # a product with no flat face never rests stably
     T = np.concatenate([area.sample_resting(n_rest, rng, product.resting_normals), area.sample_free(n - n_rest, rng)])
     r = LabelRenderer(product)
     frames = []

@@ -79,13 +79,15 @@ def product_from_mesh(
     classes = tuple(SurfaceClass(i, f"surface_{i}", PALETTE[(i - 1) % len(PALETTE)]) for i in range(1, k + 1))
     syms = detect_symmetries(mesh, labels) if symmetries is None else symmetries
     areas = np.bincount(labels, weights=mesh.area_faces, minlength=k + 1)
-    # Flat classes (normals within 10 deg of their mean) are graspable and can rest on a table.
+    # Flat classes (90% of their area within 15 deg of the mean normal, so a scan's noisy small
+    # triangles do not disqualify a flat lid; a 60 deg sector of a can's side has ~50%) are
+    # graspable and can rest on a table.
     flat = []
     for c in range(1, k + 1):
-        n = mesh.face_normals[labels == c]
-        mean = (n * mesh.area_faces[labels == c, None]).sum(0)
+        n, a = mesh.face_normals[labels == c], mesh.area_faces[labels == c]
+        mean = (n * a[:, None]).sum(0)
         mean /= max(np.linalg.norm(mean), 1e-12)
-        if np.all(n @ mean > np.cos(np.radians(10))):
+        if a[n @ mean > np.cos(np.radians(15))].sum() >= 0.9 * a.sum():
             flat.append(c)
     front = int(front_class) if front_class is not None else int(np.argmax(areas[1:]) + 1)
     return Product(
