@@ -165,19 +165,19 @@ class SoftRasterizer(torch.nn.Module):
             # where a triangle's weight vanishes) overlaps it: (B, T, K, P) with K << F.
             nty, ntx = -(-hb // ts), -(-wb // ts)
             ty, tx = torch.meshgrid(torch.arange(nty), torch.arange(ntx), indexing="ij")
-            t0 = torch.stack([tx.reshape(-1), ty.reshape(-1)], -1).to(dtype) * ts  # (T, 2) tile corner in box pixels
+            corner = torch.stack([tx.reshape(-1), ty.reshape(-1)], -1).to(dtype) * ts  # (T, 2) tile corners in box pixels
             with torch.no_grad():
                 reach = 12.0 * max(sigma, 0.05) + 0.5
                 tri_lo = torch.minimum(torch.minimum(a, b), c) - origin[:, None] - reach  # (B, F, 2)
                 tri_hi = torch.maximum(torch.maximum(a, b), c) - origin[:, None] + reach
-                over = ((tri_hi[:, None] >= t0[None, :, None]) & (tri_lo[:, None] <= t0[None, :, None] + ts - 1)).all(-1)  # (B, T, F)
+                over = ((tri_hi[:, None] >= corner[None, :, None]) & (tri_lo[:, None] <= corner[None, :, None] + ts - 1)).all(-1)  # (B, T, F)
                 over &= facing[:, None]
                 K = max(int(over.sum(-1).max()), 1)
                 order = torch.argsort((~over).to(torch.int8), dim=-1, stable=True)[..., :K]  # (B, T, K) overlapping first
                 valid = torch.gather(over, -1, order)
             bi = torch.arange(B)[:, None, None]
             lp = torch.stack(torch.meshgrid(torch.arange(ts, dtype=dtype), torch.arange(ts, dtype=dtype), indexing="ij")[::-1], -1).reshape(-1, 2)
-            pix = origin[:, None, None] + t0[None, :, None] + lp[None, None]  # (B, T, P, 2)
+            pix = origin[:, None, None] + corner[None, :, None] + lp[None, None]  # (B, T, P, 2)
             cls = self._shade(a[bi, order], b[bi, order], c[bi, order], iz[bi, order], sgn[bi, order], valid, onehot[order], pix, sigma, gamma)
             cls = cls.reshape(B, nty, ntx, -1, ts, ts).permute(0, 3, 1, 4, 2, 5).reshape(B, -1, nty * ts, ntx * ts)[:, :, :hb, :wb]
         box = torch.cat([(1.0 - cls.sum(1, keepdim=True)).clamp_min(0.0), cls], dim=1)
