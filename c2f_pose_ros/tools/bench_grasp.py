@@ -46,22 +46,21 @@ def bag_episodes(path: Path, cell: CellConfig):
     """``(product, T_base_obj_true, T_base_obj_est or None)`` per frame of a poses bag.
 
     The bag holds the pose node's output beside the ground truth (``c2f_demo --poses-bag``, from
-    a ``c2f_record_bag --cell`` recording): ``/pose_node/pose`` and ``/ground_truth/pose`` matched
-    by stamp, ``/ground_truth/product`` naming the product. A frame without a pose is an episode
-    with no estimate (the cell must not move).
+    a ``c2f_record_bag --cell`` recording): ``/pose_node/pose``, ``/ground_truth/pose`` and
+    ``/ground_truth/product`` of one frame share their bag time. A frame without a pose is an
+    episode with no estimate (the cell must not move).
     """
     from c2f_pose_ros.ros.bag import read_bag
-    from c2f_pose_ros.ros.conversions import stamp_seconds, transform_from_pose
+    from c2f_pose_ros.ros.conversions import transform_from_pose
 
-    truth, est, names, product = {}, {}, {}, None
-    for topic, _, m in read_bag(path):
+    truth, est, names = {}, {}, {}
+    for topic, t_ns, m in read_bag(path):
         if topic == GT_PRODUCT_TOPIC:
-            product = m.data
+            names[t_ns] = m.data
         elif topic == GT_POSE_TOPIC:
-            k = round(stamp_seconds(m.header), 6)
-            truth[k], names[k] = transform_from_pose(m.pose), product
+            truth[t_ns] = transform_from_pose(m.pose)
         elif topic == POSE_TOPIC:
-            est[round(stamp_seconds(m.header), 6)] = transform_from_pose(m.pose)
+            est[t_ns] = transform_from_pose(m.pose)
     for k in sorted(truth):
         T_est = est.get(k)
         yield names[k], cell.T_base_cam @ truth[k], None if T_est is None else cell.T_base_cam @ T_est

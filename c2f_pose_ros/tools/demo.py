@@ -73,7 +73,7 @@ def _overlay(rgb: np.ndarray, product, renderer, T_est, T_gt, camera) -> np.ndar
     return out
 
 
-def run_bag(bag: Path, out: Path, masks: str, mode: str, domain: int, timeout_s: float, log=print) -> list[dict]:
+def run_bag(bag: Path, out: Path, masks: str, mode: str, domain: int, timeout_s: float, log=print, rate_hz: float = RATE_HZ) -> list[dict]:
     """Replay one bag through the real nodes; one row per frame."""
     import cv2
     import rclpy
@@ -112,7 +112,7 @@ def run_bag(bag: Path, out: Path, masks: str, mode: str, domain: int, timeout_s:
         ready = lambda: node.count_publishers("pose") > 0 and (masks == "ground_truth" or node.count_publishers(mask_topic) > 0)  # noqa: E731
         if not spin_until(node, ready, 90.0, procs[0]):
             raise RuntimeError("pose_node did not come up")
-        procs.append(start_node("frame_replay", domain, {"bag_path": str(bag), "rate_hz": RATE_HZ, "start_delay_s": 3.0}))
+        procs.append(start_node("frame_replay", domain, {"bag_path": str(bag), "rate_hz": rate_hz, "start_delay_s": 3.0}))
         spin_until(node, lambda: len(seen["pose"]) >= len(frames) and len(seen["diag"]) >= len(frames), timeout_s, procs[0])
     finally:
         outputs = [stop_node(p) for p in procs]
@@ -180,14 +180,18 @@ def convergence(bag: Path, out: Path) -> None:
 
 
 def write_poses_bag(path: Path, rows: list[dict]) -> None:
-    """The pose node's output beside the ground truth: ``/pose_node/pose``, ``/ground_truth/pose``, ``/ground_truth/product``."""
+    """The pose node's output beside the ground truth: ``/pose_node/pose``, ``/ground_truth/pose``, ``/ground_truth/product``.
+
+    Frame ``i`` of all the bags is written at bag time ``i + 1`` seconds (the recordings' own
+    stamps repeat from bag to bag), so a pose and its truth share their bag time.
+    """
     from std_msgs.msg import String
 
     from c2f_pose_ros.ros.bag import BagWriter
 
     with BagWriter(path) as bag:
-        for r in rows:
-            t_ns = int(round(r["stamp"] * 1e9))
+        for i, r in enumerate(rows):
+            t_ns = (i + 1) * 1_000_000_000
             bag.write("/ground_truth/product", String(data=r["product"]), t_ns)
             bag.write("/ground_truth/pose", r["_gt_msg"], t_ns)
             if r["_pose_msg"] is not None:
@@ -203,6 +207,8 @@ def main(argv=None) -> int:
     ap.add_argument("--mode", choices=("continuous", "tracking"), default="continuous")
     ap.add_argument("--domain-id", type=int, default=77)
     ap.add_argument("--timeout-s", type=float, default=120.0, help="per bag")
+    ap.add_argument("--rate-hz", type=float, default=RATE_HZ,
+                    help="replay rate; slower than the estimator (~2-5 s per frame here) so that no frame is dropped")
     ap.add_argument("--poses-bag", type=Path, default=None,
                     help="also write what pose_node published, with the ground truth, into this new bag (for c2f_bench_grasp --poses-bag)")
     args = ap.parse_args(argv)
@@ -210,7 +216,7 @@ def main(argv=None) -> int:
     print(HEADER)
     rows = []
     for bag in args.bags:
-        rows += run_bag(bag, args.out, args.masks, args.mode, args.domain_id, args.timeout_s)
+        rows += run_bag(bag, args.out, args.masks, args.mode, args.domain_id, args.timeout_s, rate_hz=args.rate_hz)
         convergence(bag, args.out)
     lat = [r["latency_s"] for r in rows if "latency_s" in r]
     est = [r["estimator_s"] for r in rows if "estimator_s" in r]
