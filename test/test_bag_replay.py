@@ -9,10 +9,10 @@ from sensor_msgs.msg import Image
 from std_srvs.srv import Trigger
 
 from c2f_pose_ros.core.metrics import per_axis_errors, rotation_error_deg
+from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR
 from c2f_pose_ros.products import SHIPPED, load_product
 from c2f_pose_ros.ros.bag import read_bag
 from c2f_pose_ros.ros.conversions import stamp_seconds, transform_from_pose
-from c2f_pose_ros.tools.bench_decoder import WEIGHTS_DIR
 
 BAGS = Path(__file__).resolve().parent / "data" / "bags"
 

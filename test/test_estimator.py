@@ -7,10 +7,10 @@ import torch
 from c2f_pose_ros.core.geometry import make_transform, rotation_about
 from c2f_pose_ros.core.metrics import per_axis_errors, rotation_error_deg
 from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig
+from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR
 from c2f_pose_ros.models.decoder_training import load_decoder
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.rendering.raycast import LabelRenderer
-from c2f_pose_ros.tools.bench_decoder import WEIGHTS_DIR
 
 WEIGHTS = WEIGHTS_DIR / "sandwich_crop.pt"
 

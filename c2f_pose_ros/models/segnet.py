@@ -231,5 +231,6 @@ class Segmenter:
             roi = product_box(labels > 0)
             if roi is None:
                 return labels
-        inp = SegmenterInput.around_roi(roi, self.cfg.input_px, margin=max(margin, 0.15))
+        # A one-pass network (roi_margin 0) given a detector's ROI: around_roi's default margin.
+        inp = SegmenterInput.around_roi(roi, self.cfg.input_px, margin=margin if margin > 0 else 0.15)
         return inp.uncrop_labels(self.segment_input(inp.crop(rgb)), w, h)
