@@ -33,6 +33,7 @@ grasp_node:
     cell.shelf_top_clearance_m: 0.2
     cell.approach_m: 0.08
     cell.press_m: 0.004
+    cell.contact_search_m: 0.015
     cell.lift_m: 0.06
     cell.transit_z_m: 0.3
     cell.max_grasp_tilt_deg: 90.0
@@ -47,6 +48,7 @@ grasp_node:
     cell.grasp_retries: 1
     cell.seal_normal_tol_deg: 12.0
     cell.seal_depth_tol_m: 0.008
+    cell.cup_compliance_m: 0.002
     limits.workspace_min_m: [-0.75, -0.75, -0.05]
     limits.workspace_max_m: [0.75, 0.75, 0.8]
     limits.table_z_m: 0.0

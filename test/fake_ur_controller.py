@@ -12,8 +12,9 @@ Instead of running the uploaded URScript it emulates what ur_rtde's control scri
 RTDE registers: the command id in ``input_int_register_0``, arguments in the double registers, the
 "ready"/"done" handshake in ``output_int_register_0`` and the async-operation status in
 ``output_int_register_2``. Moves are interpolated in joint space (UR5e kinematics) at the commanded
-speed. Tests can inject a protective stop, drop every connection, and decide when the vacuum
-input reports a seal. Every move command received is recorded in ``moves`` (so a test can assert
+speed. Tests can inject a protective stop, drop every connection, decide when the vacuum
+input reports a seal, and put a surface at ``contact_z_m`` that contact detection (commands 62-64)
+finds: the arm stops where the TCP reaches it. Every move command received is recorded in ``moves`` (so a test can assert
 that nothing unsafe was ever sent).
 """
 
@@ -101,7 +102,7 @@ class FakeURController:
     """
 
     def __init__(self, q0, vacuum: str = "follow", suction_output: int = 0, vacuum_input: int = 0, time_scale: float = 5.0,
-                 ports=(30004, 29999, 30003)) -> None:
+                 ports=(30004, 29999, 30003), contact_z_m: float | None = None) -> None:
         self.q = np.asarray(q0, dtype=np.float64)
         self.kin = UR5eKinematics(np.eye(4))
         self.tcp = np.eye(4)
@@ -119,6 +120,9 @@ class FakeURController:
         self.commands: list[int] = []
         self.dashboard_log: list[str] = []
         self._motion = None  # (q_from, q_to, t_start, duration)
+        self.contact_z_m = contact_z_m  # a surface: contact detection fires when the TCP gets this low
+        self.contact_detection = False
+        self.contacted = False
         self._op_id = 0
         self._stop = threading.Event()
         self._socks: list[socket.socket] = []
@@ -333,6 +337,8 @@ class FakeURController:
             return self.digital_outputs
         if name in ("speed_scaling", "target_speed_fraction"):
             return 1.0
+        if name == "actual_TCP_speed":
+            return [0.0, 0.0, -0.01, 0.0, 0.0, 0.0] if self._motion is not None else [0.0] * 6
         if name == "timestamp":
             return time.monotonic()
         if typ.startswith("VECTOR6"):
@@ -393,6 +399,12 @@ class FakeURController:
         elif cmd in (33, 34, 15, 16):  # STOPL, STOPJ, SPEED_STOP, SERVO_STOP
             self._motion = None
             self.out_int[2] = self._op_id << 24
+        elif cmd == 62:  # START_CONTACT_DETECTION (direction in the double registers)
+            self.contact_detection, self.contacted = True, False
+        elif cmd in (63, 64):  # STOP_/READ_CONTACT_DETECTION: the answer in int register 1
+            self.out_int[1] = int(self.contacted)
+            if cmd == 63:
+                self.contact_detection = False
         elif cmd == 17:  # SET_PAYLOAD
             self.payload = (d[0], tuple(d[1:4]))
         elif cmd == 29:  # SET_TCP
@@ -409,7 +421,10 @@ class FakeURController:
                     q_from, q_to, t0, dur = self._motion
                     s = 1.0 if dur <= 0 else min(1.0, (time.monotonic() - t0) / dur)
                     self.q = q_from + s * (q_to - q_from)
-                    if s >= 1.0:
+                    if self.contact_detection and self.contact_z_m is not None and (self.kin.fk(self.q) @ self.tcp)[2, 3] <= self.contact_z_m:
+                        self._motion, self.contacted = None, True  # the controller stops the arm at the contact
+                        self.out_int[2] = self._op_id << 24
+                    elif s >= 1.0:
                         self._motion = None
                         self.out_int[2] = self._op_id << 24
                     else:
@@ -435,7 +450,8 @@ def _serve(conn, kwargs) -> None:
             fake.vacuum_mode = arg
         conn.send({"q": fake.q.tolist(), "moves": list(fake.moves), "commands": list(fake.commands),
                    "digital_outputs": fake.digital_outputs, "payload": fake.payload, "tcp": fake.tcp.tolist(),
-                   "moving": fake.moving, "program_running": fake.program_running, "protective_stop": fake.protective_stop})
+                   "moving": fake.moving, "program_running": fake.program_running, "protective_stop": fake.protective_stop,
+                   "contacted": fake.contacted})
     fake.stop()
     conn.send("stopped")
 

@@ -5,7 +5,15 @@ import pytest
 
 from c2f_pose_ros.core.camera import PinholeCamera
 from c2f_pose_ros.core.geometry import look_at_rotation, make_transform, rotation_about
-from c2f_pose_ros.grasping.faces import analyze_faces, planar_faces, suction_point, widest_graspable_face
+from c2f_pose_ros.grasping.faces import (
+    analyze_faces,
+    cup_contact,
+    planar_faces,
+    sealing_points,
+    suction_faces,
+    suction_point,
+    widest_graspable_face,
+)
 from c2f_pose_ros.products import load_product
 
 CAM = PinholeCamera.realsense_d435_color()
@@ -75,3 +83,51 @@ def test_projected_area_matches_the_face_size_seen_head_on():
     cands = analyze_faces(p, _resting(p, p.class_id("bottom"), t=(0.0, 0.0, 0.5)), CAM, UP)
     lid = widest_graspable_face(cands)
     assert lid.projected_area_m2 == pytest.approx(0.196 * 0.146, rel=0.03)
+
+
+def _cup_at(point, normal, tilt_deg=0.0):
+    """``T_obj_tcp`` of a cup at ``point`` pressing along ``-normal``, its axis tilted by ``tilt_deg``."""
+    R = look_at_rotation(-np.asarray(normal, dtype=np.float64))
+    return make_transform(R @ rotation_about([1, 0, 0], np.radians(tilt_deg)), point)
+
+
+def test_cup_contact_on_a_flat_lid_its_edge_and_at_an_angle():
+    p = load_product("lunchbox")
+    lid = next(f for f in planar_faces(p) if f.class_id == p.class_id("lid"))
+    ok = cup_contact(p, _cup_at(lid.origin_obj, lid.normal_obj), 0.01)
+    assert ok.problem(p.suction.graspable_classes, 0.002, 12.0, (-0.001, 0.008)) == ""
+    assert ok.press_m == pytest.approx(0.0, abs=1e-6) and ok.tilt_deg < 0.1 and ok.warp_m < 1e-6
+    pressed = cup_contact(p, _cup_at(lid.origin_obj - 0.004 * lid.normal_obj, lid.normal_obj), 0.01)
+    assert pressed.press_m == pytest.approx(0.004, abs=1e-6)
+    assert "pressed" in cup_contact(p, _cup_at(lid.origin_obj - 0.02 * lid.normal_obj, lid.normal_obj), 0.01).problem(
+        p.suction.graspable_classes, 0.002, 12.0, (-0.001, 0.008))
+    # Half the cup over the lid's edge: part of the rim falls off (onto the rim class or past the box).
+    edge = lid.origin_obj + lid.axes_obj.T @ np.array(lid.outline.exterior.coords[0]) * 0.999
+    assert cup_contact(p, _cup_at(edge, lid.normal_obj), 0.01).problem(p.suction.graspable_classes, 0.002, 12.0)
+    tilted = cup_contact(p, _cup_at(lid.origin_obj, lid.normal_obj, tilt_deg=20.0), 0.01)
+    assert tilted.tilt_deg == pytest.approx(20.0, abs=0.5) and "deg to the cup axis" in tilted.problem(
+        p.suction.graspable_classes, 0.002, 12.0)
+
+
+def test_cup_contact_on_the_cup_soup_label_bends_the_lip_as_the_curvature_says():
+    p = load_product("cupsoup")
+    patches = [f for f in suction_faces(p) if f.curved and f.class_id == p.class_id("label")]
+    assert len(patches) >= 8  # a 110 deg panel, one patch per 10 deg
+    centre = patches[0]  # the seed nearest the panel's mean normal
+    assert centre.normal_obj @ p.class_normals[p.class_id("label")] > np.cos(np.radians(5.0))
+    point = sealing_points(p, centre, 0.01, 0.001, 6.0)[0]
+    # Radius of the cone where the cup sits (its axis is the object's y axis).
+    radius = float(np.hypot(point[0], point[2]))
+    for r_cup in (0.01, 0.02):
+        c = cup_contact(p, _cup_at(point, centre.normal_obj), r_cup)
+        sag = r_cup**2 / (2 * radius)  # a circle's sagitta over the rim's half-width
+        assert 0.3 * sag < c.warp_m < 0.7 * sag and c.tilt_deg < 1.0
+    assert "warps" in cup_contact(p, _cup_at(point, centre.normal_obj), 0.02).problem(p.suction.graspable_classes, 0.002, 12.0)
+    # The planner's points stay on the contact strip, the inset (cup + edge margin) from the panel's top and bottom.
+    y = p.mesh.vertices[p.mesh.faces[p.face_labels == p.class_id("label")]][..., 1]
+    inset = 0.01 + p.suction.edge_margin_m
+    points = sealing_points(p, centre, 0.01, 0.001, 6.0)
+    assert len(points) > 10
+    for q in points:
+        assert abs(float((q - centre.origin_obj) @ centre.normal_obj)) < 1e-9
+        assert q[1] - y.min() > inset * np.cos(np.radians(8.0)) and y.max() - q[1] > inset * np.cos(np.radians(8.0))

@@ -1,5 +1,7 @@
 """The pick-and-place plan, the re-grasp search, the safety checks and the simulated cell."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -8,8 +10,8 @@ from c2f_pose_ros.core.geometry import invert_transform, make_transform
 from c2f_pose_ros.grasping.backend import SafetyViolation
 from c2f_pose_ros.grasping.cell import CellConfig
 from c2f_pose_ros.grasping.executor import PlanExecutor
-from c2f_pose_ros.grasping.faces import planar_faces
-from c2f_pose_ros.grasping.plan import PlanningError, display_pose, plan_pick_and_place, regrasp_routes, resting_pose
+from c2f_pose_ros.grasping.faces import planar_faces, suction_faces
+from c2f_pose_ros.grasping.plan import PlanningError, display_pose, front_direction, plan_pick_and_place, regrasp_routes, resting_pose
 from c2f_pose_ros.grasping.robot import SafetyLimits, UR5eKinematics, transform_from_ur_pose, ur_pose_from_transform
 from c2f_pose_ros.grasping.sim import SimArm, SimWorld, simulate_pick_and_place
 from c2f_pose_ros.products import load_product
@@ -58,8 +60,10 @@ def test_routes_and_plans_for_resting_products(name, rest, regrasps):
     # The last grasp can display the product; every linear target is inside the limits.
     assert display_pose(p, CELL, plan.grasps[-1].face) is not None
     for s in plan.steps:
-        if s.kind == "movel":
+        if s.kind in ("movel", "approach"):
             assert CELL.limits.tcp_violation(s.T_base_tcp) == "" and s.speed <= CELL.limits.max_linear_speed_m_s
+        if s.kind == "approach":
+            assert CELL.limits.tcp_violation(s.T_far) == ""
 
 
 def test_the_paper_sandwich_case_back_then_front():
@@ -76,11 +80,33 @@ def test_a_product_out_of_reach_gets_no_plan():
         _plan(p, T)
 
 
-def test_an_upside_down_cup_soup_is_reported_not_attempted():
+def test_an_upside_down_cup_soup_is_picked_by_its_label_and_shelved_front_out():
     p = load_product("cupsoup")
     T = resting_pose(p, p.class_id("lid"), CELL.picking_area_xy_m, 0.0, 0.0)
-    with pytest.raises(PlanningError):
-        _plan(p, T)
+    r = simulate_pick_and_place(p, T, CELL, CAM)
+    assert r.planned and r.placed_ok, r.state
+    plan = _plan(p, T)
+    assert p.class_names[plan.grasps[-1].face.class_id] == "label" and plan.shelf_mode == "front"
+    # With only its flat lid and bottom graspable, no sequence of grasps can turn it over: reported, not attempted.
+    flat_only = dataclasses.replace(p, suction=dataclasses.replace(p.suction, graspable_classes=(1, 2)))
+    with pytest.raises(PlanningError, match="no sequence of suction grasps|no plan passes"):
+        _plan(flat_only, T)
+
+
+@pytest.mark.parametrize("name", ["sandwich", "riceball", "cupsoup", "lunchbox"])
+def test_every_display_pose_shows_the_front_to_the_aisle_or_the_ceiling(name):
+    p = load_product(name)
+    aisle = np.asarray(CELL.shelf_aisle_dir)
+    targets = [display_pose(p, CELL, f) for f in suction_faces(p) if f.class_id in p.suction.graspable_classes]
+    targets = [t for t in targets if t is not None]
+    assert targets
+    for T, _ in targets:
+        front = T[:3, :3] @ front_direction(p)
+        horizontal = front - front[2] * np.array([0.0, 0.0, 1.0])
+        if front[2] > 0.9:  # a front on top (the lunchbox lid) faces the shopper from above
+            continue
+        cos = horizontal @ aisle / np.linalg.norm(horizontal)
+        assert cos > np.cos(np.radians(3.0)), (name, np.degrees(np.arccos(cos)))
 
 
 @pytest.mark.parametrize("name,rest", [("sandwich", "front"), ("lunchbox", "bottom"), ("riceball", "back")])
@@ -90,6 +116,30 @@ def test_simulated_episode_places_the_product_front_out(name, rest):
     r = simulate_pick_and_place(p, T, CELL, CAM)
     assert r.planned and r.first_grasp_ok and r.placed_ok, r.state
     assert r.position_error_m < 0.005 and r.front_error_deg < 2.0
+
+
+@pytest.mark.parametrize("name,rest", [("lunchbox", "bottom"), ("cupsoup", "lid")])
+def test_contact_detection_seals_on_a_product_farther_than_estimated(name, rest):
+    """The estimate puts the grasped face 8 mm nearer than it is (a depth error along the approach):
+    pressing to the planned point stops 4 mm short of the true surface; searching for contact seals."""
+    p = load_product(name)
+    T_true = resting_pose(p, p.class_id(rest), CELL.picking_area_xy_m, 0.7, 0.0)
+    plan = _plan(p, T_true)
+    approach = next(s for s in plan.steps if s.kind == "approach")
+    axis = approach.T_base_tcp[:3, 2]  # the cup's approach direction
+    T_est = T_true.copy()
+    T_est[:3, 3] -= 0.008 * axis
+    plan = _plan(p, T_est)
+    planned = next(s for s in plan.steps if s.kind == "approach")
+    assert np.linalg.norm(planned.T_far[:3, 3] - planned.T_base_tcp[:3, 3]) == pytest.approx(CELL.contact_search_m, abs=1e-9)
+    blind = SimArm(CELL, SimWorld(p, T_true, CELL), contact_detection=False)
+    assert not PlanExecutor(blind, grasp_retries=0).run(plan).ok
+    arm = SimArm(CELL, SimWorld(p, T_true, CELL))
+    report = PlanExecutor(arm, grasp_retries=0).run(plan)
+    assert report.ok, report.state
+    # The cup stopped at the true surface and pressed press_m from there: 8 mm past the planned point.
+    presses = [c[1][:3, 3] for c in arm.commands if c[0] == "movel"]
+    assert any(np.linalg.norm(t - (planned.T_base_tcp[:3, 3] + 0.008 * axis)) < 1e-3 for t in presses)
 
 
 def test_a_wrong_pose_fails_the_seal_and_aborts_cleanly_after_one_retry():

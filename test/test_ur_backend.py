@@ -56,13 +56,37 @@ def test_full_pick_and_place(fake, robot):
     report = PlanExecutor(robot).run(plan)
     assert report.ok, report.state
     st = fake.state()
-    n_moves = sum(s.kind in ("movel", "movej") for s in plan.steps)
+    n_moves = sum(s.kind in ("movel", "movej", "approach") for s in plan.steps)
     assert len(st["moves"]) == n_moves
     _within_limits(st["moves"])
     assert st["digital_outputs"] == 0  # released at the shelf
     np.testing.assert_allclose(st["q"], CELL.home_joints_rad, atol=1e-6)  # ended at home
     np.testing.assert_allclose(st["tcp"], CELL.T_flange_tcp, atol=1e-9)  # setTcp reached the controller
     assert st["payload"][0] == pytest.approx(CELL.tool_mass_kg)
+
+
+def test_approach_stops_at_contact_and_presses_from_there():
+    """UR contact detection: the product's top is 6 mm higher than planned; the approach stops there."""
+    plan = _plan()
+    approach = next(s for s in plan.steps if s.kind == "approach")
+    surface_z = approach.T_base_tcp[2, 3] + CELL.press_m + 0.006
+    fake = FakeURProcess(q0=list(CELL.home_joints_rad), time_scale=25.0, contact_z_m=surface_z)
+    try:
+        be = URRtdeBackend("127.0.0.1", CELL, move_timeout_s=20.0, log=lambda m: None)
+        be.connect()
+        try:
+            report = PlanExecutor(be).run(plan)
+        finally:
+            be.close()
+        assert report.ok, report.state
+        st = fake.state()
+    finally:
+        fake.stop()
+    assert st["contacted"] and {62, 64, 63} <= set(st["commands"])
+    # The press after the contact went press_m below the surface, 6 mm above the planned press point.
+    z = [transform_from_ur_pose(t)[2, 3] for kind, t, _, _ in st["moves"] if kind == "movel"]
+    assert any(abs(v - (surface_z - CELL.press_m)) < 1.5e-3 for v in z)
+    _within_limits(st["moves"])
 
 
 def test_vacuum_failure_retries_then_aborts_cleanly(fake, robot):

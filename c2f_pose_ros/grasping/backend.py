@@ -4,7 +4,9 @@
 (:mod:`c2f_pose_ros.grasping.ur_backend`) and the simulated one (:mod:`c2f_pose_ros.grasping.sim`).
 Moves are synchronous from the executor's view but interruptible: ``move_*`` return a
 :class:`MoveResult` and stop early when ``should_stop()`` turns true (an abort request), a
-deadline passes, or the robot reports a protective stop. Every backend calls :func:`check_move_l`
+deadline passes, or the robot reports a protective stop. ``move_l(..., until_contact=True)``
+stops at the first contact of the tool with something (UR's contact detection; the simulator's
+true product and table) and says so in ``MoveResult.contact``. Every backend calls :func:`check_move_l`
 / :func:`check_move_j` before it sends anything, so no command outside the limits leaves the host.
 """
 
@@ -21,10 +23,14 @@ from c2f_pose_ros.grasping.robot import SafetyLimits, UR5eKinematics
 
 @dataclass(frozen=True)
 class MoveResult:
-    """How a move ended: ``ok``, or why not (``"aborted"``, ``"timeout"``, ``"protective stop"``, ...)."""
+    """How a move ended: ``ok``, or why not (``"aborted"``, ``"timeout"``, ``"protective stop"``, ...).
+
+    ``contact``: a ``move_l(..., until_contact=True)`` stopped at a contact before its target.
+    """
 
     ok: bool
     reason: str = ""
+    contact: bool = False
 
 
 class SafetyViolation(RuntimeError):
@@ -39,7 +45,8 @@ class RobotBackend(Protocol):
     def joints(self) -> np.ndarray: ...
     def tcp_pose(self) -> np.ndarray: ...
     def move_j(self, q: np.ndarray, speed: float, acc: float, should_stop: Callable[[], bool]) -> MoveResult: ...
-    def move_l(self, T_base_tcp: np.ndarray, speed: float, acc: float, should_stop: Callable[[], bool]) -> MoveResult: ...
+    def move_l(self, T_base_tcp: np.ndarray, speed: float, acc: float, should_stop: Callable[[], bool],
+               until_contact: bool = False) -> MoveResult: ...
     def set_suction(self, on: bool) -> None: ...
     def vacuum_ok(self) -> bool: ...
     def set_payload(self, mass_kg: float, cog_m) -> None: ...

@@ -41,6 +41,10 @@ class CellConfig:
         shelf_top_clearance_m: free height above the slot for top loading (0: front loading only).
         approach_m: distance of the pre-grasp/pre-place pose from the surface, along the normal.
         press_m: how far the cup is pressed past first contact.
+        contact_search_m: contact detection: how far past the planned press point an approach may
+            go looking for the surface (it stops at the first contact and presses ``press_m`` from
+            there, so a product lower or farther than estimated is still sealed on); 0: off, the
+            approach goes to the planned press point.
         lift_m: straight lift after grasping, before the hold check.
         transit_z_m: height of transit poses between the areas.
         max_grasp_tilt_deg / max_place_tilt_deg: most angle between the tool axis and straight down.
@@ -50,7 +54,10 @@ class CellConfig:
         vacuum_timeout_s: how long to wait for the vacuum-OK input.
         release_wait_s: wait after switching suction off before retreating.
         grasp_retries: extra grasp attempts after a vacuum failure.
-        seal_normal_tol_deg / seal_depth_tol_m: what a suction seal tolerates (the simulator's physics).
+        seal_normal_tol_deg / seal_depth_tol_m / cup_compliance_m: what the cup tolerates: the most
+            angle between its axis and the surface under its rim (the bellows tilts the lip), press
+            depth, and bend of the lip to meet a curved surface. The simulator's seal physics; the
+            planner keeps within half the angle and the bend.
         limits: the safety limits every command is checked against.
     """
 
@@ -70,6 +77,7 @@ class CellConfig:
     shelf_top_clearance_m: float = 0.20
     approach_m: float = 0.08
     press_m: float = 0.004
+    contact_search_m: float = 0.015
     lift_m: float = 0.06
     transit_z_m: float = 0.30
     max_grasp_tilt_deg: float = 90.0
@@ -84,6 +92,7 @@ class CellConfig:
     grasp_retries: int = 1
     seal_normal_tol_deg: float = 12.0
     seal_depth_tol_m: float = 0.008
+    cup_compliance_m: float = 0.002
     limits: SafetyLimits = field(default_factory=SafetyLimits)
 
     def __post_init__(self) -> None:

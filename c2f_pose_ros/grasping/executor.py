@@ -19,6 +19,8 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from c2f_pose_ros.grasping.backend import MoveResult, RobotBackend, SafetyViolation
 from c2f_pose_ros.grasping.plan import Plan, Step
 
@@ -108,6 +110,8 @@ class PlanExecutor:
             return be.move_j(s.q, s.speed, s.acc, self._abort.is_set)
         if s.kind == "movel":
             return be.move_l(s.T_base_tcp, s.speed, s.acc, self._abort.is_set)
+        if s.kind == "approach":
+            return self._approach(s)
         if s.kind == "suction":
             be.set_suction(s.on)
             return MoveResult(True)
@@ -119,6 +123,21 @@ class PlanExecutor:
         if s.kind == "wait_vacuum":
             return self._wait(s.timeout_s, lambda: be.vacuum_ok() == s.on, False)
         raise ValueError(f"unknown step kind {s.kind!r}")
+
+    def _approach(self, s: Step) -> MoveResult:
+        """Into contact: search along the approach up to ``T_far``, then press ``press_m`` past the contact."""
+        be = self.backend
+        if s.T_far is None or not getattr(be, "detects_contact", False):
+            return be.move_l(s.T_base_tcp, s.speed, s.acc, self._abort.is_set)
+        res = be.move_l(s.T_far, s.speed, s.acc, self._abort.is_set, until_contact=True)
+        if not res.ok or not res.contact:
+            return res  # no contact up to the end of the search: the vacuum check decides
+        T = be.tcp_pose()
+        d = s.T_far[:3, 3] - T[:3, 3]
+        left = float(np.linalg.norm(d))
+        if left > 1e-6:
+            T[:3, 3] += d / left * min(s.press_m, left)
+        return be.move_l(T, s.speed, s.acc, self._abort.is_set)
 
     def _wait(self, timeout_s: float, done: Callable[[], bool], until_timeout: bool) -> MoveResult:
         """Poll ``done`` for ``timeout_s``; ok when ``done`` (or when the time passes, if ``until_timeout``)."""

@@ -25,7 +25,7 @@ import numpy as np
 
 from c2f_pose_ros.core.geometry import look_at_rotation, make_transform, matrix_to_rotvec, rotation_about, rotvec_to_matrix
 from c2f_pose_ros.grasping.cell import CellConfig
-from c2f_pose_ros.grasping.faces import Face, analyze_faces, planar_faces, suction_candidates
+from c2f_pose_ros.grasping.faces import Face, analyze_faces, planar_faces, sealing_points, suction_faces
 from c2f_pose_ros.grasping.robot import UR5eKinematics
 from c2f_pose_ros.products.model import Product
 
@@ -46,7 +46,9 @@ class PlanningError(RuntimeError):
 class Step:
     """One command of a plan; ``label`` is the state the grasp node publishes while it runs.
 
-    Kinds: ``movej`` (``q``), ``movel`` (``T_base_tcp``, ``q`` its IK solution), ``suction``
+    Kinds: ``movej`` (``q``), ``movel`` (``T_base_tcp``, ``q`` its IK solution), ``approach``
+    (a movel into contact: towards ``T_far`` until the first contact, then ``press_m`` further;
+    without contact detection straight to ``T_base_tcp``, the planned press point), ``suction``
     (``on``), ``wait_vacuum`` (expect ``on`` within ``timeout_s``; on failure back off to
     ``retreat`` at ``speed``/``acc`` and restart at ``retry_from``), ``payload`` (``mass_kg``, ``cog_m``), ``wait``.
     """
@@ -63,6 +65,8 @@ class Step:
     cog_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
     retry_from: int | None = None
     retreat: np.ndarray | None = None
+    T_far: np.ndarray | None = None
+    press_m: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -134,12 +138,9 @@ def display_pose(product: Product, cell: CellConfig, grasp_face: Face) -> tuple[
     aisle = np.asarray(cell.shelf_aisle_dir, dtype=np.float64)
     slot = cell.shelf_slot_xyz_m
     base = resting_pose(product, rest, slot[:2], 0.0, slot[2])
-    front_faces = [f for f in planar_faces(product) if f.class_id == product.front_class]
-    front = front_faces[0] if front_faces else None
-    fixed = front is not None and front.area_m2 >= 0.3 * product.class_areas_m2[product.front_class] and abs(base[:3, :3] @ front.normal_obj @ UP) < 0.2
+    f = base[:3, :3] @ front_direction(product)
     n = base[:3, :3] @ grasp_face.normal_obj
-    if fixed:
-        f = base[:3, :3] @ front.normal_obj
+    if abs(f @ UP) < 0.2:  # the front is a side: turn it to the aisle
         yaw = np.arctan2(aisle[1], aisle[0]) - np.arctan2(f[1], f[0])
     elif abs(n @ UP) < 0.2:  # yaw is free: turn the grasped side face to the aisle
         yaw = np.arctan2(aisle[1], aisle[0]) - np.arctan2(n[1], n[0])
@@ -155,12 +156,46 @@ def display_pose(product: Product, cell: CellConfig, grasp_face: Face) -> tuple[
     return None
 
 
+def front_direction(product: Product) -> np.ndarray:
+    """(3,) the way the front looks, object frame: its largest planar face's normal, or its mean normal if curved."""
+    cid = product.front_class
+    front = next((f for f in planar_faces(product) if f.class_id == cid), None)
+    if front is not None and front.area_m2 >= 0.3 * product.class_areas_m2[cid]:
+        return front.normal_obj
+    return product.class_normals[cid]
+
+
+def seal_points(product: Product, cell: CellConfig, face: Face) -> list[np.ndarray]:
+    """Where the planner may put the cup on ``face``: inset from its edges and sealing within half the cup's tolerances."""
+    return sealing_points(product, face, cell.cup_radius_m, cell.cup_compliance_m / 2, cell.seal_normal_tol_deg / 2)
+
+
 def _graspable(product: Product, face: Face) -> bool:
     return face.class_id in product.suction.graspable_classes
 
 
-def _inset(product: Product, cell: CellConfig) -> float:
-    return cell.cup_radius_m + product.suction.edge_margin_m
+_GRAPHS: dict[tuple, tuple[Product, list[Face], dict, dict]] = {}
+
+
+def _route_graph(product: Product, cell: CellConfig) -> tuple[list[Face], dict, dict]:
+    """The graspable faces and, per (face index, resting class) at the station, whether it can be put down holding
+    that face / grasped there (abstract: tilts, a sealing suction point with clearance); cached per product and cell."""
+    key = (id(product), cell)
+    hit = _GRAPHS.get(key)
+    if hit is not None and hit[0] is product:
+        return hit[1:]
+    faces = [f for f in suction_faces(product) if _graspable(product, f)]
+    floor = cell.limits.table_z_m
+    place, grasp = {}, {}
+    for rest in product.resting_classes:
+        T = resting_pose(product, rest, cell.station_xy_m, 0.0, floor)
+        for i, f in enumerate(faces):
+            n = T[:3, :3] @ f.normal_obj
+            reachable = any(clearance_ok(cell, T[:3, :3] @ p + T[:3, 3], n, floor) for p in seal_points(product, cell, f))
+            place[i, rest] = reachable and _tilt_deg(n) <= cell.max_place_tilt_deg + _TILT_TOL_DEG
+            grasp[i, rest] = reachable and _tilt_deg(n) <= cell.max_grasp_tilt_deg + _TILT_TOL_DEG
+    _GRAPHS[key] = (product, faces, place, grasp)
+    return faces, place, grasp
 
 
 def regrasp_routes(product: Product, cell: CellConfig, first: Face, max_regrasps: int = 3) -> list[list[tuple[int, Face]]]:
@@ -170,43 +205,27 @@ def regrasp_routes(product: Product, cell: CellConfig, first: Face, max_regrasps
     first grasp can go to the shelf directly. Abstract feasibility only (tilts, some suction point
     with clearance); the planner checks the concrete waypoints.
     """
-    faces = [f for f in planar_faces(product) if _graspable(product, f)]
-    com = product.center_of_mass_m
-    inset = _inset(product, cell)
-    floor = cell.limits.table_z_m
-
-    def can_place(held: Face, rest: int) -> bool:
-        T = resting_pose(product, rest, cell.station_xy_m, 0.0, floor)
-        n = T[:3, :3] @ held.normal_obj
-        return _tilt_deg(n) <= cell.max_place_tilt_deg + _TILT_TOL_DEG and any(
-            clearance_ok(cell, T[:3, :3] @ p + T[:3, 3], n, floor) for p in suction_candidates(held, com, inset)
-        )
-
-    def can_grasp(face: Face, rest: int) -> bool:
-        T = resting_pose(product, rest, cell.station_xy_m, 0.0, floor)
-        n = T[:3, :3] @ face.normal_obj
-        return _tilt_deg(n) <= cell.max_grasp_tilt_deg + _TILT_TOL_DEG and any(
-            clearance_ok(cell, T[:3, :3] @ p + T[:3, 3], n, floor) for p in suction_candidates(face, com, inset)
-        )
-
-    key = {id(f): i for i, f in enumerate(faces)}
-    first = next((f for f in faces if f.class_id == first.class_id and np.allclose(f.normal_obj, first.normal_obj)), first)
-    routes, queue, seen = [], deque([(first, [])]), {key.get(id(first), -1)}
+    faces, can_place, can_grasp = _route_graph(product, cell)
+    start = next((i for i, f in enumerate(faces) if f.class_id == first.class_id and np.allclose(f.normal_obj, first.normal_obj)
+                  and np.allclose(f.origin_obj, first.origin_obj)), None)
+    if start is None:
+        return [[]] if display_pose(product, cell, first) is not None else []
+    routes, queue, seen = [], deque([(start, [])]), {start}
     while queue:
         held, route = queue.popleft()
-        if display_pose(product, cell, held) is not None:
+        if display_pose(product, cell, faces[held]) is not None:
             routes.append(route)
             continue
         if len(route) >= max_regrasps:
             continue
         for rest in product.resting_classes:
-            if not can_place(held, rest):
+            if not can_place[held, rest]:
                 continue
-            for g in faces:
-                if g is held or not can_grasp(g, rest) or key[id(g)] in seen:
+            for g in range(len(faces)):
+                if g == held or g in seen or not can_grasp[g, rest]:
                     continue
-                seen.add(key[id(g)])
-                queue.append((g, [*route, (rest, g)]))
+                seen.add(g)
+                queue.append((g, [*route, (rest, faces[g])]))
     return routes
 
 
@@ -291,7 +310,15 @@ def _pick(b: _Builder, product: Product, grasp: Grasp, label: str) -> None:
     _transit(b, pre, label)
     b.movel(pre, f"{label}: pre-grasp")
     approach_at = len(b.steps)
+    T_far = _translated(T_contact, -n * (cell.press_m + cell.contact_search_m))
+    if cell.contact_search_m > 0:  # the whole search line must pass the checks too
+        snap = b.snapshot()
+        b.movel(T_far, f"{label}: approach (contact search)", speed=cell.approach_speed)
+        b.restore(snap)
     b.movel(_translated(T_contact, -n * cell.press_m), f"{label}: approach", speed=cell.approach_speed)
+    press = b.steps[-1]
+    b.steps[-1] = Step("approach", press.label, T_base_tcp=press.T_base_tcp, q=press.q, speed=press.speed, acc=press.acc,
+                       T_far=T_far if cell.contact_search_m > 0 else None, press_m=cell.press_m)
     b.add(Step("suction", f"{label}: suction on", on=True))
     b.add(Step("wait_vacuum", f"{label}: wait for vacuum", on=True, timeout_s=cell.vacuum_timeout_s,
                retry_from=approach_at, retreat=pre, speed=cell.approach_speed, acc=cell.linear_acc))
@@ -331,11 +358,20 @@ def _place_shelf(b: _Builder, T_obj_tcp: np.ndarray, T_base_obj: np.ndarray, mod
 # ---------------------------------------------------------------------- planning
 def _grasp_choices(product: Product, cell: CellConfig, face: Face, T_base_obj: np.ndarray, floor_z: float, where: str):
     n = T_base_obj[:3, :3] @ face.normal_obj
-    points = [p for p in suction_candidates(face, product.center_of_mass_m, _inset(product, cell))
+    points = [p for p in seal_points(product, cell, face)
               if clearance_ok(cell, T_base_obj[:3, :3] @ p + T_base_obj[:3, 3], n, floor_z)]
-    for p in points[:_POINTS_PER_FACE]:
-        for roll in _ROLLS:
-            yield Grasp(face, p, _tool_at(face, p, roll), T_base_obj, where)
+    # A side face (tool horizontal) may put the wrist in its singularity (tool axis along joint 4's);
+    # turning the tool a few degrees about the vertical, within the seal's tolerance, avoids it.
+    swing = np.radians(cell.seal_normal_tol_deg / 2 - 1.0)
+    swings = (0.0, swing, -swing) if abs(n @ UP) < np.cos(np.radians(30.0)) and swing > 0 else (0.0,)
+    R = T_base_obj[:3, :3]
+    for a in swings:
+        turn = R.T @ rotation_about(UP, a) @ R  # about the vertical, in the product frame
+        for p in points[:_POINTS_PER_FACE]:
+            for roll in _ROLLS:
+                T = _tool_at(face, p, roll)
+                T[:3, :3] = turn @ T[:3, :3]
+                yield Grasp(face, p, T, T_base_obj, where)
 
 
 def plan_pick_and_place(
@@ -370,7 +406,8 @@ def plan_pick_and_place(
         if T_cam_obj is None or camera is None:
             raise ValueError("give first_faces, or T_cam_obj and camera")
         cands = analyze_faces(product, T_cam_obj, camera, cell.table_up_cam, cup_radius_m=cell.cup_radius_m,
-                              max_tilt_deg=cell.max_grasp_tilt_deg + _TILT_TOL_DEG)
+                              max_tilt_deg=cell.max_grasp_tilt_deg + _TILT_TOL_DEG,
+                              compliance_m=cell.cup_compliance_m / 2, seal_tilt_deg=cell.seal_normal_tol_deg / 2)
         # Visible faces first (widest first); faces the camera does not see but that are reachable next.
         first_faces = [c.face for c in cands if c.ok] + [c.face for c in cands if c.reason == "hidden"]
         if not first_faces:

@@ -3,8 +3,8 @@
 :class:`SimArm` implements :class:`~c2f_pose_ros.grasping.backend.RobotBackend`: it executes
 moves in (optionally scaled) time through the same safety checks as the real backend, and, given
 the true product pose (:class:`SimWorld`, e.g. from a bag's ground truth), decides whether the
-suction seal holds (the cup inside a true graspable face, square to it, pressed within the cup's
-travel) and where the product ends up when released (on the resting face nearest to facing down).
+suction seal holds (rays through the cup's centre and rim all land on true graspable surface that
+the lip can meet, pressed within the cup's travel) and where the product ends up when released (on the resting face nearest to facing down).
 :func:`simulate_pick_and_place` runs one whole episode: plan from a (possibly estimated) pose,
 execute on the simulated arm with the true pose, and judge the shelf placement.
 """
@@ -15,14 +15,13 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-from shapely.geometry import Point
 
 from c2f_pose_ros.core.geometry import invert_transform, make_transform, rotation_about
 from c2f_pose_ros.core.metrics import rotation_error_deg
 from c2f_pose_ros.grasping.backend import MoveResult, check_move_j, check_move_l
 from c2f_pose_ros.grasping.cell import CellConfig
 from c2f_pose_ros.grasping.executor import PlanExecutor
-from c2f_pose_ros.grasping.faces import planar_faces
+from c2f_pose_ros.grasping.faces import cup_contact
 from c2f_pose_ros.grasping.plan import PlanningError, plan_pick_and_place, resting_pose
 from c2f_pose_ros.grasping.robot import UR5eKinematics
 from c2f_pose_ros.products.model import Product
@@ -40,22 +39,17 @@ class SimWorld:
         self.product, self.cell = product, cell
         self.T_base_obj = np.asarray(T_base_obj, dtype=np.float64)
         self.T_tcp_obj: np.ndarray | None = None
-        self._faces = [f for f in planar_faces(product) if f.class_id in product.suction.graspable_classes]
 
     def seal(self, T_base_tcp: np.ndarray) -> bool:
-        """Whether a cup at ``T_base_tcp`` seals on the true product: on a graspable face, inside it, square to it."""
-        T_obj_tcp = invert_transform(self.T_base_obj) @ T_base_tcp
-        p, z = T_obj_tcp[:3, 3], T_obj_tcp[:3, 2]
-        for f in self._faces:
-            depth = float(f.normal_obj @ (p - f.origin_obj))  # < 0: pressed into the face
-            if not -self.cell.seal_depth_tol_m <= depth <= 0.001:
-                continue
-            if np.degrees(np.arccos(np.clip(-z @ f.normal_obj, -1, 1))) > self.cell.seal_normal_tol_deg:
-                continue
-            uv = f.axes_obj @ (p - f.origin_obj)
-            if f.outline.buffer(-self.cell.cup_radius_m).contains(Point(*uv)):
-                return True
-        return False
+        """Whether a cup at ``T_base_tcp`` seals on the true product (:func:`~c2f_pose_ros.grasping.faces.cup_contact`).
+
+        Every ray through the cup's centre and rim lands on graspable surface, the lip tilts and
+        bends within the cup's tolerances, and the tip is between 1 mm short of the surface and
+        the bellows' travel past it.
+        """
+        contact = cup_contact(self.product, invert_transform(self.T_base_obj) @ T_base_tcp, self.cell.cup_radius_m)
+        return not contact.problem(self.product.suction.graspable_classes, self.cell.cup_compliance_m,
+                                   self.cell.seal_normal_tol_deg, (-0.001, self.cell.seal_depth_tol_m))
 
     def settle(self, floor_z_m: float) -> None:
         """Drop the released product: it comes to rest on the resting face nearest to facing down."""
@@ -80,8 +74,10 @@ class SimArm:
         world: the true product state; without one the vacuum never reports a seal.
     """
 
-    def __init__(self, cell: CellConfig, world: SimWorld | None = None, time_scale: float = 0.0) -> None:
+    def __init__(self, cell: CellConfig, world: SimWorld | None = None, time_scale: float = 0.0,
+                 contact_detection: bool = True) -> None:
         self.cell, self.world, self.time_scale = cell, world, time_scale
+        self.detects_contact = contact_detection
         self.kin = UR5eKinematics(cell.T_flange_tcp)
         self.q = np.asarray(cell.home_joints_rad, dtype=np.float64)
         self.suction = False
@@ -122,7 +118,7 @@ class SimArm:
             self._carry(lambda: setattr(self, "q", np.asarray(q, dtype=np.float64)))
         return res
 
-    def move_l(self, T_base_tcp, speed, acc, should_stop=lambda: False) -> MoveResult:
+    def move_l(self, T_base_tcp, speed, acc, should_stop=lambda: False, until_contact=False) -> MoveResult:
         check_move_l(self.cell.limits, T_base_tcp, speed, acc)
         if self.status():
             return MoveResult(False, self.status())
@@ -131,10 +127,32 @@ class SimArm:
             return MoveResult(False, "unreachable")
         self.commands.append(("movel", np.asarray(T_base_tcp).copy(), speed, acc))
         d = float(np.linalg.norm(T_base_tcp[:3, 3] - self.tcp_pose()[:3, 3]))
+        touch = self._contact_distance(T_base_tcp) if until_contact and self.detects_contact else np.inf
+        contact = touch < d
+        if contact:  # stop where the lip first touches the true product
+            T = T_base_tcp.copy()
+            T[:3, 3] = self.tcp_pose()[:3, 3] + (T_base_tcp[:3, 3] - self.tcp_pose()[:3, 3]) * (max(touch, 0.0) / d)
+            q = self.kin.ik(T, self.q)
+            if q is None:
+                return MoveResult(False, "unreachable")
+            d = max(touch, 0.0)
         res = self._run(d / speed + speed / acc, should_stop)
         if res.ok:
             self._carry(lambda: setattr(self, "q", q))
+            return MoveResult(True, contact=contact)
         return res
+
+    def _contact_distance(self, T_base_tcp: np.ndarray) -> float:
+        """How far the tool can move straight towards ``T_base_tcp`` before its cup touches the free product (inf: never)."""
+        w = self.world
+        T0 = self.tcp_pose()
+        move = T_base_tcp[:3, 3] - T0[:3, 3]
+        if w is None or w.T_tcp_obj is not None or np.linalg.norm(move) < 1e-9:
+            return np.inf
+        z = move / np.linalg.norm(move)
+        if z @ T0[:3, 2] < np.cos(np.radians(5.0)):  # only moves along the cup axis are probed
+            return np.inf
+        return cup_contact(w.product, invert_transform(w.T_base_obj) @ T0, self.cell.cup_radius_m).gap_m
 
     def _carry(self, move) -> None:
         """Apply a move; a held product moves with the tool."""

@@ -3,7 +3,9 @@
 Every move is first checked against the safety limits (:func:`check_move_l` / :func:`check_move_j`:
 nothing outside them is sent), then sent asynchronously; the backend polls its progress, the
 safety status and the caller's stop request, and stops the arm (stopL/stopJ) on an abort, a
-protective stop or our own deadline. A ``False`` return from ur_rtde is a failure. A lost
+protective stop or our own deadline. An approach into contact runs under UR's contact detection
+(startContactDetection in the direction of travel, moveL, readContactDetection polled; the
+controller stops the arm at the contact), then waits for the arm to be still. A ``False`` return from ur_rtde is a failure. A lost
 connection is retried with back-off (``reconnect``) before a command, never in the middle of one.
 """
 
@@ -21,7 +23,7 @@ from c2f_pose_ros.grasping.robot import UR5eKinematics, transform_from_ur_pose, 
 
 # What the receive interface subscribes to (ur_rtde's default is every variable at 500 Hz).
 RECEIVE_VARIABLES = ("timestamp", "actual_q", "actual_TCP_pose", "robot_mode", "safety_mode", "safety_status_bits",
-                     "robot_status_bits", "runtime_state", "actual_digital_input_bits", "actual_digital_output_bits",
+                     "robot_status_bits", "runtime_state", "actual_digital_input_bits", "actual_digital_output_bits", "actual_TCP_speed",
                      "standard_analog_input0", "standard_analog_input1")
 
 
@@ -115,17 +117,31 @@ class URRtdeBackend:
         return transform_from_ur_pose(self.recv.getActualTCPPose())
 
     # ------------------------------------------------------------------ motion
-    def move_l(self, T_base_tcp, speed, acc, should_stop=lambda: False) -> MoveResult:
+    detects_contact = True
+
+    def move_l(self, T_base_tcp, speed, acc, should_stop=lambda: False, until_contact=False) -> MoveResult:
         check_move_l(self.limits, T_base_tcp, speed, acc)
-        return self._move(lambda: self.ctrl.moveL(ur_pose_from_transform(T_base_tcp), speed, acc, True),
-                          lambda: self.ctrl.stopL(self.limits.max_linear_acc_m_s2), should_stop)
+        move = lambda: self.ctrl.moveL(ur_pose_from_transform(T_base_tcp), speed, acc, True)  # noqa: E731
+        stop = lambda: self.ctrl.stopL(self.limits.max_linear_acc_m_s2)  # noqa: E731
+        if not until_contact:
+            return self._move(move, stop, should_stop)
+        self._ensure_connected()
+        d = T_base_tcp[:3, 3] - self.tcp_pose()[:3, 3]
+        d = d / max(float(np.linalg.norm(d)), 1e-9)
+        if not self.ctrl.startContactDetection([float(v) for v in d] + [0.0, 0.0, 0.0]):
+            return MoveResult(False, "the controller rejected contact detection")
+        try:
+            return self._move(move, stop, should_stop, contact=True)
+        finally:
+            if self.ctrl.isConnected() and not self._lost:
+                self.ctrl.stopContactDetection()
 
     def move_j(self, q, speed, acc, should_stop=lambda: False) -> MoveResult:
         check_move_j(self.limits, self.kin, q, speed, acc)
         return self._move(lambda: self.ctrl.moveJ([float(v) for v in q], speed, acc, True),
                           lambda: self.ctrl.stopJ(self.limits.max_joint_acc_rad_s2), should_stop)
 
-    def _move(self, start, stop, should_stop) -> MoveResult:
+    def _move(self, start, stop, should_stop, contact: bool = False) -> MoveResult:
         self._ensure_connected()
         if why := self.status():
             return MoveResult(False, why)
@@ -144,12 +160,25 @@ class URRtdeBackend:
                 return MoveResult(False, "connection lost during the move")
             if why := self.status():
                 return MoveResult(False, why)
+            if contact and self.ctrl.readContactDetection():
+                return self._still(deadline)
             if self.ctrl.getAsyncOperationProgress() < 0:
                 return MoveResult(True)
             if time.monotonic() > deadline:
                 stop()
                 return MoveResult(False, f"timeout after {self.move_timeout_s:.0f} s")
             time.sleep(0.01)
+
+    def _still(self, deadline: float) -> MoveResult:
+        """After a contact: wait until the controller has brought the arm to rest there."""
+        while time.monotonic() < deadline:
+            if why := self.status():
+                return MoveResult(False, why)
+            if np.linalg.norm(self.recv.getActualTCPSpeed()[:3]) < 1e-3:
+                return MoveResult(True, contact=True)
+            time.sleep(0.01)
+        self.ctrl.stopL(self.limits.max_linear_acc_m_s2)
+        return MoveResult(False, f"timeout after {self.move_timeout_s:.0f} s (still moving after a contact)")
 
     def stop(self) -> None:
         # After a lost connection the controller stops the arm itself when the script loses RTDE;

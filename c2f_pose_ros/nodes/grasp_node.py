@@ -114,8 +114,10 @@ _CELL_DOC = {
     "vacuum_timeout_s": "Wait for the vacuum-OK input.",
     "release_wait_s": "Wait after suction off before retreating.",
     "grasp_retries": "Extra grasp attempts after a vacuum failure.",
-    "seal_normal_tol_deg": "Simulator: most angle between the cup axis and the face normal for a seal.",
+    "seal_normal_tol_deg": "Most angle between the cup axis and the surface under the rim for a seal (simulator; the planner keeps within half).",
     "seal_depth_tol_m": "Simulator: most press depth for a seal.",
+    "contact_search_m": "Contact detection: how far past the planned press point an approach may go to find the surface (0: off).",
+    "cup_compliance_m": "How far the cup lip bends to meet a curved surface (simulator; the planner keeps within half).",
 }
 CELL_SPECS = {k: ParamSpec(v, read_only=True) for k, v in _CELL_DOC.items()}
 LIMIT_SPECS = {

@@ -219,7 +219,7 @@ def build_cupsoup() -> Product:
         front_class=3,
         resting_classes=(2, 1),
         display_class=2,
-        suction=SuctionSpec(graspable_classes=(1, 2), edge_margin_m=0.010, mass_kg=0.04),
+        suction=SuctionSpec(graspable_classes=(1, 2, 3, 4), edge_margin_m=0.010, mass_kg=0.04),
         description="Cup soup: tapered cup 68/90 mm x 80 mm with a foil lid and a 110 deg label panel.",
     )
 

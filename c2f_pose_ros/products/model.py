@@ -202,19 +202,27 @@ class Product:
         m = self.mesh
         return np.asarray(m.center_mass if m.is_volume else m.centroid, dtype=np.float64)
 
+    @cached_property
+    def support_normals(self) -> np.ndarray:
+        """(C, 3) :meth:`support_normal` of every class id (row 0 is zeros), object frame."""
+        out = np.zeros((self.num_classes, 3))
+        for c in self.classes:
+            sel = np.nonzero(self.face_labels == c.id)[0]
+            normals = self.mesh.face_normals[sel]
+            keys = np.round(normals, 4)
+            uniq, inv = np.unique(keys, axis=0, return_inverse=True)
+            area = np.bincount(inv.ravel(), weights=self.mesh.area_faces[sel])
+            n = normals[inv.ravel() == int(np.argmax(area))].mean(axis=0)
+            out[c.id] = n / np.linalg.norm(n)
+        return out
+
     def support_normal(self, class_id: int) -> np.ndarray:
         """(3,) outward normal of the largest planar patch of a class, object frame.
 
         Unlike the class mean, this is the normal of a real face: what touches a table
         when the product rests on that class, or what a suction cup seals on.
         """
-        sel = np.nonzero(self.face_labels == class_id)[0]
-        normals = self.mesh.face_normals[sel]
-        keys = np.round(normals, 4)
-        uniq, inv = np.unique(keys, axis=0, return_inverse=True)
-        area = np.bincount(inv.ravel(), weights=self.mesh.area_faces[sel])
-        n = normals[inv.ravel() == int(np.argmax(area))].mean(axis=0)
-        return n / np.linalg.norm(n)
+        return self.support_normals[class_id].copy()
 
     @property
     def resting_normals(self) -> np.ndarray:

@@ -25,6 +25,6 @@ resting_classes: [2, 1]
 display_class: 2
 dimensions_m: [0.093911, 0.083, 0.093911]
 suction:
-  graspable_classes: [1, 2]
+  graspable_classes: [1, 2, 3, 4]
   edge_margin_m: 0.01
   mass_kg: 0.04
