@@ -18,5 +18,6 @@ pose_node:
     estimator.codebook_size: 1000
     estimator.min_mask_px: 150
     estimator.retries: 1
+    estimator.flip_retry: true
     estimator.track_iters: 6
     estimator.bf16: true

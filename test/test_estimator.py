@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 import torch
 
-from c2f_pose_ros.core.geometry import make_transform, rotation_about
+from c2f_pose_ros.core.geometry import make_transform, quat_to_matrix, rotation_about
 from c2f_pose_ros.core.metrics import per_axis_errors, rotation_error_deg
-from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig
+from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig, _flipped
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR
 from c2f_pose_ros.models.decoder_training import load_decoder
 from c2f_pose_ros.products import load_product
@@ -41,6 +41,26 @@ def test_converges_from_a_nearby_pose(decoder, scene, native_camera):
     assert e["tx_mm"] < 3 and e["ty_mm"] < 3 and e["tz_mm"] < 10, e
     assert not res.failed and res.confidence > 0.7
     assert res.loss_history[-1][2] < res.loss_history[0][2]
+
+
+def test_the_flip_search_turns_a_face_flipped_pose_back(decoder, scene, native_camera):
+    """A flagged estimate is searched again from itself turned about each object axis through the
+    centre of mass; one of those starts is the truth when the estimate is a 180 deg face flip."""
+    p, T = scene
+    mask = LabelRenderer(p).render_labels(T, native_camera)
+    com = p.center_of_mass_m
+    F = rotation_about([0.0, 1.0, 0.0], np.pi)
+    R = T[:3, :3]
+    wrong = make_transform(R @ F, T[:3, 3] + R @ com - R @ F @ com)
+    q, t = _flipped(wrong, com)
+    assert q.shape == (15, 4) and t.shape == (15, 3)
+    centre = wrong[:3, :3] @ com + wrong[:3, 3]
+    for qi, ti in zip(q, t):  # every start keeps the centre of mass where the wrong pose had it
+        np.testing.assert_allclose(quat_to_matrix(qi) @ com + ti, centre, atol=1e-9)
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0))
+    target320 = est.prepare_target(mask, native_camera)
+    res = est._estimate_ours(est._targets(target320), target320, starts=(q, t))
+    assert rotation_error_deg(res.T_cam_obj, T) < 3.0 and not res.failed
 
 
 def test_empty_mask_fails_cleanly(decoder, native_camera):

@@ -28,7 +28,15 @@ import numpy as np
 import torch
 
 from c2f_pose_ros.core.camera import PinholeCamera, square_view_image
-from c2f_pose_ros.core.geometry import geodesic_angle, make_transform, matrix_to_quat, quat_normalize, quat_to_matrix, random_rotations
+from c2f_pose_ros.core.geometry import (
+    geodesic_angle,
+    make_transform,
+    matrix_to_quat,
+    quat_normalize,
+    quat_to_matrix,
+    random_rotations,
+    rotation_about,
+)
 from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.models.decoder import PoseDecoder, downsample_labels
 from c2f_pose_ros.rendering.raycast import one_hot
@@ -63,6 +71,10 @@ class EstimatorConfig:
             codebook's next-best starts (the ones the previous attempt did not use); the attempt
             with the lowest loss is kept (ours). Failed searches have 3-10x the loss of good ones,
             so this costs time only where it is needed.
+        flip_retry: a result still flagged after the retries is optimised once more from itself turned
+            about each object axis by 180, +-120 and +-90 deg (the face flips of box- and prism-like
+            products, which the codebook cannot tell apart at its coarse level); the lower loss is
+            kept (ours).
         runner_up_ratio: a distinct hypothesis (> 30 deg away) within this loss ratio is reported.
         track_levels: levels a tracking update runs (ours).
         track_iters: iterations per tracking level.
@@ -85,6 +97,7 @@ class EstimatorConfig:
     min_mask_px: int = 150
     confidence_min: float = 0.6
     retries: int = 1
+    flip_retry: bool = True
     runner_up_ratio: float = 1.5
     track_levels: tuple[int, ...] = (3,)
     track_iters: int = 6
@@ -166,6 +179,18 @@ def _ious(pred_labels: np.ndarray, target_labels: np.ndarray, num_classes: int) 
     return iou_scores(pred_labels[None], target_labels[None], num_classes)
 
 
+_FLIPS = [rotation_about(axis, np.radians(a)) for a in (180.0, 120.0, -120.0, 90.0, -90.0) for axis in np.eye(3)]
+
+
+def _flipped(T_cam_obj: np.ndarray, centre_obj: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(15, 4) quaternions and (15, 3) translations: the pose turned by 180, +-120, +-90 deg about
+    each object axis through ``centre_obj`` (the centre of mass stays where the silhouette put it)."""
+    R, t = T_cam_obj[:3, :3], T_cam_obj[:3, 3]
+    q = np.array([matrix_to_quat(R @ F) for F in _FLIPS])
+    t_new = np.array([t + R @ centre_obj - R @ F @ centre_obj for F in _FLIPS])
+    return q, t_new
+
+
 class CoarseToFineEstimator:
     """Estimates ``T_cam_obj`` from a surface-label mask with a frozen :class:`PoseDecoder`."""
 
@@ -179,6 +204,7 @@ class CoarseToFineEstimator:
         self._last: np.ndarray | None = None
         # Mean projected area of the product at unit distance (Cauchy: surface area / 4 for a convex body).
         self._mean_area_m2 = decoder.product.mesh.area / 4.0
+        self._centre_obj = decoder.product.center_of_mass_m
         use_codebook = config.preset == "ours" and config.codebook_size and decoder.cfg.architecture != "paper"
         self._codebook = self._build_codebook() if use_codebook else None
 
@@ -305,23 +331,37 @@ class CoarseToFineEstimator:
             for attempt in range(1, self.cfg.retries + 1):
                 if not res.failed or self._codebook is None:
                     break
-                again = self._estimate_ours(targets, target320, skip=attempt * self.cfg.num_starts)
-                if again.loss < res.loss:
-                    again.iterations = {k: again.iterations.get(k, 0) + res.iterations.get(k, 0) for k in {**res.iterations, **again.iterations}}
-                    res = again
+                res = self._better(res, self._estimate_ours(targets, target320, skip=attempt * self.cfg.num_starts))
+            if res.failed and res.has_pose and self.cfg.flip_retry:
+                res = self._better(res, self._estimate_ours(targets, target320, starts=_flipped(res.T_cam_obj, self._centre_obj)))
         res.time_s = time.perf_counter() - t0
         self._last = None if res.failed else res.T_cam_obj.copy()
         return res
+
+    @staticmethod
+    def _better(res: EstimateResult, again: EstimateResult) -> EstimateResult:
+        """The lower-loss of two attempts, with the iterations of both."""
+        iters = {k: again.iterations.get(k, 0) + res.iterations.get(k, 0) for k in {**res.iterations, **again.iterations}}
+        out = again if again.loss < res.loss else res
+        out.iterations = iters
+        return out
 
     def reset_tracking(self) -> None:
         """Forget the previous pose (the next ``track=True`` call estimates from scratch)."""
         self._last = None
 
     # ------------------------------------------------------------------ ours
-    def _estimate_ours(self, targets, target320, warm: np.ndarray | None = None, skip: int = 0) -> EstimateResult:
+    def _estimate_ours(self, targets, target320, warm: np.ndarray | None = None, skip: int = 0,
+                       starts: tuple[np.ndarray, np.ndarray] | None = None) -> EstimateResult:
+        """One search. ``warm``: track from that pose; ``starts``: (K, 4) quaternions and (K, 3) translations to
+        start from (levels from ``codebook_level`` up)."""
         cfg = self.cfg
         rng = np.random.default_rng(cfg.seed)
-        if warm is not None:
+        if starts is not None:  # placed already: from the codebook's level up (20 px cannot tell the flips apart)
+            q0, t0 = starts
+            levels = [lv for lv in cfg.levels if lv >= cfg.codebook_level]
+            iters = {lv: cfg.max_iters[lv] for lv in levels}
+        elif warm is not None:
             q0 = matrix_to_quat(warm[:3, :3])[None]
             t0 = warm[:3, 3][None]
             levels = list(cfg.track_levels)
@@ -343,8 +383,8 @@ class CoarseToFineEstimator:
             tgt, _ = targets[lv]
             if loss is not None and q.shape[0] > cfg.beam[lv]:
                 q, s, loss = self._prune(q.detach(), s.detach(), loss.detach(), cfg.beam[lv])
-            elif loss is None and q.shape[0] > cfg.beam[lv] and warm is None:
-                q, s = q[: cfg.beam[lv]], s[: cfg.beam[lv]]  # the starts come best first
+            elif loss is None and q.shape[0] > cfg.beam[lv] and warm is None and starts is None:
+                q, s = q[: cfg.beam[lv]], s[: cfg.beam[lv]]  # the codebook's starts come best first (given ones all run)
             q = q.detach().requires_grad_(True)
             s = s.detach().requires_grad_(True)
             opt = torch.optim.Adam([{"params": [q], "lr": cfg.lr_rot[lv]}, {"params": [s], "lr": cfg.lr_trans[lv]}])

@@ -202,6 +202,9 @@ class PaperDecoder(nn.Module):
         return outs
 
 
+CROP_SUPERSAMPLE = 2  # the exact generator's crops (codebook) are rendered at 2x and area-pooled
+
+
 class PoseDecoder(nn.Module):
     """G(q, t): the paper's interface over either architecture.
 
@@ -275,7 +278,9 @@ class PoseDecoder(nn.Module):
             return torch.softmax(self.net(R_allo, distance_m, max_level=level)[level].float(), dim=1)
         if self.cfg.architecture == "paper":
             raise ValueError("the paper architecture renders full frames, not object-centred crops")
-        S = self.cfg.crop_px[level]
+        # Rendered at CROP_SUPERSAMPLE x and area-pooled, like the learned crops (which are trained on
+        # area-downsampled labels): a point-sampled 32 px crop aliases every class edge.
+        S, k = self.cfg.crop_px[level], CROP_SUPERSAMPLE
         q = torch.as_tensor(matrix_to_quat(R_allo.double()), dtype=torch.float32)
         out = torch.empty(len(R_allo), self.cfg.num_classes, S, S)
         dist = distance_m.detach().double()
@@ -283,7 +288,8 @@ class PoseDecoder(nn.Module):
             sel = dist == d
             t = torch.tensor([[0.0, 0.0, d]]).expand(int(sel.sum()), 3)
             with torch.autocast(R_allo.device.type, enabled=False):
-                out[sel] = self.net(q[sel], t, crop_camera(d, S, self.cfg.diameter_m, self.cfg.fill))
+                net = self.net_coarse if S * k <= 80 else self.net
+                out[sel] = F.avg_pool2d(net(q[sel], t, crop_camera(d, S * k, self.cfg.diameter_m, self.cfg.fill)), k)
         return out
 
 
