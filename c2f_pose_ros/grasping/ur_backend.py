@@ -129,7 +129,8 @@ class URRtdeBackend:
         d = T_base_tcp[:3, 3] - self.tcp_pose()[:3, 3]
         d = d / max(float(np.linalg.norm(d)), 1e-9)
         if not self.ctrl.startContactDetection([float(v) for v in d] + [0.0, 0.0, 0.0]):
-            return MoveResult(False, "the controller rejected contact detection")
+            return MoveResult(False, "the controller rejected contact detection (it needs PolyScope 5.4+; "
+                                     "cell.contact_search_m:=0 approaches to the planned press point without it)")
         try:
             return self._move(move, stop, should_stop, contact=True)
         finally:

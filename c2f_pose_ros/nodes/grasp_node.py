@@ -274,7 +274,7 @@ class GraspNode(Node):
 
         path = marker(0, Marker.LINE_STRIP, (0.2, 0.6, 1.0, 1.0), (0.003, 0.0, 0.0))
         for s in plan.steps:
-            if s.kind in ("movel", "movej"):
+            if s.kind in ("movel", "movej", "approach"):
                 T = s.T_base_tcp if s.T_base_tcp is not None else self.backend.kin.fk(s.q)
                 path.points.append(Point(x=float(T[0, 3]), y=float(T[1, 3]), z=float(T[2, 3])))
         out.markers.append(path)
