@@ -19,5 +19,6 @@ pose_node:
     estimator.min_mask_px: 150
     estimator.retries: 1
     estimator.flip_retry: true
+    estimator.moment_match: true
     estimator.track_iters: 6
     estimator.bf16: true

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import torch
 
-from c2f_pose_ros.core.geometry import make_transform, quat_to_matrix, rotation_about
+from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat, quat_to_matrix, rotation_about
 from c2f_pose_ros.core.metrics import per_axis_errors, rotation_error_deg
 from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig, _flipped
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR
@@ -61,6 +61,20 @@ def test_the_flip_search_turns_a_face_flipped_pose_back(decoder, scene, native_c
     target320 = est.prepare_target(mask, native_camera)
     res = est._estimate_ours(est._targets(target320), target320, starts=(q, t))
     assert rotation_error_deg(res.T_cam_obj, T) < 3.0 and not res.failed
+
+
+def test_moment_matching_corrects_a_depth_and_position_left_off(decoder, scene, native_camera):
+    """Right rotation, 8% too far and 6 mm aside: matching the silhouette's area and centroid brings both back."""
+    p, T = scene
+    mask = LabelRenderer(p).render_labels(T, native_camera)
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0))
+    targets = est._targets(est.prepare_target(mask, native_camera))
+    x, y, z = T[:3, 3]
+    q = torch.tensor(matrix_to_quat(T[:3, :3])[None], dtype=torch.float32)
+    off = torch.tensor([[x / z + 0.006 / z, y / z, np.log(z * 1.08)]], dtype=torch.float32)
+    new = est._match_moments(q, off, 3, targets[3][0])[0].double().numpy()
+    assert abs(np.exp(new[2]) - z) < 0.3 * 0.08 * z
+    assert abs(new[0] - x / z) * z < 0.3 * 0.006 and abs(new[1] - y / z) * z < 0.002
 
 
 def test_empty_mask_fails_cleanly(decoder, native_camera):

@@ -75,6 +75,10 @@ class EstimatorConfig:
             about each object axis by 180, +-120 and +-90 deg (the face flips of box- and prism-like
             products, which the codebook cannot tell apart at its coarse level); the lower loss is
             kept (ours).
+        moment_match: before each level after the first, every hypothesis's depth and image position
+            are corrected in closed form so that G's silhouette has the mask's area (area ~ 1 / z^2)
+            and centroid; kept where Eq. 1 improves (ours). The fine levels' small translation steps
+            cannot undo a scale left a few percent off by the coarse ones.
         runner_up_ratio: a distinct hypothesis (> 30 deg away) within this loss ratio is reported.
         track_levels: levels a tracking update runs (ours).
         track_iters: iterations per tracking level.
@@ -98,6 +102,7 @@ class EstimatorConfig:
     confidence_min: float = 0.6
     retries: int = 1
     flip_retry: bool = True
+    moment_match: bool = True
     runner_up_ratio: float = 1.5
     track_levels: tuple[int, ...] = (3,)
     track_iters: int = 6
@@ -385,6 +390,8 @@ class CoarseToFineEstimator:
                 q, s, loss = self._prune(q.detach(), s.detach(), loss.detach(), cfg.beam[lv])
             elif loss is None and q.shape[0] > cfg.beam[lv] and warm is None and starts is None:
                 q, s = q[: cfg.beam[lv]], s[: cfg.beam[lv]]  # the codebook's starts come best first (given ones all run)
+            if cfg.moment_match and lv != levels[0] and warm is None:
+                s = self._match_moments(q.detach(), s.detach(), lv, tgt)
             q = q.detach().requires_grad_(True)
             s = s.detach().requires_grad_(True)
             opt = torch.optim.Adam([{"params": [q], "lr": cfg.lr_rot[lv]}, {"params": [s], "lr": cfg.lr_trans[lv]}])
@@ -422,6 +429,33 @@ class CoarseToFineEstimator:
                     break
             done_iters[self.dcfg.levels_px[lv]] = n_it
         return self._finish(q.detach(), s.detach(), levels[-1], targets, history, poses, done_iters)
+
+    @torch.no_grad()
+    def _match_moments(self, q: torch.Tensor, s: torch.Tensor, lv: int, tgt: torch.Tensor) -> torch.Tensor:
+        """``s`` (B, 3) = (x/z, y/z, log z) corrected so that G's silhouette area and centroid at level
+        ``lv`` match the target's (``tgt`` (C, N, N) one-hot); per hypothesis only where Eq. 1 drops."""
+        cam = self.dcfg.level_camera(lv)
+
+        def render(s_):
+            z = torch.exp(s_[:, 2:3])
+            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.cfg.bf16):
+                return self.G(q, torch.cat([s_[:, :2] * z, z], dim=1), lv).float()
+
+        pred = render(s)
+        n = tgt.shape[-1]
+        v, u = torch.meshgrid(torch.arange(n, dtype=torch.float32), torch.arange(n, dtype=torch.float32), indexing="ij")
+        fg_p, fg_t = 1.0 - pred[:, 0], 1.0 - tgt[0]
+        a_p, a_t = fg_p.sum(dim=(1, 2)).clamp_min(1e-3), fg_t.sum().clamp_min(1e-3)
+        cu_p, cv_p = (fg_p * u).sum(dim=(1, 2)) / a_p, (fg_p * v).sum(dim=(1, 2)) / a_p
+        cu_t, cv_t = (fg_t * u).sum() / a_t, (fg_t * v).sum() / a_t
+        k = torch.sqrt(a_t / a_p).clamp(0.85, 1.18)  # z_old / z_new: the image grows by k
+        pu, pv = cam.fx * s[:, 0] + cam.cx, cam.fy * s[:, 1] + cam.cy  # projected centre
+        new = s.clone()
+        new[:, 2] = s[:, 2] - torch.log(k)
+        new[:, 0] = s[:, 0] + (cu_t - (pu + (cu_p - pu) * k)) / cam.fx
+        new[:, 1] = s[:, 1] + (cv_t - (pv + (cv_p - pv) * k)) / cam.fy
+        better = eq1_loss(render(new), tgt) < eq1_loss(pred, tgt)
+        return torch.where(better[:, None], new, s)
 
     def _prune(self, q, s, loss, keep):
         """The ``keep`` lowest-loss hypotheses that are > 20 deg apart (fewer if not enough distinct)."""

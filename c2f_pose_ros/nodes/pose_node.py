@@ -79,6 +79,7 @@ ESTIMATOR_SPECS = {
     "max_iters": ParamSpec("Most iterations per level 20/40/80/160/320 px.", read_only=True),
     "beam": ParamSpec("Hypotheses per level 20/40/80/160/320 px.", read_only=True),
     "retries": ParamSpec("Re-runs of a full estimate that comes out flagged, from the codebook's next-best starts.", (0, 5), read_only=True),
+    "moment_match": ParamSpec("Before each level, correct each hypothesis's depth and position to the mask's silhouette area and centroid.", read_only=True),
     "flip_retry": ParamSpec("A result still flagged is searched again from itself turned 180/120/90 deg about each object axis.", read_only=True),
     "min_mask_px": ParamSpec("Fewer mask pixels in the 320 px view: no estimate.", (1, 100000), read_only=True),
     "track_iters": ParamSpec("Iterations of a tracking update.", (1, 200), read_only=True),
