@@ -143,6 +143,16 @@ def _compute_faces(product: Product) -> tuple[Face, ...]:
     return tuple(out)
 
 
+def _class_border(product: Product, cid: int, sel: np.ndarray) -> np.ndarray:
+    """(K, 2, 3) the edges between class ``cid``'s triangles (``sel``) and other classes, and its open edges."""
+    mesh, labels = product.mesh, product.face_labels
+    adj = mesh.face_adjacency
+    between = (labels[adj[:, 0]] != labels[adj[:, 1]]) & ((labels[adj[:, 0]] == cid) | (labels[adj[:, 1]] == cid))
+    once = trimesh.grouping.group_rows(mesh.edges_sorted, require_count=1)  # edges of one triangle only
+    open_edges = mesh.edges_sorted[once][np.isin(mesh.edges_face[once], sel)]
+    return mesh.vertices[np.vstack([mesh.face_adjacency_edges[between], open_edges.reshape(-1, 2)])]
+
+
 def _curved_patches(product: Product, cid: int, sel: np.ndarray, strips: list[Face]) -> list[Face]:
     """Tangent-plane patches of a curved class, seeded at its planar strips ``PATCH_SPACING_DEG`` apart.
 
@@ -152,13 +162,7 @@ def _curved_patches(product: Product, cid: int, sel: np.ndarray, strips: list[Fa
     """
     mesh = product.mesh
     mean_n = product.class_normals[cid]
-    labels = product.face_labels
-    adj, edges = mesh.face_adjacency, mesh.face_adjacency_edges
-    other = labels[adj[:, 0]] != labels[adj[:, 1]]
-    mine = (labels[adj[:, 0]] == cid) | (labels[adj[:, 1]] == cid)
-    open_edges = mesh.edges_sorted[trimesh.grouping.group_rows(mesh.edges_sorted, require_count=1)]
-    open_mine = open_edges[np.isin(mesh.edges_face[trimesh.grouping.group_rows(mesh.edges_sorted, require_count=1)], sel)]
-    border = mesh.vertices[np.vstack([edges[other & mine], open_mine.reshape(-1, 2)])]
+    border = _class_border(product, cid, sel)
     seeds: list[Face] = []
     for strip in sorted(strips, key=lambda f: -float(f.normal_obj @ mean_n)):
         if all(np.degrees(np.arccos(np.clip(strip.normal_obj @ s.normal_obj, -1, 1))) >= 0.9 * PATCH_SPACING_DEG for s in seeds):
