@@ -38,7 +38,13 @@ class SafetyViolation(RuntimeError):
 
 
 class RobotBackend(Protocol):
-    """What the executor needs from a robot (poses are ``T_base_tcp``, joints radians)."""
+    """What the executor needs from a robot (poses are ``T_base_tcp``, joints radians).
+
+    ``detects_contact``: ``move_l(..., until_contact=True)`` stops at a contact (else the
+    executor approaches to the planned press point).
+    """
+
+    detects_contact: bool
 
     def connect(self) -> None: ...
     def status(self) -> str: ...  # "" when ready, else why not (protective stop, disconnected, ...)

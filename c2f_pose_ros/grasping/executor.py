@@ -127,7 +127,7 @@ class PlanExecutor:
     def _approach(self, s: Step) -> MoveResult:
         """Into contact: search along the approach up to ``T_far``, then press ``press_m`` past the contact."""
         be = self.backend
-        if s.T_far is None or not getattr(be, "detects_contact", False):
+        if s.T_far is None or not be.detects_contact:
             return be.move_l(s.T_base_tcp, s.speed, s.acc, self._abort.is_set)
         res = be.move_l(s.T_far, s.speed, s.acc, self._abort.is_set, until_contact=True)
         if not res.ok or not res.contact:
