@@ -414,6 +414,9 @@ class FakeURController:
             self._motion = None
         self.out_int[0] = DONE
 
+    def _tcp_z(self, q) -> float:
+        return float((self.kin.fk(q) @ self.tcp)[2, 3])
+
     def _tick(self) -> None:
         while not self._stop.is_set():
             with self.lock:
@@ -421,8 +424,15 @@ class FakeURController:
                     q_from, q_to, t0, dur = self._motion
                     s = 1.0 if dur <= 0 else min(1.0, (time.monotonic() - t0) / dur)
                     self.q = q_from + s * (q_to - q_from)
-                    if self.contact_detection and self.contact_z_m is not None and (self.kin.fk(self.q) @ self.tcp)[2, 3] <= self.contact_z_m:
-                        self._motion, self.contacted = None, True  # the controller stops the arm at the contact
+                    if self.contact_detection and self.contact_z_m is not None and self._tcp_z(self.q) <= self.contact_z_m:
+                        # Like UR's contact thread (stopl, then movel back to the contact): the arm ends where
+                        # the TCP reached the surface, however late this tick came.
+                        lo, hi = 0.0, s
+                        for _ in range(30):
+                            mid = (lo + hi) / 2
+                            lo, hi = (mid, hi) if self._tcp_z(q_from + mid * (q_to - q_from)) > self.contact_z_m else (lo, mid)
+                        self.q = q_from + hi * (q_to - q_from)
+                        self._motion, self.contacted = None, True
                         self.out_int[2] = self._op_id << 24
                     elif s >= 1.0:
                         self._motion = None

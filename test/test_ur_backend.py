@@ -85,7 +85,7 @@ def test_approach_stops_at_contact_and_presses_from_there():
     assert st["contacted"] and {62, 64, 63} <= set(st["commands"])
     # The press after the contact went press_m below the surface, 6 mm above the planned press point.
     z = [transform_from_ur_pose(t)[2, 3] for kind, t, _, _ in st["moves"] if kind == "movel"]
-    assert any(abs(v - (surface_z - CELL.press_m)) < 1.5e-3 for v in z)
+    assert any(abs(v - (surface_z - CELL.press_m)) < 1.5e-3 for v in z), (surface_z, z)
     _within_limits(st["moves"])
 
 
