@@ -164,6 +164,9 @@ class URRtdeBackend:
             if contact and self.ctrl.readContactDetection():
                 return self._still(deadline)
             if self.ctrl.getAsyncOperationProgress() < 0:
+                # The controller also ends the move when it stops at a contact: ask again.
+                if contact and self.ctrl.readContactDetection():
+                    return self._still(deadline)
                 return MoveResult(True)
             if time.monotonic() > deadline:
                 stop()
