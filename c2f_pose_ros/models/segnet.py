@@ -188,7 +188,7 @@ class Segmenter:
     the network is trained on both kinds of view.
     """
 
-    def __init__(self, net: SegNet, bf16: bool = True) -> None:
+    def __init__(self, net: SegNet, bf16: bool = False) -> None:
         self.net = net.eval()
         self.cfg = net.cfg
         self.bf16 = bf16

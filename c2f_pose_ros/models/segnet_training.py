@@ -33,10 +33,12 @@ class SegTrainConfig:
     ``full_view_prob`` of the frames are the centred square view (the first pass); the rest
     are squares around the product (the second pass). Each surface shows the product's own
     design (:func:`~c2f_pose_ros.rendering.textures.product_look`) with ``look_prob``, else a
-    random texture of its appearance.
+    random texture of its appearance. ``bf16`` autocast is off: for this network it measured 2.4x
+    *slower* per training step than fp32 + channels_last on this CPU (621 vs 256 ms, batch 8, 128 px;
+    inference 30 vs 13 ms), unlike the decoder.
     """
 
-    batch: int = 8
+    batch: int = 16
     lr: float = 2e-3
     lr_final: float = 5e-5
     lr_schedule: str = "cosine"
@@ -45,7 +47,7 @@ class SegTrainConfig:
     fg_weight: float = 5.0
     pool_size: int = 384
     refresh_per_step: int = 2
-    bf16: bool = True
+    bf16: bool = False
     full_view_prob: float = 0.3
     look_prob: float = 0.8
     seed: int = 0
