@@ -69,6 +69,7 @@ def test_masks_keep_the_header_and_size_and_bad_images_are_dropped(ros, weights_
         out = stop_node(proc)
     assert "Traceback" not in out, out
     assert "image rejected" in out
+    assert "score held-out mean surface IoU None" in out  # never evaluated: the node says so
 
 
 def test_missing_weights_is_a_clear_error(ros, tmp_path):

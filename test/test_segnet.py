@@ -94,6 +94,18 @@ def test_tiny_training_lowers_the_loss_and_checkpoints_roundtrip(tmp_path):
     assert (a == b).float().mean() > 0.99
 
 
+def test_recorded_iou_is_the_last_evaluation(tmp_path):
+    from c2f_pose_ros.models.checkpoint import save_checkpoint
+    from c2f_pose_ros.models.segnet_training import recorded_iou
+
+    cfg = SegNetConfig(product="riceball", num_classes=6, input_px=32, channels=(4, 8))
+    history = [{"step": 10, "eval": {"mean_surface_iou": 0.3}}, {"step": 20, "eval": {"mean_surface_iou": 0.41}}, {"step": 25}]
+    save_checkpoint(tmp_path / "a.pt", SegNet(cfg).state_dict(), {"segnet": cfg.to_dict(), "history": history})
+    assert recorded_iou(tmp_path / "a.pt") == pytest.approx(0.41)
+    save_checkpoint(tmp_path / "b.pt", SegNet(cfg).state_dict(), {"segnet": cfg.to_dict()})
+    assert recorded_iou(tmp_path / "b.pt") is None
+
+
 def test_product_box_takes_the_largest_region():
     from c2f_pose_ros.models.segnet import product_box
 

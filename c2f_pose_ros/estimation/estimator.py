@@ -83,7 +83,9 @@ class EstimatorConfig:
         track_levels: levels a tracking update runs (ours).
         track_iters: iterations per tracking level.
         seed: random seed of the initial rotations (None: fresh every call).
-        bf16: run G under bfloat16 autocast (ours; the loss stays float32).
+        bf16: run G under bfloat16 autocast (ours; the loss stays float32). Off by default: at the
+            estimator's small batches float32 measured about 3x faster on this CPU (bf16 pays off
+            only at training batch sizes).
         area: picking area for the paper's random initial translations.
     """
 
@@ -107,7 +109,7 @@ class EstimatorConfig:
     track_levels: tuple[int, ...] = (3,)
     track_iters: int = 6
     seed: int | None = 0
-    bf16: bool = True
+    bf16: bool = False
     area: PickingArea = field(default_factory=PickingArea)
 
     def __post_init__(self) -> None:
@@ -223,7 +225,7 @@ class CoarseToFineEstimator:
         src = min(self.cfg.codebook_level + 1, len(self.dcfg.levels_px) - 1)
         crops = []
         for i in range(0, len(R), 250):
-            with torch.autocast("cpu", dtype=torch.bfloat16):
+            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.cfg.bf16):
                 crops.append(self.G.crops(R[i : i + 250], d[i : i + 250], src).half())  # half the memory; scored in float
         return R, torch.cat(crops)
 

@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 import torch
 import torch.nn.functional as F
+import yaml
 
 from c2f_pose_ros.core.camera import PinholeCamera
 from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
@@ -169,6 +170,22 @@ def evaluate_segmenter(net: SegNet, product: Product, rgb: np.ndarray, labels: n
         per_class[product.class_names[c]] = float(np.logical_and(pred == c, labels == c).sum() / u) if u else None
     return {"mean_surface_iou": surface_iou(pred, labels, product.num_classes), "per_class": per_class,
             "silhouette_iou": silhouette_iou(pred, labels)}
+
+
+# Held-out mean surface IoU the segmenter issue asks of shipped weights.
+TARGET_IOU = 0.90
+
+
+def recorded_iou(path: str | Path) -> float | None:
+    """The last held-out mean surface IoU recorded beside segmenter weights ``<stem>.pt`` (in ``<stem>.yaml``;
+    None: never evaluated)."""
+    with open(Path(path).with_suffix(".yaml"), encoding="utf-8") as f:
+        config = yaml.safe_load(f) or {}
+    for entry in reversed(config.get("history", [])):
+        score = entry.get("eval", {}).get("mean_surface_iou")
+        if score is not None:
+            return float(score)
+    return None
 
 
 def load_segmenter(path: str | Path, device: str = "cpu") -> SegNet:

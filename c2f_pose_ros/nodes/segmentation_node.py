@@ -23,7 +23,7 @@ from sensor_msgs.msg import Image
 
 from c2f_pose_ros.models.checkpoint import weights_path
 from c2f_pose_ros.models.segnet import Segmenter
-from c2f_pose_ros.models.segnet_training import load_segmenter
+from c2f_pose_ros.models.segnet_training import TARGET_IOU, load_segmenter, recorded_iou
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import image_from_array, image_to_rgb
 from c2f_pose_ros.ros.mailbox import FrameWorker
@@ -81,6 +81,11 @@ class SegmentationNode(Node):
         if not path.is_file():
             raise FileNotFoundError(f"no segmenter weights for {product!r} at {path}; train them with c2f_train_segmenter")
         net = load_segmenter(path)
+        score = recorded_iou(path)
+        if score is None or score < TARGET_IOU:
+            self.get_logger().warning(
+                f"segmenter weights {path.name} score held-out mean surface IoU {score if score is None else round(score, 3)} "
+                f"(target {TARGET_IOU}): expect wrong face labels, and pose_node to reject many frames (see README)")
         p = load_product(product)
         if net.cfg.num_classes != p.num_classes:
             raise ValueError(f"{path} has {net.cfg.num_classes} classes, product {p.name!r} has {p.num_classes}")
