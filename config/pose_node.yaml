@@ -21,4 +21,4 @@ pose_node:
     estimator.flip_retry: true
     estimator.moment_match: true
     estimator.track_iters: 6
-    estimator.bf16: false
+    estimator.bf16: true

@@ -144,3 +144,13 @@ def test_config_validation():
     cfg = decoder_config_for(load_product("lunchbox"))
     assert DecoderConfig.from_dict(cfg.to_dict()) == cfg
     assert cfg.crop_px[-1] >= 0.246 * 410 / 0.47 / 0.95  # the top crop holds the product at mid range
+
+
+def test_bf16_only_where_the_cpu_has_it():
+    from c2f_pose_ros.models.precision import cpuinfo_has_bf16, native_bf16_cpu, use_bf16
+
+    intel = "processor\t: 0\nflags\t\t: fpu sse avx2 avx512f avx512bw\nprocessor\t: 1\n"
+    epyc = "flags\t\t: fpu avx2 avx512f avx512_bf16 avx512_vnni\n"
+    assert not cpuinfo_has_bf16(intel) and cpuinfo_has_bf16(epyc) and not cpuinfo_has_bf16("")
+    assert use_bf16(True) == native_bf16_cpu() and not use_bf16(False)
+    assert use_bf16(True, "cuda") and not use_bf16(False, "cuda")

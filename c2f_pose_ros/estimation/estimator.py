@@ -39,6 +39,7 @@ from c2f_pose_ros.core.geometry import (
 )
 from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.models.decoder import PoseDecoder, downsample_labels
+from c2f_pose_ros.models.precision import use_bf16
 from c2f_pose_ros.rendering.raycast import one_hot
 
 # The paper's Table I (update rates) and Table II (thresholds), per level 20/40/80/160/320.
@@ -83,9 +84,8 @@ class EstimatorConfig:
         track_levels: levels a tracking update runs (ours).
         track_iters: iterations per tracking level.
         seed: random seed of the initial rotations (None: fresh every call).
-        bf16: run G under bfloat16 autocast (ours; the loss stays float32). Off by default: at the
-            estimator's small batches float32 measured about 3x faster on this CPU (bf16 pays off
-            only at training batch sizes).
+        bf16: run G under bfloat16 autocast where the CPU computes bf16 natively (ours; the loss
+            stays float32; :func:`~c2f_pose_ros.models.precision.use_bf16`).
         area: picking area for the paper's random initial translations.
     """
 
@@ -109,7 +109,7 @@ class EstimatorConfig:
     track_levels: tuple[int, ...] = (3,)
     track_iters: int = 6
     seed: int | None = 0
-    bf16: bool = False
+    bf16: bool = True
     area: PickingArea = field(default_factory=PickingArea)
 
     def __post_init__(self) -> None:
@@ -225,7 +225,7 @@ class CoarseToFineEstimator:
         src = min(self.cfg.codebook_level + 1, len(self.dcfg.levels_px) - 1)
         crops = []
         for i in range(0, len(R), 250):
-            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.cfg.bf16):
+            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=use_bf16(self.cfg.bf16)):
                 crops.append(self.G.crops(R[i : i + 250], d[i : i + 250], src).half())  # half the memory; scored in float
         return R, torch.cat(crops)
 
@@ -404,7 +404,7 @@ class CoarseToFineEstimator:
             for it in range(iters[lv]):
                 z = torch.exp(s[:, 2:3])
                 t = torch.cat([s[:, :2] * z, z], dim=1)
-                with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.bf16):
+                with torch.autocast("cpu", dtype=torch.bfloat16, enabled=use_bf16(cfg.bf16)):
                     pred = self.G(q, t, lv)
                 loss = eq1_loss(pred.float(), tgt)
                 opt.zero_grad(set_to_none=True)
@@ -440,7 +440,7 @@ class CoarseToFineEstimator:
 
         def render(s_):
             z = torch.exp(s_[:, 2:3])
-            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.cfg.bf16):
+            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=use_bf16(self.cfg.bf16)):
                 return self.G(q, torch.cat([s_[:, :2] * z, z], dim=1), lv).float()
 
         pred = render(s)

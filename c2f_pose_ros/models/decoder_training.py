@@ -20,6 +20,7 @@ from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat
 from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
 from c2f_pose_ros.models.decoder import DecoderConfig, PoseDecoder, downsample_labels
+from c2f_pose_ros.models.precision import use_bf16
 from c2f_pose_ros.models.training import LoopConfig, RunState, resumed_config, run_budgeted
 from c2f_pose_ros.models.warp import allocentric, crop_camera
 from c2f_pose_ros.products import Product, load_product
@@ -302,13 +303,13 @@ def train_decoder(
         if "optimizer" in extra:
             opt.load_state_dict(extra["optimizer"])
     batches = batch_iterator(product.name if product.root is None else str(product.root), cfg, train.batch, train.seed, state.step, train.workers)
-    use_bf16 = train.bf16 and (device != "cpu" or torch.backends.mkldnn.is_available())
+    bf16 = use_bf16(train.bf16, device)
     autocast = "cpu" if device == "cpu" else "cuda"
     out = Path(out)
 
     def step() -> list[float]:
         q, t, R_allo, dist, tg = next(batches)
-        with torch.autocast(device_type=autocast, dtype=torch.bfloat16, enabled=use_bf16):
+        with torch.autocast(device_type=autocast, dtype=torch.bfloat16, enabled=bf16):
             outs = model_outputs(model, q.to(device), t.to(device), R_allo.to(device), dist.to(device))
         losses = [level_loss(o, g.to(device), train.ce_weight) for o, g in zip(outs, tg)]
         loss = torch.stack(losses).mean()  # the paper: (L1 + ... + L5) / 5

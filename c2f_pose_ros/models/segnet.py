@@ -23,6 +23,7 @@ import torch
 import torch.nn as nn
 
 from c2f_pose_ros.core.camera import PinholeCamera
+from c2f_pose_ros.models.precision import use_bf16
 
 # ImageNet-like normalisation of uint8 RGB.
 MEAN = np.array([0.485, 0.456, 0.406], np.float32) * 255
@@ -188,7 +189,7 @@ class Segmenter:
     the network is trained on both kinds of view.
     """
 
-    def __init__(self, net: SegNet, bf16: bool = False) -> None:
+    def __init__(self, net: SegNet, bf16: bool = True) -> None:
         self.net = net.eval()
         self.cfg = net.cfg
         self.bf16 = bf16
@@ -204,7 +205,7 @@ class Segmenter:
         if rgb_square.shape != (S, S, 3) or rgb_square.dtype != np.uint8:
             raise ValueError(f"segmenter input must be ({S}, {S}, 3) uint8, got {rgb_square.shape} {rgb_square.dtype}")
         x = normalize(rgb_square)[None].contiguous(memory_format=torch.channels_last)
-        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.bf16):
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=use_bf16(self.bf16)):
             logits = self.net(x)
         return logits.float().argmax(1)[0].numpy().astype(np.uint8)
 

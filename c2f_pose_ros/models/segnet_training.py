@@ -21,6 +21,7 @@ import yaml
 
 from c2f_pose_ros.core.camera import PinholeCamera
 from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
+from c2f_pose_ros.models.precision import use_bf16
 from c2f_pose_ros.models.segnet import Segmenter, SegmenterInput, SegNet, SegNetConfig, normalize
 from c2f_pose_ros.models.training import LoopConfig, RunState, resumed_config, run_budgeted
 from c2f_pose_ros.products import SHIPPED, Product, load_product
@@ -34,9 +35,8 @@ class SegTrainConfig:
     ``full_view_prob`` of the frames are the centred square view (the first pass); the rest
     are squares around the product (the second pass). Each surface shows the product's own
     design (:func:`~c2f_pose_ros.rendering.textures.product_look`) with ``look_prob``, else a
-    random texture of its appearance. ``bf16`` autocast is off: for this network it measured 2.4x
-    *slower* per training step than fp32 + channels_last on this CPU (621 vs 256 ms, batch 8, 128 px;
-    inference 30 vs 13 ms), unlike the decoder.
+    random texture of its appearance. ``bf16``: autocast where the CPU has bf16 instructions
+    (:func:`~c2f_pose_ros.models.precision.use_bf16`; emulated, it made steps 2.4x slower).
     """
 
     batch: int = 16
@@ -48,7 +48,7 @@ class SegTrainConfig:
     fg_weight: float = 5.0
     pool_size: int = 384
     refresh_per_step: int = 2
-    bf16: bool = False
+    bf16: bool = True
     full_view_prob: float = 0.3
     look_prob: float = 0.8
     seed: int = 0
@@ -245,7 +245,7 @@ def train_segmenter(
         x = normalize(np.stack([pool[i].rgb for i in idx])).contiguous(memory_format=torch.channels_last)
         y = torch.from_numpy(np.stack([pool[i].labels for i in idx]).astype(np.int64))
         net.train()
-        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=train.bf16):
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=use_bf16(train.bf16)):
             logits = net(x)
         loss = seg_loss(logits, y, train.dice_weight, train.fg_weight)
         opt.zero_grad(set_to_none=True)

@@ -83,7 +83,7 @@ ESTIMATOR_SPECS = {
     "flip_retry": ParamSpec("A result still flagged is searched again from itself turned 180/120/90 deg about each object axis.", read_only=True),
     "min_mask_px": ParamSpec("Fewer mask pixels in the 320 px view: no estimate.", (1, 100000), read_only=True),
     "track_iters": ParamSpec("Iterations of a tracking update.", (1, 200), read_only=True),
-    "bf16": ParamSpec("Run the decoder under bfloat16 autocast (float32 is faster at the estimator's batch sizes).", read_only=True),
+    "bf16": ParamSpec("Run the decoder under bfloat16 autocast where the CPU has bf16 instructions.", read_only=True),
 }
 
 

@@ -25,6 +25,7 @@ from c2f_pose_ros.estimation.estimator import eq1_loss
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR
 from c2f_pose_ros.models.decoder import PoseDecoder, exact_decoder
 from c2f_pose_ros.models.decoder_training import DecoderData, decoder_config_for, evaluate_decoder, load_decoder
+from c2f_pose_ros.models.precision import use_bf16
 from c2f_pose_ros.products import SHIPPED, load_product
 from c2f_pose_ros.rendering.raycast import one_hot
 
@@ -38,7 +39,7 @@ def fwd_bwd_ms(model: PoseDecoder, level: int, batch: int, repeats: int = 5, bf1
     times = []
     for _ in range(repeats + 1):
         t0 = time.perf_counter()
-        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=bf16):
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=use_bf16(bf16)):
             out = model(q, t, level)
         torch.autograd.grad(out[:, 1:].float().sum(), (q, t))
         times.append(time.perf_counter() - t0)
@@ -106,7 +107,7 @@ def main(argv=None) -> int:
     print("|---|---|---|---|---|---|")
     for name, arch, d in drift_rows:
         print(f"| {name} | {arch} | {d['rot_deg']:.2f} | {d['tx_mm']:.2f} | {d['ty_mm']:.2f} | {d['tz_mm']:.2f} |")
-    print("\n## Forward + backward w.r.t. (q, t), bf16, ms (same run, same product config)\n")
+    print(f"\n## Forward + backward w.r.t. (q, t), {'bf16' if use_bf16(True) else 'float32 (this CPU has no bf16 instructions)'}, ms (same run, same product config)\n")
     product = load_product(args.products[0])
     print(f"\n{product.name}; the exact generator's cost grows with the visible triangles and the image area")
     print("| level px | crop 1 pose | crop 20 poses | paper 1 pose | paper 20 poses | paper / crop (20) | exact 1 pose | exact 20 poses |")
