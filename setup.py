@@ -18,6 +18,7 @@ setup(
         ("share/" + package_name + "/launch", glob("launch/*.launch.py")),
     ],
     install_requires=["setuptools"],
+    extras_require={"icp": ["open3d-cpu==0.20.0"]},  # the ICP baseline of the evaluation
     zip_safe=False,
     maintainer="c2f_pose_ros developers",
     maintainer_email="c2f-pose-ros@example.com",

@@ -39,12 +39,13 @@ PAPER_TABLE3 = {
 
 @dataclass(frozen=True)
 class TestFrame:
-    """One test frame: ground truth pose and destination mask (native camera)."""
+    """One test frame: ground truth pose, destination mask and, for the ICP baseline, depth (native camera)."""
 
     index: int
     T_cam_obj: np.ndarray
     mask: np.ndarray
     resting: bool
+    depth_m: np.ndarray | None = None
 
 
 def corrupt_labels(labels: np.ndarray, num_classes: int, rng: np.random.Generator, strength: float = 1.0) -> np.ndarray:
@@ -95,11 +96,13 @@ CASES = ("gt", "corrupted", "segmenter")
 
 
 def make_test_set(product: Product, camera: PinholeCamera, n: int = 51, case: str = "gt", seed: int = 2024, area: PickingArea | None = None,
-                  segmenter=None) -> list[TestFrame]:
+                  segmenter=None, depth_noise=None) -> list[TestFrame]:
     """``n`` frames of ``product`` (half resting, half free) with destination masks of ``case``.
 
     Args:
         segmenter: a :class:`~c2f_pose_ros.models.segnet.Segmenter` of ``product`` (case ``"segmenter"``).
+        depth_noise: a :class:`~c2f_pose_ros.estimation.icp.DepthNoise`: also give every frame the
+            sensor's depth image (for the ICP baseline; its own random stream, so masks are unchanged).
     """
     if case not in CASES:
         raise ValueError(f"case must be one of {CASES}, got {case!r}")
@@ -112,6 +115,7 @@ def make_test_set(product: Product, camera: PinholeCamera, n: int = 51, case: st
     r = LabelRenderer(product)
     frames = []
     crng = np.random.default_rng(seed + 1)
+    drng = np.random.default_rng(seed + 2)
     if case == "segmenter":
         from c2f_pose_ros.models.segnet_training import synthesizer
         from c2f_pose_ros.rendering.rgb import RGBConfig
@@ -124,7 +128,12 @@ def make_test_set(product: Product, camera: PinholeCamera, n: int = 51, case: st
             mask = r.render_labels(Ti, camera)
         if case == "corrupted":
             mask = corrupt_labels(mask, product.num_classes, crng)
-        frames.append(TestFrame(i, Ti, mask, i < n_rest))
+        depth = None
+        if depth_noise is not None:
+            from c2f_pose_ros.estimation.icp import noisy_depth
+
+            depth = noisy_depth(r.render(Ti, camera).depth_m, depth_noise, drng)
+        frames.append(TestFrame(i, Ti, mask, i < n_rest, depth))
     return frames
 
 
@@ -134,7 +143,12 @@ def evaluate(estimator, product: Product, frames: list[TestFrame], camera: Pinho
     S = product.symmetry_transforms(continuous_step_deg=5.0)
     rows = []
     for f in frames:
-        res = estimator.estimate(f.mask, camera)
+        if getattr(estimator, "needs_depth", False):  # the ICP baseline
+            if f.depth_m is None:
+                raise ValueError("this estimator needs depth: build the test set with depth_noise")
+            res = estimator.estimate(f.mask, camera, f.depth_m)
+        else:
+            res = estimator.estimate(f.mask, camera)
         s = score_pose(res.T_cam_obj, f.T_cam_obj, pts, camera, S)
         row = {"frame": f.index, "resting": f.resting, **asdict(s), "iterations": int(sum(res.iterations.values())),
                "time_s": res.time_s, "confidence": res.confidence, "failed": res.failed, "loss": res.loss}

@@ -23,6 +23,7 @@ import torch
 
 from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig
 from c2f_pose_ros.estimation.evaluation import AXES, CASES, PAPER_TABLE3, evaluate, make_test_set, summarize, write_csv
+from c2f_pose_ros.estimation.icp import DepthNoise, ICPBaseline
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR, weights_path
 from c2f_pose_ros.models.decoder_training import load_decoder, load_generator
 from c2f_pose_ros.models.segnet import Segmenter
@@ -79,11 +80,19 @@ def _tracking_row(name: str, G, n: int) -> str:
     return f"| {name} | {n - 1} | {np.mean(rot):.2f} | {t[0]:.2f} | {t[1]:.2f} | {t[2]:.2f} | {np.median(times):.3f} |"
 
 
+def _row(name: str, case: str, method: str, s: dict) -> str:
+    """One report table row from :func:`summarize`'s scores."""
+    cells = " | ".join(f"{s[k + '_mean']:.2f} ({s[k + '_std']:.2f})" for k in AXES)
+    return (f"| {name} | {case} | {method} | {cells} | {100 * s['failure_rate_30deg']:.0f}% | {s['adds_recall_10pct']:.2f} | "
+            f"{s['mssd_recall']:.2f} | {s['mspd_recall']:.2f} | {s['iterations_mean']:.0f} | {s['time_s_median']:.2f} |")
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--products", nargs="*", default=list(SHIPPED), help="catalogue names or product folders")
     ap.add_argument("--cases", nargs="*", default=["gt", "corrupted"], choices=list(CASES))
-    ap.add_argument("--presets", nargs="*", default=["ours"], choices=["ours", "paper"])
+    ap.add_argument("--presets", nargs="*", default=["ours"], choices=["ours", "paper", "icp"],
+                    help="icp: the point-to-plane ICP baseline on simulated D435 depth (needs open3d-cpu)")
     ap.add_argument("--generators", nargs="*", default=["learned"], choices=["learned", "exact"],
                     help="G(q, t): the learned crop decoder and/or the exact soft rasteriser, side by side")
     ap.add_argument("--frames", type=int, default=51)
@@ -120,22 +129,23 @@ def main(argv=None) -> int:
                     print(f"{name}: no segmenter weights at {seg_path}, case 'segmenter' skipped")
                     continue
                 segmenter = Segmenter(load_segmenter(seg_path))
-            frames = make_test_set(product, camera, n=args.frames, case=case, segmenter=segmenter)
+            depth_noise = DepthNoise() if "icp" in args.presets else None
+            frames = make_test_set(product, camera, n=args.frames, case=case, segmenter=segmenter, depth_noise=depth_noise)
+            if "icp" in args.presets:
+                rows = evaluate(ICPBaseline(product), product, frames, camera)
+                write_csv(args.out / f"{name}_{case}_icp.csv", rows)
+                lines.append(_row(name, case, "ICP (uses depth)", summarize(rows, product.diameter_m)))
+                print(lines[-1], flush=True)
             for gen, G in generators.items():
-                for preset in args.presets:
+                for preset in (p for p in args.presets if p != "icp"):
                     cfg = EstimatorConfig() if preset == "ours" else EstimatorConfig.paper()
                     est = CoarseToFineEstimator(G, cfg)
                     rows = evaluate(est, product, frames, camera, keep_histories=True)
                     stem = f"{name}_{case}_{preset}" + ("" if gen == "learned" else f"_{gen}")
                     write_csv(args.out / f"{stem}.csv", rows)
                     convergence_plot(rows[0]["_result"], args.out / f"{stem}.png", f"{name} {case} {preset} {gen}")
-                    s = summarize(rows, product.diameter_m)
-                    cells = " | ".join(f"{s[k + '_mean']:.2f} ({s[k + '_std']:.2f})" for k in AXES)
                     method = preset if gen == "learned" else f"{preset}, exact G"
-                    lines.append(
-                        f"| {name} | {case} | {method} | {cells} | {100 * s['failure_rate_30deg']:.0f}% | {s['adds_recall_10pct']:.2f} | "
-                        f"{s['mssd_recall']:.2f} | {s['mspd_recall']:.2f} | {s['iterations_mean']:.0f} | {s['time_s_median']:.2f} |"
-                    )
+                    lines.append(_row(name, case, method, summarize(rows, product.diameter_m)))
                     print(lines[-1], flush=True)
     if args.tracking_frames:
         lines += ["", "## Tracking mode (warm start from the previous pose; first frame estimated from scratch)", "",
@@ -146,7 +156,9 @@ def main(argv=None) -> int:
                 lines.append(_tracking_row(name, load_decoder(path), args.tracking_frames))
                 print(lines[-1], flush=True)
     lines += ["", "Errors: mean (std) per axis, degrees and millimetres, symmetric products scored with their symmetries.",
-              "Poses: 51 per product in the picking area, half resting on a stable face, half free."]
+              "Poses: 51 per product in the picking area, half resting on a stable face, half free.",
+              "ICP (Open3D point-to-plane, 20 starts) is given what our method is given plus a **depth** image, which our method does "
+              "not use: rendered depth with D435-like noise (1.6 mm at 0.45 m), edge dropout and film holes (estimation/icp.py)."]
     (args.out / "report.md").write_text("\n".join(lines) + "\n")
     print(f"wrote {args.out / 'report.md'}")
     return 0
