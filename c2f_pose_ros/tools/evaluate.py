@@ -16,6 +16,7 @@ Example:
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -104,7 +105,8 @@ def main(argv=None) -> int:
     if args.threads:
         torch.set_num_threads(args.threads)
     args.out.mkdir(parents=True, exist_ok=True)
-    lines = ["# Estimator evaluation", "", f"Command: `c2f_evaluate {' '.join(argv or [])}`" if argv else "", ""]
+    cmd = " ".join(sys.argv[1:] if argv is None else argv)
+    lines = ["# Estimator evaluation", "", f"Command: `c2f_evaluate {cmd}`", ""]
     lines += ["| product | case | method | Rx | Ry | Rz | tx | ty | tz | fail >30° | ADD-S@10% | MSSD | MSPD | iters | median s |", "|" + "---|" * 15]
     for arg in args.products:
         product = load_product(arg)  # a catalogue name or a product folder
