@@ -212,6 +212,7 @@ class CoarseToFineEstimator:
         # Mean projected area of the product at unit distance (Cauchy: surface area / 4 for a convex body).
         self._mean_area_m2 = decoder.product.mesh.area / 4.0
         self._centre_obj = decoder.product.center_of_mass_m
+        self._bf16 = use_bf16(config.bf16)  # resolved once: only where the CPU has bf16 instructions
         use_codebook = config.preset == "ours" and config.codebook_size and decoder.cfg.architecture != "paper"
         self._codebook = self._build_codebook() if use_codebook else None
 
@@ -225,7 +226,7 @@ class CoarseToFineEstimator:
         src = min(self.cfg.codebook_level + 1, len(self.dcfg.levels_px) - 1)
         crops = []
         for i in range(0, len(R), 250):
-            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=use_bf16(self.cfg.bf16)):
+            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
                 crops.append(self.G.crops(R[i : i + 250], d[i : i + 250], src).half())  # half the memory; scored in float
         return R, torch.cat(crops)
 
@@ -404,7 +405,7 @@ class CoarseToFineEstimator:
             for it in range(iters[lv]):
                 z = torch.exp(s[:, 2:3])
                 t = torch.cat([s[:, :2] * z, z], dim=1)
-                with torch.autocast("cpu", dtype=torch.bfloat16, enabled=use_bf16(cfg.bf16)):
+                with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
                     pred = self.G(q, t, lv)
                 loss = eq1_loss(pred.float(), tgt)
                 opt.zero_grad(set_to_none=True)
@@ -440,7 +441,7 @@ class CoarseToFineEstimator:
 
         def render(s_):
             z = torch.exp(s_[:, 2:3])
-            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=use_bf16(self.cfg.bf16)):
+            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
                 return self.G(q, torch.cat([s_[:, :2] * z, z], dim=1), lv).float()
 
         pred = render(s)

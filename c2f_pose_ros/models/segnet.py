@@ -192,7 +192,7 @@ class Segmenter:
     def __init__(self, net: SegNet, bf16: bool = True) -> None:
         self.net = net.eval()
         self.cfg = net.cfg
-        self.bf16 = bf16
+        self.bf16 = use_bf16(bf16)  # only where the CPU has bf16 instructions
 
     @torch.inference_mode()
     def segment_input(self, rgb_square: np.ndarray) -> np.ndarray:
@@ -205,7 +205,7 @@ class Segmenter:
         if rgb_square.shape != (S, S, 3) or rgb_square.dtype != np.uint8:
             raise ValueError(f"segmenter input must be ({S}, {S}, 3) uint8, got {rgb_square.shape} {rgb_square.dtype}")
         x = normalize(rgb_square)[None].contiguous(memory_format=torch.channels_last)
-        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=use_bf16(self.bf16)):
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.bf16):
             logits = self.net(x)
         return logits.float().argmax(1)[0].numpy().astype(np.uint8)
 
