@@ -33,10 +33,15 @@ def _info():
     return m
 
 
-def _call(node, cli, proc, timeout_s=60.0):
-    fut = cli.call_async(Trigger.Request())
-    assert spin_until(node, fut.done, timeout_s, proc), "no answer"
-    return fut.result()
+def _call(node, cli, proc, timeout_s=60.0, attempts=1):
+    """Call a Trigger service and wait for its answer. ``attempts`` > 1 only for calls that change nothing:
+    the first call after ``wait_for_service`` can lose its response while DDS still matches the
+    client's reply reader (seen once in a loaded full run: no answer in 60 s; alone it takes < 1 s)."""
+    for _ in range(attempts):
+        fut = cli.call_async(Trigger.Request())
+        if spin_until(node, fut.done, timeout_s / attempts, proc):
+            return fut.result()
+    raise AssertionError(f"no answer in {timeout_s:.0f} s ({attempts} calls)")
 
 
 def test_pick_and_place_in_sim_with_state_and_plan(ros):
@@ -56,8 +61,8 @@ def test_pick_and_place_in_sim_with_state_and_plan(ros):
     abort = node.create_client(Trigger, "/grasp_node/abort")
     try:
         assert pick.wait_for_service(timeout_sec=60) and abort.wait_for_service(timeout_sec=10)
-        # No pose yet: a clear refusal, no motion.
-        res = _call(node, pick, proc)
+        # No pose yet: a clear refusal, no motion (so it may be asked again).
+        res = _call(node, pick, proc, timeout_s=90.0, attempts=3)
         assert not res.success and "no pose" in res.message
         assert spin_until(node, lambda: pose_pub.get_subscription_count() > 0 and subs[0].get_publisher_count() > 0, 30, proc)
         for _ in range(5):
