@@ -153,8 +153,7 @@ class ICPBaseline:
         if len(u) < self.cfg.min_points:
             return EstimateResult(np.eye(4), float("inf"), 0.0, 0.0, 0.0, True, f"{len(u)} masked depth points (< {self.cfg.min_points})",
                                   has_pose=False, time_s=time.perf_counter() - t0)
-        z = np.asarray(depth_m, np.float64)[v, u]
-        pts = np.column_stack([(u - camera.cx) / camera.fx * z, (v - camera.cy) / camera.fy * z, z])
+        pts = camera.pixel_rays(u, v) * np.asarray(depth_m, np.float64)[v, u, None]  # (N, 3) camera frame, metres
         o3d = self.o3d
         scene = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts)).voxel_down_sample(self.cfg.voxel_m)
         centroid = pts.mean(axis=0)
@@ -182,11 +181,10 @@ class ICPBaseline:
             runs = [reg.registration_icp(scene, self._model, dist, r.transformation, p2l, crit) for r in runs]
             iters += self.cfg.iterations * len(runs)
         res = max(runs, key=key)
-        best = (np.array(res.transformation), res.fitness, res.inlier_rmse)
-        T_obj_cam, fitness, rmse = best
+        fitness, rmse = res.fitness, res.inlier_rmse
         failed = fitness < self.cfg.min_fitness
         return EstimateResult(
-            T_cam_obj=np.linalg.inv(T_obj_cam), loss=float(rmse), iou=float(fitness), face_iou=0.0, confidence=float(fitness),
+            T_cam_obj=np.linalg.inv(np.asarray(res.transformation)), loss=float(rmse), iou=float(fitness), face_iou=0.0, confidence=float(fitness),
             failed=failed, reason=f"fitness {fitness:.2f} < {self.cfg.min_fitness}" if failed else "",
             iterations={"icp": iters}, time_s=time.perf_counter() - t0)
 
