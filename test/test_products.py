@@ -46,7 +46,7 @@ def test_realistic_size_and_centred_frame(product):
     assert product.mesh.is_winding_consistent and product.mesh.volume > 0
 
 
-PLANAR = {"sandwich": (1, 2, 3, 4, 5), "riceball": (1, 2), "cupsoup": (2,), "lunchbox": (1, 5)}
+PLANAR = {"sandwich": (1, 2, 3, 4, 5), "riceball": (1, 2), "cupsoup": (2, 6), "lunchbox": (1, 5)}
 
 
 def test_labels_are_consistent_with_face_normals(product):

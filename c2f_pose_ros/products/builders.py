@@ -60,7 +60,8 @@ class _MeshBuilder:
         """Add the convex solid through closed rings (each (N, 3), same N, same winding).
 
         ``tag_side(k, j)`` tags the quad between ring k and k+1 along edge j;
-        ``tag_start``/``tag_end`` tag the caps on the first/last ring.
+        ``tag_start``/``tag_end`` tag the caps on the first/last ring: a tag, or a function
+        ``tag(j)`` of the cap's fan triangle j (centre, ring[j], ring[j + 1]).
         """
         tris: list[np.ndarray] = []
         tags: list[object] = []
@@ -76,7 +77,7 @@ class _MeshBuilder:
             n = len(ring)
             for j in range(n):
                 tris.append(np.stack([c, ring[j], ring[(j + 1) % n]]))
-                tags.append(tag)
+                tags.append(tag(j) if callable(tag) else tag)
         self.add_piece(np.stack(tris), tags)
 
     def box(self, lo, hi, tag_of_axis) -> None:
@@ -193,18 +194,28 @@ def build_riceball() -> Product:
 def build_cupsoup() -> Product:
     """Cup soup: a tapered paper cup (68 mm base, 90 mm rim, 80 mm tall) with a 94 mm foil lid.
 
-    The printed label panel spans 110 deg of the side around +z; the rest of the side is
-    its own class, which is what makes the rotation about the cup axis observable.
+    The side is printed all round, as real cups are, in three surface classes: the brand
+    label (110 deg around +z, the front), the preparation/nutrition panel opposite it
+    (110 deg around -z) and the plain side between them. The foil lid carries the printed
+    "open here" mark of its pull tab, a 60 deg sector over the front. Any view of the side
+    sees part of one of the two panels, and a view of the lid sees its mark, so the rotation
+    about the cup axis is observable from every side (with the label alone, views with the
+    label hidden left it free: 41% of an evaluation's frames failed there).
     """
     h, rb, rt, rl, tl, n = 0.080, 0.034, 0.045, 0.047, 0.003, 72
     az = np.linspace(0.0, 2 * np.pi, n, endpoint=False) + np.pi / n
     def ring(r, y):
         return np.column_stack([r * np.sin(az), np.full(n, y), r * np.cos(az)])
 
-    label = np.abs(np.angle(np.exp(1j * (az + np.pi / n)))) < np.radians(55)  # edge centre azimuth from +z
+    def within(j, centre_rad, half_deg):  # is the edge/sector j centred within half_deg of centre_rad?
+        return np.abs(np.angle(np.exp(1j * (az[j] + np.pi / n - centre_rad)))) < np.radians(half_deg)
+
+    def side(k, j):
+        return 3 if within(j, 0.0, 55) else 5 if within(j, np.pi, 55) else 4
+
     b = _MeshBuilder()
-    b.loft([ring(rb, -h / 2), ring(rt, h / 2)], lambda k, j: 3 if label[j] else 4, 2, 1)
-    b.loft([ring(rl, h / 2 - 0.001), ring(rl, h / 2 + tl)], lambda k, j: 1, 1, 1)
+    b.loft([ring(rb, -h / 2), ring(rt, h / 2)], side, 2, 1)
+    b.loft([ring(rl, h / 2 - 0.001), ring(rl, h / 2 + tl)], lambda k, j: 1, 1, lambda j: 6 if within(j, 0.0, 30) else 1)
     mesh, tags = b.mesh()
     return Product(
         name="cupsoup",
@@ -215,12 +226,14 @@ def build_cupsoup() -> Product:
             SurfaceClass(2, "bottom", GREEN, "paper"),
             SurfaceClass(3, "label", RED, "label"),
             SurfaceClass(4, "side", BLUE, "paper"),
+            SurfaceClass(5, "back_panel", CYAN, "label"),
+            SurfaceClass(6, "lid_mark", ORANGE, "label"),
         ),
         front_class=3,
         resting_classes=(2, 1),
         display_class=2,
-        suction=SuctionSpec(graspable_classes=(1, 2, 3, 4), edge_margin_m=0.010, mass_kg=0.04),
-        description="Cup soup: tapered cup 68/90 mm x 80 mm with a foil lid and a 110 deg label panel.",
+        suction=SuctionSpec(graspable_classes=(1, 2, 3, 4, 5, 6), edge_margin_m=0.010, mass_kg=0.04),
+        description="Cup soup: tapered cup 68/90 mm x 80 mm, foil lid with a printed tab mark, label and back panel.",
     )
 
 

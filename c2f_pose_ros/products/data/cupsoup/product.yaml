@@ -1,5 +1,6 @@
 name: cupsoup
-description: 'Cup soup: tapered cup 68/90 mm x 80 mm with a foil lid and a 110 deg label panel.'
+description: 'Cup soup: tapered cup 68/90 mm x 80 mm, foil lid with a printed tab mark, label and back
+  panel.'
 units: metres
 frame: origin at the bounding-box centre
 classes:
@@ -19,12 +20,20 @@ classes:
   name: side
   color: [40, 80, 230]
   appearance: paper
+- id: 5
+  name: back_panel
+  color: [40, 200, 210]
+  appearance: label
+- id: 6
+  name: lid_mark
+  color: [245, 140, 30]
+  appearance: label
 front_class: 3
 symmetries: []
 resting_classes: [2, 1]
 display_class: 2
 dimensions_m: [0.093911, 0.083, 0.093911]
 suction:
-  graspable_classes: [1, 2, 3, 4]
+  graspable_classes: [1, 2, 3, 4, 5, 6]
   edge_margin_m: 0.01
   mass_kg: 0.04
