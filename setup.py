@@ -44,6 +44,7 @@ setup(
             "c2f_bench_decoder = c2f_pose_ros.tools.bench_decoder:main",
             "c2f_bench_segmenter = c2f_pose_ros.tools.bench_segmenter:main",
             "c2f_evaluate = c2f_pose_ros.tools.evaluate:main",
+            "c2f_example_meshes = c2f_pose_ros.tools.example_meshes:main",
         ],
     },
 )

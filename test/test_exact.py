@@ -120,3 +120,9 @@ def test_load_generator_chooses_learned_or_exact(tmp_path):
     p = load_product_folder(folder)
     assert p.generator == "exact" and load_generator(p).cfg.architecture == "exact"
     assert load_generator(p, "learned").cfg.architecture == "crop"
+    # Weights trained before the product's surface classes changed are refused, not misread.
+    from c2f_pose_ros.products.model import SurfaceClass
+
+    relabelled = replace(p, classes=(*p.classes, SurfaceClass(p.num_classes, "sticker", (9, 9, 9), "label")))
+    with pytest.raises(ValueError, match="6 classes, product 'lunchbox' has 7"):
+        load_generator(relabelled, "learned")

@@ -115,6 +115,24 @@ def test_auto_labels_on_a_cylinder_give_caps_and_side_sectors():
     assert 3 <= labels.max() <= 8
 
 
+def test_auto_labels_on_a_noisy_scan_like_cylinder_give_whole_sectors():
+    """Vertex noise like a scanner's tilts the normals of thin faces: without smoothing the borders
+    between side sectors fray into slivers; every class must be one connected piece."""
+    from c2f_pose_ros.tools.example_meshes import example_meshes
+
+    can = example_meshes()["soup_can"]
+    labels = auto_labels(can, max_classes=8)
+    assert labels.max() == 8
+    for c in range(1, 9):
+        sel = np.nonzero(labels == c)[0]
+        pieces = trimesh.graph.connected_components(can.face_adjacency[np.all(np.isin(can.face_adjacency, sel), axis=1)], nodes=sel)
+        assert len(pieces) == 1, (c, [len(p) for p in pieces])
+    frayed = auto_labels(can, max_classes=8, smooth_rounds=0)
+    assert max(len(trimesh.graph.connected_components(
+        can.face_adjacency[np.all(np.isin(can.face_adjacency, np.nonzero(frayed == c)[0]), axis=1)],
+        nodes=np.nonzero(frayed == c)[0])) for c in range(1, 9)) > 1  # the check can fail
+
+
 def test_detect_symmetries_of_box_and_cylinder():
     box = trimesh.creation.box(extents=(0.2, 0.1, 0.05))
     sym = detect_symmetries(box, np.ones(len(box.faces), dtype=int))

@@ -92,6 +92,13 @@ def test_tiny_training_lowers_the_loss_and_checkpoints_roundtrip(tmp_path):
     with torch.no_grad():
         a, b = net(x[:2]).argmax(1), again(x[:2]).argmax(1)
     assert (a == b).float().mean() > 0.99
+    # Weights of another product, or from before the product's classes changed, are refused.
+    with pytest.raises(ValueError, match="trained for 'lunchbox', not 'sandwich'"):
+        load_segmenter(tmp_path / "seg.pt", product=load_product("sandwich"))
+    fewer = SegNetConfig(product="lunchbox", num_classes=p.num_classes - 1, input_px=64, channels=(8, 16, 16))
+    save_checkpoint(tmp_path / "old.pt", SegNet(fewer).state_dict(), {"segnet": fewer.to_dict()}, half=True)
+    with pytest.raises(ValueError, match="5 classes, product 'lunchbox' has 6"):
+        load_segmenter(tmp_path / "old.pt")
 
 
 def test_recorded_iou_is_the_last_evaluation(tmp_path):

@@ -241,8 +241,8 @@ def load_generator(product: str | Product, generator: str = "auto", weights_dir:
         weights_dir: folder of the learned weights (None or empty: the shipped ones).
 
     Raises:
-        FileNotFoundError: ``"learned"`` without weights; ValueError: an unknown generator or
-            weights of another product.
+        FileNotFoundError: ``"learned"`` without weights; ValueError: an unknown generator, or
+            weights of another product or of another set of its surface classes.
     """
     from c2f_pose_ros.models.checkpoint import weights_path
     from c2f_pose_ros.models.decoder import exact_decoder
@@ -261,6 +261,9 @@ def load_generator(product: str | Product, generator: str = "auto", weights_dir:
     G = load_decoder(path, product=p)
     if G.cfg.product != p.name:
         raise ValueError(f"{path} was trained for {G.cfg.product!r}, not {p.name!r}")
+    if G.cfg.num_classes != p.num_classes:
+        raise ValueError(f"{path} has {G.cfg.num_classes} classes, product {p.name!r} has {p.num_classes} "
+                         "(its surface classes changed): retrain it with c2f_train_decoder or use generator 'exact'")
     return G
 
 

@@ -188,10 +188,24 @@ def recorded_iou(path: str | Path) -> float | None:
     return None
 
 
-def load_segmenter(path: str | Path, device: str = "cpu") -> SegNet:
-    """Load a trained SegNet (eval mode) from ``<stem>.pt`` + ``<stem>.yaml``."""
+def load_segmenter(path: str | Path, device: str = "cpu", product: Product | None = None) -> SegNet:
+    """Load a trained SegNet (eval mode) from ``<stem>.pt`` + ``<stem>.yaml``.
+
+    Args:
+        product: check that the weights are this product's, with its current surface classes
+            (default: the catalogue product the weights name).
+
+    Raises:
+        ValueError: weights of another product, or trained before its surface classes changed.
+    """
     weights, config, _ = load_checkpoint(path, device)
     net = SegNet(SegNetConfig.from_dict(config["segnet"]))
+    product = product or load_product(net.cfg.product)
+    if net.cfg.product != product.name:
+        raise ValueError(f"{path} was trained for {net.cfg.product!r}, not {product.name!r}")
+    if net.cfg.num_classes != product.num_classes:
+        raise ValueError(f"{path} has {net.cfg.num_classes} classes, product {product.name!r} has {product.num_classes} "
+                         "(its surface classes changed): retrain it with c2f_train_segmenter")
     net.load_state_dict(weights)
     return net.eval().to(memory_format=torch.channels_last)
 

@@ -80,15 +80,13 @@ class SegmentationNode(Node):
         path = segmenter_weights(product, self.cfg.weights_dir)
         if not path.is_file():
             raise FileNotFoundError(f"no segmenter weights for {product!r} at {path}; train them with c2f_train_segmenter")
-        net = load_segmenter(path)
+        p = load_product(product)
+        net = load_segmenter(path, product=p)
         score = recorded_iou(path)
         if score is None or score < TARGET_IOU:
             self.get_logger().warning(
                 f"segmenter weights {path.name} score held-out mean surface IoU {score if score is None else round(score, 3)} "
                 f"(target {TARGET_IOU}): expect wrong face labels, and pose_node to reject many frames (see README)")
-        p = load_product(product)
-        if net.cfg.num_classes != p.num_classes:
-            raise ValueError(f"{path} has {net.cfg.num_classes} classes, product {p.name!r} has {p.num_classes}")
         with self._lock:
             self.product, self.segmenter = p, Segmenter(net)
 

@@ -33,14 +33,27 @@ def read_sidecar_labels(path: str | Path, num_faces: int) -> np.ndarray:
     return inv.astype(np.int64) + 1
 
 
-def auto_labels(mesh: trimesh.Trimesh, max_classes: int = 8, merge_angle_deg: float = 30.0, iterations: int = 30) -> np.ndarray:
-    """(F,) class ids 1..K from the face normals of ``mesh`` (K <= max_classes), largest area first."""
+def auto_labels(mesh: trimesh.Trimesh, max_classes: int = 8, merge_angle_deg: float = 30.0, iterations: int = 30,
+                smooth_angle_deg: float = 20.0, smooth_rounds: int = 3) -> np.ndarray:
+    """(F,) class ids 1..K from the face normals of ``mesh`` (K <= max_classes), largest area first.
+
+    Scanned meshes have noisy normals, which would fray the borders between classes into slivers:
+    the normals are first averaged with their neighbours' across edges flatter than
+    ``smooth_angle_deg`` (so real edges stay sharp), ``smooth_rounds`` times, and after clustering
+    a face whose smooth-edge neighbours mostly agree on another class joins it.
+    """
     if max_classes < 1:
         raise ValueError(f"max_classes must be >= 1, got {max_classes}")
     N = np.asarray(mesh.face_normals, dtype=np.float64)
     A = np.asarray(mesh.area_faces, dtype=np.float64)
     if len(N) == 0:
         raise ValueError("the mesh has no faces")
+    smooth = mesh.face_adjacency[mesh.face_adjacency_angles < np.radians(smooth_angle_deg)]
+    for _ in range(smooth_rounds):
+        S = N * A[:, None]
+        np.add.at(S, smooth[:, 0], N[smooth[:, 1]] * A[smooth[:, 1], None])
+        np.add.at(S, smooth[:, 1], N[smooth[:, 0]] * A[smooth[:, 0], None])
+        N = S / np.maximum(np.linalg.norm(S, axis=1, keepdims=True), 1e-12)
     # Farthest-point seeds on the sphere, starting from the largest face.
     seeds = [int(np.argmax(A))]
     for _ in range(max_classes - 1):
@@ -68,6 +81,17 @@ def auto_labels(mesh: trimesh.Trimesh, max_classes: int = 8, merge_angle_deg: fl
             if C[i] @ C[j] > cos_merge:
                 parent[root(j)] = root(i)
     assign = np.array([root(a) for a in assign])
+    # Slivers: a face joins the class most of its smooth-edge neighbours share (by area).
+    for _ in range(smooth_rounds):
+        votes = np.zeros((len(N), len(C)))
+        np.add.at(votes, (smooth[:, 0], assign[smooth[:, 1]]), A[smooth[:, 1]])
+        np.add.at(votes, (smooth[:, 1], assign[smooth[:, 0]]), A[smooth[:, 0]])
+        total = votes.sum(axis=1)
+        best = np.argmax(votes, axis=1)
+        flip = (best != assign) & (votes[np.arange(len(N)), best] > 0.5 * total)
+        if not flip.any():
+            break
+        assign = np.where(flip, best, assign)
     # Coplanar facets share a class: take the area-majority class of each facet.
     for facet in mesh.facets:
         vals, counts = np.unique(assign[facet], return_counts=True)

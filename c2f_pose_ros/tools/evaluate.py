@@ -130,7 +130,7 @@ def main(argv=None) -> int:
                 if not seg_path.is_file():
                     print(f"{name}: no segmenter weights at {seg_path}, case 'segmenter' skipped")
                     continue
-                segmenter = Segmenter(load_segmenter(seg_path))
+                segmenter = Segmenter(load_segmenter(seg_path, product=product))
             depth_noise = DepthNoise() if "icp" in args.presets else None
             frames = make_test_set(product, camera, n=args.frames, case=case, segmenter=segmenter, depth_noise=depth_noise)
             if "icp" in args.presets:
