@@ -26,9 +26,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import shapely
 import trimesh
 from shapely.geometry import Point, Polygon
-from shapely.ops import nearest_points, unary_union
+from shapely.ops import nearest_points
 
 from c2f_pose_ros.core.camera import PinholeCamera
 from c2f_pose_ros.core.geometry import look_at_rotation, make_transform
@@ -111,8 +112,10 @@ _STRIP_STEP_M = 0.002  # curved patches: spacing of the suction points tried alo
 
 
 def _outline(mesh, faces_a: np.ndarray, origin: np.ndarray, axes: np.ndarray) -> Polygon:
-    tris2d = [(mesh.triangles[f] - origin) @ axes.T for f in faces_a]
-    outline = unary_union([Polygon(t).buffer(1e-7) for t in tris2d]).buffer(-1e-7)
+    tris2d = (mesh.triangles[np.asarray(faces_a, dtype=np.int64)] - origin) @ axes.T  # (F, 3, 2)
+    # Grown by 0.1 um so that touching triangles merge, and shrunk back (mitred: the corners stay corners).
+    grown = shapely.buffer(shapely.polygons(shapely.linearrings(tris2d)), 1e-7, join_style="mitre")
+    outline = shapely.union_all(grown).buffer(-1e-7, join_style="mitre")
     if outline.geom_type != "Polygon":
         outline = max(outline.geoms, key=lambda g: g.area)
     return outline

@@ -262,10 +262,12 @@ class _Builder:
         dist = float(np.linalg.norm(T[:3, 3] - self.T[:3, 3]))
         angle = float(np.linalg.norm(matrix_to_rotvec(self.T[:3, :3].T @ T[:3, :3])))
         n = int(np.clip(np.ceil(max(dist / 0.03, angle / 0.15)), 2, _LINEAR_SAMPLES))
-        for s in np.linspace(0.0, 1.0, n + 1)[1:]:
+        fractions = np.linspace(0.0, 1.0, n + 1)[1:]
+        rotations = _slerp(self.T[:3, :3], T[:3, :3], fractions)
+        for s, R in zip(fractions, rotations):
             Ts = T.copy()
             Ts[:3, 3] = self.T[:3, 3] + s * (T[:3, 3] - self.T[:3, 3])
-            Ts[:3, :3] = _slerp(self.T[:3, :3], T[:3, :3], s)
+            Ts[:3, :3] = R
             qn = self.kin.ik(Ts, q)
             if qn is None:
                 raise PlanningError(f"{label}: the linear path leaves the reachable space")
@@ -287,8 +289,10 @@ class _Builder:
         del self.steps[n:]
 
 
-def _slerp(Ra: np.ndarray, Rb: np.ndarray, s: float) -> np.ndarray:
-    return Ra @ rotvec_to_matrix(matrix_to_rotvec(Ra.T @ Rb) * s)
+def _slerp(Ra: np.ndarray, Rb: np.ndarray, s) -> np.ndarray:
+    """Rotations (..., 3, 3) at fractions ``s`` (scalar or (N,)) of the way from ``Ra`` to ``Rb``."""
+    s = np.asarray(s, dtype=np.float64)
+    return Ra @ rotvec_to_matrix(matrix_to_rotvec(Ra.T @ Rb) * s[..., None])
 
 
 def _transit(b: _Builder, T: np.ndarray, label: str) -> None:

@@ -59,23 +59,24 @@ class UR5eKinematics:
         """Joint angles (6,) reaching ``T_base_tcp`` within the joint limits, closest to ``q_near``; None if none."""
         T = np.ascontiguousarray(T_base_tcp @ self._T_tcp_flange, dtype=np.float64)
         q_near = np.asarray(q_near, dtype=np.float64)
-        best, best_d = None, np.inf
-        for sol in ur5e.inverse_kinematics(T):
-            q = np.asarray(sol, dtype=np.float64)
-            if not np.all(np.isfinite(q)):
-                continue
-            # Of q + 2 pi k per joint, the one nearest q_near that the limits allow.
-            k = np.round((q_near - q) / (2 * np.pi))
-            for shift in (k, k - 1, k + 1):
-                cand = q + 2 * np.pi * shift
-                ok = (cand >= self.limits[:, 0]) & (cand <= self.limits[:, 1])
-                q = np.where(ok & (np.abs(cand - q_near) < np.abs(q - q_near)), cand, q)
-            if np.any(q < self.limits[:, 0]) or np.any(q > self.limits[:, 1]):
-                continue
-            d = float(np.sum(np.abs(q - q_near) * (3, 3, 2, 1, 1, 1)))  # moving the big joints costs more
-            if d < best_d:
-                best, best_d = q, d
-        return best
+        sols = np.asarray(ur5e.inverse_kinematics(T), dtype=np.float64).reshape(-1, 6)
+        sols = sols[np.all(np.isfinite(sols), axis=1)]
+        if not len(sols):
+            return None
+        # Per joint, of q + 2 pi m (m = 0 and the three turns nearest q_near), the nearest that the limits allow.
+        k = np.round((q_near - sols) / (2 * np.pi))
+        shifts = np.stack([np.zeros_like(k), k - 1, k, k + 1], axis=1)  # (K, 4, 6)
+        cand = sols[:, None, :] + 2 * np.pi * shifts
+        lo, hi = self.limits[:, 0], self.limits[:, 1]
+        dist = np.where((cand >= lo) & (cand <= hi), np.abs(cand - q_near), np.inf)
+        pick = np.argmin(dist, axis=1)  # (K, 6); all inf: m = 0, rejected below
+        q = np.take_along_axis(cand, pick[:, None, :], axis=1)[:, 0]
+        inside = np.all((q >= lo) & (q <= hi), axis=1)
+        if not inside.any():
+            return None
+        cost = np.sum(np.abs(q - q_near) * (3, 3, 2, 1, 1, 1), axis=1)  # moving the big joints costs more
+        cost[~inside] = np.inf
+        return q[int(np.argmin(cost))]
 
 
 @dataclass(frozen=True)
