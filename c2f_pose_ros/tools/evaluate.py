@@ -26,7 +26,7 @@ from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorCo
 from c2f_pose_ros.estimation.evaluation import AXES, CASES, PAPER_TABLE3, evaluate, make_test_set, summarize, write_csv
 from c2f_pose_ros.estimation.icp import DepthNoise, ICPBaseline
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR, weights_path
-from c2f_pose_ros.models.decoder_training import load_decoder, load_generator
+from c2f_pose_ros.models.decoder_training import load_generator
 from c2f_pose_ros.models.segnet import Segmenter
 from c2f_pose_ros.models.segnet_training import load_segmenter
 from c2f_pose_ros.products import SHIPPED, load_product
@@ -153,12 +153,11 @@ def main(argv=None) -> int:
         lines += ["", "## Tracking mode (warm start from the previous pose; first frame estimated from scratch)", "",
                   "| product | frames | rot deg mean | tx mm | ty mm | tz mm | median s per frame |", "|---|---|---|---|---|---|---|"]
         for name in args.products:
-            path = weights_path(name, "crop", args.weights_dir)
-            if path.is_file():
-                lines.append(_tracking_row(name, load_decoder(path), args.tracking_frames))
+            if weights_path(name, "crop", args.weights_dir).is_file():
+                lines.append(_tracking_row(name, load_generator(name, "learned", args.weights_dir), args.tracking_frames))
                 print(lines[-1], flush=True)
     lines += ["", "Errors: mean (std) per axis, degrees and millimetres, symmetric products scored with their symmetries.",
-              "Poses: 51 per product in the picking area, half resting on a stable face, half free.",
+              f"Poses: {args.frames} per product in the picking area, half resting on a stable face, half free.",
               "ICP (Open3D point-to-plane, 20 starts) is given what our method is given plus a **depth** image, which our method does "
               "not use: rendered depth with D435-like noise (1.6 mm at 0.45 m), edge dropout and film holes (estimation/icp.py)."]
     (args.out / "report.md").write_text("\n".join(lines) + "\n")
