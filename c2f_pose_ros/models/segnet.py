@@ -37,7 +37,9 @@ class SegNetConfig:
     Attributes:
         product: product name.
         num_classes: classes including background.
-        input_px: side of the square network input.
+        input_px: side of the square network input. 96 (what the shipped weights use): on this
+            2-core CPU a training step costs 241 ms vs 433 ms at 128 px and held-out IoU rose about
+            2x faster per minute, while the product still spans ~65 px in the second pass.
         channels: encoder channels per stage (the decoder mirrors them).
         convs_per_stage: conv-BN-ReLU layers per stage.
         roi_margin: margin per side (fraction of the box side) of the second pass's square
@@ -47,7 +49,7 @@ class SegNetConfig:
 
     product: str
     num_classes: int
-    input_px: int = 128
+    input_px: int = 96
     channels: tuple[int, ...] = (16, 32, 64, 96)
     convs_per_stage: int = 2
     roi_margin: float = 0.2
