@@ -33,6 +33,25 @@ def test_hard_limit_is_the_ray_cast(name):
     assert agree > (0.999 if len(p.mesh.faces) <= sr.config.max_faces else 0.97), agree
 
 
+@pytest.mark.parametrize("name", SHIPPED)
+def test_decimation_keeps_every_class(name):
+    """Quadric decimation does not see class borders: at 64 triangles the cup soup's lid mark vanished.
+    The budget grows until every class keeps its area within 10%."""
+    import trimesh
+
+    from c2f_pose_ros.models.exact import decimated
+
+    p = load_product(name)
+    area = np.bincount(p.face_labels, weights=p.mesh.area_faces)
+    for budget in (64, 300):
+        v, f, c = decimated(p.mesh.vertices, p.mesh.faces, p.face_labels, budget)
+        kept = np.bincount(c, weights=trimesh.Trimesh(v, f, process=False).area_faces, minlength=len(area))
+        np.testing.assert_allclose(kept[1:], area[1:], rtol=0.1)
+        assert len(f) <= max(budget * 8, len(p.mesh.faces))
+    G = exact_decoder(p)
+    assert len(G.net_coarse.faces) <= len(G.net.faces) <= 300
+
+
 def test_soft_output_is_a_probability_image_close_to_the_ray_cast():
     p = load_product("lunchbox")
     G = exact_decoder(p)

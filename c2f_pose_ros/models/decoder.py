@@ -224,11 +224,15 @@ class PoseDecoder(nn.Module):
 
             p = self.product
             self.net = SoftRasterizer(p.mesh.vertices, p.mesh.faces, p.face_labels, cfg.num_classes)
-            # A coarser mesh for renders up to 80 px, where 300 triangles are mostly sub-pixel (the cup soup,
-            # 20 px, 12 hypotheses: 232 -> 41 ms, and a better IoU); the same mesh when it is small already.
+            # A coarser mesh for renders up to 80 px, where 300 triangles are mostly sub-pixel (the 4-class cup
+            # soup, 20 px, 12 hypotheses: 232 -> 41 ms); the same mesh when it is small already, or when
+            # fewer triangles would lose a class (the 6-class cup soup's lid mark: decimated()).
             coarse = SoftRasterConfig(max_faces=64)
-            self.net_coarse = SoftRasterizer(p.mesh.vertices, p.mesh.faces, p.face_labels, cfg.num_classes, coarse) \
-                if len(p.mesh.faces) > coarse.max_faces else self.net
+            self.net_coarse = self.net
+            if len(p.mesh.faces) > coarse.max_faces:
+                small = SoftRasterizer(p.mesh.vertices, p.mesh.faces, p.face_labels, cfg.num_classes, coarse)
+                if len(small.faces) < len(self.net.faces):
+                    self.net_coarse = small
         else:
             self.net = CropDecoder(cfg) if cfg.architecture == "crop" else PaperDecoder(cfg)
         # The exact generator renders the levels below the top at 2x and area-pools them, so its

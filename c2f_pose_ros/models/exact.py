@@ -46,7 +46,8 @@ class SoftRasterConfig:
             surfaces ~1 cm apart at 0.45 m by a factor of e^10.
         outside_decay: extra quadratic fall-off of a triangle's depth weight outside it, in
             (distance / softness)^2, so that depth only decides between covering triangles.
-        max_faces: decimate meshes with more triangles than this.
+        max_faces: decimate meshes with more triangles than this, to about this many (more
+            where a class would lose over 10% of its area: :func:`decimated`).
         margin_px: pixels rasterised around the projected box.
         tile_px: with more than ``dense_max_faces`` visible triangles, the box is cut into tiles
             of this side and each tile is shaded only by the triangles near it.
@@ -61,21 +62,32 @@ class SoftRasterConfig:
     dense_max_faces: int = 32
 
 
-def decimated(vertices: np.ndarray, faces: np.ndarray, face_classes: np.ndarray, max_faces: int):
-    """``(vertices, faces, face_classes)`` with at most ``max_faces`` triangles.
+def decimated(vertices: np.ndarray, faces: np.ndarray, face_classes: np.ndarray, max_faces: int, area_tol: float = 0.1):
+    """``(vertices, faces, face_classes)`` with about ``max_faces`` triangles, every class kept.
 
     Quadric decimation (trimesh / fast-simplification); each new face takes the class of the
-    original face nearest to its centroid.
+    original face nearest to its centroid. Decimation does not see class borders, so a small
+    class can shrink or vanish (the cup soup's lid mark, 2% of its surface, has no triangle left
+    at 64): the budget is doubled until every class keeps its area within ``area_tol`` (relative),
+    up to the full mesh.
     """
-    if len(faces) <= max_faces:
-        return vertices, faces, face_classes
     import trimesh
     from scipy.spatial import cKDTree
 
     mesh = trimesh.Trimesh(vertices, faces, process=False)
-    small = mesh.simplify_quadric_decimation(face_count=max_faces)
-    _, nearest = cKDTree(mesh.triangles_center).query(small.triangles_center)
-    return np.asarray(small.vertices), np.asarray(small.faces), np.asarray(face_classes)[nearest]
+    classes = np.asarray(face_classes)
+    area = np.bincount(classes, weights=mesh.area_faces)
+    present = area > 0
+    budget = max_faces
+    while budget < len(faces):
+        small = mesh.simplify_quadric_decimation(face_count=budget)
+        _, nearest = cKDTree(mesh.triangles_center).query(small.triangles_center)
+        c = classes[nearest]
+        kept = np.bincount(c, weights=small.area_faces, minlength=len(area))[: len(area)]
+        if np.all(np.abs(kept[present] - area[present]) <= area_tol * area[present]):
+            return np.asarray(small.vertices), np.asarray(small.faces), c
+        budget *= 2
+    return vertices, faces, classes
 
 
 class SoftRasterizer(torch.nn.Module):
