@@ -121,16 +121,16 @@ def test_auto_labels_on_a_noisy_scan_like_cylinder_give_whole_sectors():
     from c2f_pose_ros.tools.example_meshes import example_meshes
 
     can = example_meshes()["soup_can"]
+
+    def pieces(labels, c):  # connected pieces of class c
+        sel = np.nonzero(labels == c)[0]
+        return len(trimesh.graph.connected_components(can.face_adjacency[np.all(np.isin(can.face_adjacency, sel), axis=1)], nodes=sel))
+
     labels = auto_labels(can, max_classes=8)
     assert labels.max() == 8
-    for c in range(1, 9):
-        sel = np.nonzero(labels == c)[0]
-        pieces = trimesh.graph.connected_components(can.face_adjacency[np.all(np.isin(can.face_adjacency, sel), axis=1)], nodes=sel)
-        assert len(pieces) == 1, (c, [len(p) for p in pieces])
+    assert [pieces(labels, c) for c in range(1, 9)] == [1] * 8
     frayed = auto_labels(can, max_classes=8, smooth_rounds=0)
-    assert max(len(trimesh.graph.connected_components(
-        can.face_adjacency[np.all(np.isin(can.face_adjacency, np.nonzero(frayed == c)[0]), axis=1)],
-        nodes=np.nonzero(frayed == c)[0])) for c in range(1, 9)) > 1  # the check can fail
+    assert max(pieces(frayed, c) for c in range(1, 9)) > 1  # the check can fail
 
 
 def test_detect_symmetries_of_box_and_cylinder():

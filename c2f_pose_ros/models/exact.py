@@ -71,11 +71,13 @@ def decimated(vertices: np.ndarray, faces: np.ndarray, face_classes: np.ndarray,
     at 64): the budget is doubled until every class keeps its area within ``area_tol`` (relative),
     up to the full mesh.
     """
+    classes = np.asarray(face_classes)
+    if len(faces) <= max_faces:
+        return vertices, faces, classes
     import trimesh
     from scipy.spatial import cKDTree
 
     mesh = trimesh.Trimesh(vertices, faces, process=False)
-    classes = np.asarray(face_classes)
     area = np.bincount(classes, weights=mesh.area_faces)
     present = area > 0
     budget = max_faces
