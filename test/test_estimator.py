@@ -72,7 +72,7 @@ def test_moment_matching_corrects_a_depth_and_position_left_off(decoder, scene, 
     x, y, z = T[:3, 3]
     q = torch.tensor(matrix_to_quat(T[:3, :3])[None], dtype=torch.float32)
     off = torch.tensor([[x / z + 0.006 / z, y / z, np.log(z * 1.08)]], dtype=torch.float32)
-    new = est._match_moments(q, off, 3, targets[3][0])[0].double().numpy()
+    new = est._match_moments(q, off, 3, targets[3])[0].double().numpy()
     assert abs(np.exp(new[2]) - z) < 0.3 * 0.08 * z
     assert abs(new[0] - x / z) * z < 0.3 * 0.006 and abs(new[1] - y / z) * z < 0.002
 
@@ -116,3 +116,44 @@ def test_paper_preset_runs_and_records_its_levels(decoder, scene, native_camera)
     res = CoarseToFineEstimator(decoder, cfg).estimate(mask, native_camera)
     assert set(res.iterations) == {20, 40} and all(0 < n <= 8 for n in res.iterations.values())
     assert np.isfinite(res.loss) and res.T_cam_obj.shape == (4, 4)
+
+
+@pytest.mark.parametrize("generator", ["learned", "exact"])
+def test_the_window_around_the_product_gives_the_full_images_loss_and_gradients(decoder, native_camera, generator):
+    """Eq. 1 is computed in a window (G's footprint and the target's foreground): outside it G draws
+    only background, and inside it the image, the loss and its gradients are the full image's."""
+    from c2f_pose_ros.core.sampling import PickingArea
+    from c2f_pose_ros.estimation.estimator import eq1_loss
+    from c2f_pose_ros.models.decoder import exact_decoder
+
+    G = decoder if generator == "learned" else exact_decoder("sandwich")
+    p = load_product("sandwich")
+    T = PickingArea().sample_free(5, np.random.default_rng(3))
+    T[4, :3, 3] = [0.17, -0.12, 0.40]  # partly outside the square view
+    mask = LabelRenderer(p).render_labels(T[0], native_camera)
+    est = CoarseToFineEstimator(G, EstimatorConfig(codebook_size=0))
+    targets = est._targets(est.prepare_target(mask, native_camera))
+    for lv in range(5):
+        for sel in ([1], [2], [4], [1, 3]):  # each alone, and a batch (its window is the union)
+            q = torch.tensor(matrix_to_quat(T[sel, :3, :3]), dtype=torch.float32, requires_grad=True)
+            t = torch.tensor(T[sel, :3, 3], dtype=torch.float32, requires_grad=True)
+            full = G(q, t, lv)
+            (x0, y0, x1, y1), tgt = est._window(t, lv, targets[lv])
+            n = full.shape[-1]
+            outside = torch.ones(n, n, dtype=torch.bool)
+            outside[y0:y1, x0:x1] = False
+            if sel == [1] and lv >= 2:
+                assert outside.float().mean() > 0.3, (lv, (x0, y0, x1, y1))
+            if outside.any():
+                assert float(full.detach()[:, 1:].sum(1)[:, outside].max()) < 1e-6, (lv, sel)
+            part = G(q, t, lv, (x0, y0, x1, y1))
+            # (the soft rasteriser's tiles start at the window's corner: which far triangles a tile
+            # considers changes, by < 1e-4)
+            torch.testing.assert_close(part, full[..., y0:y1, x0:x1], atol=1e-4, rtol=1e-4)
+            l_full = eq1_loss(full, targets[lv].onehot)
+            l_part = eq1_loss(part, tgt)
+            torch.testing.assert_close(l_part, l_full, atol=1e-6, rtol=1e-5)
+            g_full = torch.autograd.grad(l_full.sum(), (q, t))
+            g_part = torch.autograd.grad(l_part.sum(), (q, t))
+            for a, b in zip(g_part, g_full):
+                torch.testing.assert_close(a, b, atol=1e-4, rtol=5e-3)

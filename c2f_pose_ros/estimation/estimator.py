@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 import torch
@@ -164,6 +165,20 @@ class EstimateResult:
     pose_history: list = field(default_factory=list)
 
 
+class Target(NamedTuple):
+    """The destination image at one level.
+
+    Attributes:
+        onehot: (C, N, N) float32 one-hot of the labels.
+        labels: (N, N) class ids.
+        box: ``(x0, y0, x1, y1)`` half-open pixel box of its foreground (None: no foreground).
+    """
+
+    onehot: torch.Tensor
+    labels: np.ndarray
+    box: tuple[int, int, int, int] | None
+
+
 def eq1_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     """Eq. 1 averaged over valid pixels, per hypothesis.
 
@@ -176,7 +191,7 @@ def eq1_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
         or the argmax prediction is not background, divided by the number of those pixels.
     """
     err = ((pred - target[None]) ** 2).sum(dim=1)  # (B, N, N)
-    valid = (target[None, 0] < 0.5) | (pred.argmax(dim=1) != 0)
+    valid = (target[None, 0] < 0.5) | (pred[:, 1:].amax(dim=1) > pred[:, 0])  # argmax != 0, 5x cheaper
     return (err * valid).sum(dim=(1, 2)) / valid.sum(dim=(1, 2)).clamp_min(1)
 
 
@@ -223,7 +238,7 @@ class CoarseToFineEstimator:
         R = torch.tensor(random_rotations(self.cfg.codebook_size, rng), dtype=torch.float32)
         near, far = self.dcfg.distance_range_m
         d = torch.full((len(R),), (near + far) / 2)
-        src = min(self.cfg.codebook_level + 1, len(self.dcfg.levels_px) - 1)
+        src = self.G.source_level(self.cfg.codebook_level)
         crops = []
         for i in range(0, len(R), 250):
             with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
@@ -231,7 +246,7 @@ class CoarseToFineEstimator:
         return R, torch.cat(crops)
 
     @torch.inference_mode()
-    def _codebook_starts(self, t_init: np.ndarray, target: torch.Tensor, n: int, skip: int = 0) -> np.ndarray:
+    def _codebook_starts(self, t_init: np.ndarray, targets: dict[int, Target], n: int, skip: int = 0) -> np.ndarray:
         """(n, 4) quaternions: the codebook rotations with the lowest Eq. 1 at ``codebook_level``.
 
         ``skip``: leave out the first ``skip`` distinct ones (a retry explores the next best).
@@ -240,14 +255,17 @@ class CoarseToFineEstimator:
 
         R_allo, crops = self._codebook
         lv = self.cfg.codebook_level
-        src = min(lv + 1, len(self.dcfg.levels_px) - 1)
+        src = self.G.source_level(lv)
+        k = 2 if src != lv else 1
         t = torch.tensor(t_init[None], dtype=torch.float32)
+        (x0, y0, x1, y1), target = self._window(t, lv, targets[lv])
+        cam = self.dcfg.level_camera(src).cropped(k * x0, k * y0, k * (x1 - x0), k * (y1 - y0))
         losses = []
         for i in range(0, len(crops), 250):
             c = crops[i : i + 250].float()
-            img = warp_crops(c, t.expand(len(c), 3), self.dcfg.level_camera(src), self.dcfg.diameter_m, self.dcfg.fill)
-            if src != lv:
-                img = torch.nn.functional.avg_pool2d(img, 2)
+            img = warp_crops(c, t.expand(len(c), 3), cam, self.dcfg.diameter_m, self.dcfg.fill)
+            if k > 1:
+                img = torch.nn.functional.avg_pool2d(img, k)
             losses.append(eq1_loss(img, target))
         loss = torch.cat(losses)
         R = (ray_rotation(t) @ R_allo).double().numpy()
@@ -283,12 +301,24 @@ class CoarseToFineEstimator:
             )
         return square_view_image(mask.astype(np.uint8), top, "nearest")
 
-    def _targets(self, target320: np.ndarray) -> dict[int, tuple[torch.Tensor, np.ndarray]]:
+    def _targets(self, target320: np.ndarray) -> dict[int, Target]:
         out = {}
         for lv in sorted(set(self.cfg.levels) | set(self.cfg.track_levels) | {self.cfg.codebook_level}):
             lab = downsample_labels(target320, self.num_classes, self.dcfg.levels_px[lv])
-            out[lv] = (torch.from_numpy(one_hot(lab, self.num_classes)), lab)
+            v, u = np.nonzero(lab)
+            box = (int(u.min()), int(v.min()), int(u.max()) + 1, int(v.max()) + 1) if len(u) else None
+            out[lv] = Target(torch.from_numpy(one_hot(lab, self.num_classes)), lab, box)
         return out
+
+    def _window(self, t: torch.Tensor, lv: int, target: Target) -> tuple[tuple[int, int, int, int], torch.Tensor]:
+        """The box of level ``lv`` that holds G's footprint for the centres ``t`` (B, 3) and the target's
+        foreground, and the target's one-hot (C, h, w) inside it: Eq. 1 over it is the full image's
+        Eq. 1, since every pixel outside is background in both."""
+        x0, y0, x1, y1 = self.G.footprint(t, lv)
+        if target.box is not None:
+            bx0, by0, bx1, by1 = target.box
+            x0, y0, x1, y1 = min(x0, bx0), min(y0, by0), max(x1, bx1), max(y1, by1)
+        return (x0, y0, x1, y1), target.onehot[:, y0:y1, x0:x1]
 
     def _init_translation(self, target320: np.ndarray) -> np.ndarray:
         """Translation (3,) from the mask: centroid ray, depth from the area vs the product's mean area."""
@@ -377,7 +407,7 @@ class CoarseToFineEstimator:
         else:
             t_init = self._init_translation(target320)
             if self._codebook is not None:
-                q0 = self._codebook_starts(t_init, targets[cfg.codebook_level][0], cfg.num_starts, skip)
+                q0 = self._codebook_starts(t_init, targets, cfg.num_starts, skip)
             else:
                 q0 = self._initial_rotations(cfg.num_starts, rng)
             t0 = np.repeat(t_init[None], len(q0), axis=0)
@@ -388,45 +418,52 @@ class CoarseToFineEstimator:
         history, poses, done_iters = [], [], {}
         loss = None
         for lv in levels:
-            tgt, _ = targets[lv]
             if loss is not None and q.shape[0] > cfg.beam[lv]:
                 q, s, loss = self._prune(q.detach(), s.detach(), loss.detach(), cfg.beam[lv])
             elif loss is None and q.shape[0] > cfg.beam[lv] and warm is None and starts is None:
                 q, s = q[: cfg.beam[lv]], s[: cfg.beam[lv]]  # the codebook's starts come best first (given ones all run)
             if cfg.moment_match and lv != levels[0] and warm is None:
-                s = self._match_moments(q.detach(), s.detach(), lv, tgt)
+                s = self._match_moments(q.detach(), s.detach(), lv, targets[lv])
             q = q.detach().requires_grad_(True)
             s = s.detach().requires_grad_(True)
             opt = torch.optim.Adam([{"params": [q], "lr": cfg.lr_rot[lv]}, {"params": [s], "lr": cfg.lr_trans[lv]}])
             active = torch.ones(q.shape[0], dtype=torch.bool)
             best = torch.full((q.shape[0],), float("inf"))
             stall = torch.zeros(q.shape[0], dtype=torch.long)
+            loss = torch.full((q.shape[0],), float("inf"))  # each hypothesis's Eq. 1 at its current pose
             n_it = 0
             for it in range(iters[lv]):
-                z = torch.exp(s[:, 2:3])
-                t = torch.cat([s[:, :2] * z, z], dim=1)
+                # Only the hypotheses still running are rendered (a stopped one keeps its pose and loss).
+                idx = torch.nonzero(active).squeeze(1)
+                z = torch.exp(s[idx, 2:3])
+                t = torch.cat([s[idx, :2] * z, z], dim=1)
+                window, tgt = self._window(t, lv, targets[lv])
                 with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
-                    pred = self.G(q, t, lv)
-                loss = eq1_loss(pred.float(), tgt)
+                    pred = self.G(q[idx], t, lv, window)
+                run_loss = eq1_loss(pred.float(), tgt)
                 opt.zero_grad(set_to_none=True)
-                loss.sum().backward()
+                run_loss.sum().backward()
                 with torch.no_grad():
-                    q.grad[~active] = 0
-                    s.grad[~active] = 0
                     q_prev, s_prev = q.detach().clone(), s.detach().clone()
                 opt.step()
                 with torch.no_grad():
-                    q[~active] = q_prev[~active]
-                    s[~active] = s_prev[~active]
+                    run_loss = run_loss.detach()
+                    loss[idx] = run_loss
+                    # Each start stops on its own: no relative improvement of its loss for `patience` iterations;
+                    # it stops at the pose its last loss was computed at, so that loss stays its own.
+                    improved = run_loss < best[idx] * (1.0 - cfg.rel_tol)
+                    best[idx] = torch.minimum(best[idx], run_loss)
+                    stall[idx] = torch.where(improved, torch.zeros_like(stall[idx]), stall[idx] + 1)
+                    active[idx] = stall[idx] < cfg.patience
+                    hold = ~active
+                    q[hold] = q_prev[hold]
+                    s[hold] = s_prev[hold]
                     q.copy_(quat_normalize(q))
-                    # Each start stops on its own: no relative improvement of its loss for `patience` iterations.
-                    improved = loss.detach() < best * (1.0 - cfg.rel_tol)
-                    best = torch.minimum(best, loss.detach())
-                    stall = torch.where(improved, torch.zeros_like(stall), stall + 1)
-                    active &= stall < cfg.patience
                 b = int(torch.argmin(loss))
-                history.append((self.dcfg.levels_px[lv], it, float(loss[b].detach())))
-                poses.append((self.dcfg.levels_px[lv], it, q[b].detach().numpy().copy(), t[b].detach().numpy().copy()))
+                zb = float(np.exp(float(s_prev[b, 2])))
+                history.append((self.dcfg.levels_px[lv], it, float(loss[b])))
+                poses.append((self.dcfg.levels_px[lv], it, q_prev[b].numpy().copy(),
+                               np.array([float(s_prev[b, 0]) * zb, float(s_prev[b, 1]) * zb, zb], dtype=np.float32)))
                 n_it += 1
                 if not active.any():
                     break
@@ -434,19 +471,23 @@ class CoarseToFineEstimator:
         return self._finish(q.detach(), s.detach(), levels[-1], targets, history, poses, done_iters)
 
     @torch.no_grad()
-    def _match_moments(self, q: torch.Tensor, s: torch.Tensor, lv: int, tgt: torch.Tensor) -> torch.Tensor:
+    def _match_moments(self, q: torch.Tensor, s: torch.Tensor, lv: int, target: Target) -> torch.Tensor:
         """``s`` (B, 3) = (x/z, y/z, log z) corrected so that G's silhouette area and centroid at level
-        ``lv`` match the target's (``tgt`` (C, N, N) one-hot); per hypothesis only where Eq. 1 drops."""
+        ``lv`` match the target's; per hypothesis only where Eq. 1 drops."""
         cam = self.dcfg.level_camera(lv)
 
         def render(s_):
+            """Eq. 1 (B,), G's image in its window, the target there and the window's corner."""
             z = torch.exp(s_[:, 2:3])
+            t = torch.cat([s_[:, :2] * z, z], dim=1)
+            (x0, y0, x1, y1), tgt = self._window(t, lv, target)
             with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
-                return self.G(q, torch.cat([s_[:, :2] * z, z], dim=1), lv).float()
+                pred = self.G(q, t, lv, (x0, y0, x1, y1)).float()
+            return eq1_loss(pred, tgt), pred, tgt, (x0, y0)
 
-        pred = render(s)
-        n = tgt.shape[-1]
-        v, u = torch.meshgrid(torch.arange(n, dtype=torch.float32), torch.arange(n, dtype=torch.float32), indexing="ij")
+        loss, pred, tgt, (x0, y0) = render(s)
+        h, w = tgt.shape[-2:]
+        v, u = torch.meshgrid(torch.arange(y0, y0 + h, dtype=torch.float32), torch.arange(x0, x0 + w, dtype=torch.float32), indexing="ij")
         fg_p, fg_t = 1.0 - pred[:, 0], 1.0 - tgt[0]
         a_p, a_t = fg_p.sum(dim=(1, 2)).clamp_min(1e-3), fg_t.sum().clamp_min(1e-3)
         cu_p, cv_p = (fg_p * u).sum(dim=(1, 2)) / a_p, (fg_p * v).sum(dim=(1, 2)) / a_p
@@ -457,7 +498,7 @@ class CoarseToFineEstimator:
         new[:, 2] = s[:, 2] - torch.log(k)
         new[:, 0] = s[:, 0] + (cu_t - (pu + (cu_p - pu) * k)) / cam.fx
         new[:, 1] = s[:, 1] + (cv_t - (pv + (cv_p - pv) * k)) / cam.fy
-        better = eq1_loss(render(new), tgt) < eq1_loss(pred, tgt)
+        better = render(new)[0] < loss
         return torch.where(better[:, None], new, s)
 
     def _prune(self, q, s, loss, keep):
@@ -477,16 +518,19 @@ class CoarseToFineEstimator:
         with torch.no_grad():
             z = torch.exp(s[:, 2:3])
             t = torch.cat([s[:, :2] * z, z], dim=1)
-            pred = self.G(q, t, lv)
-            loss = eq1_loss(pred, targets[lv][0])
-        return self._result(q, t, loss, pred, lv, targets, history, poses, done_iters)
+        return self._result(q, t, lv, targets[lv], history, poses, done_iters)
 
-    def _result(self, q, t, loss, pred, lv, targets, history, poses, done_iters) -> EstimateResult:
+    @torch.no_grad()
+    def _result(self, q, t, lv, target: Target, history, poses, done_iters) -> EstimateResult:
+        """The result of hypotheses ``(q, t)`` at level ``lv``: the lowest Eq. 1 wins."""
+        (x0, y0, x1, y1), tgt = self._window(t, lv, target)
+        pred = self.G(q, t, lv, (x0, y0, x1, y1))
+        loss = eq1_loss(pred, tgt)
         order = torch.argsort(loss).tolist()
         b = order[0]
         T = make_transform(quat_to_matrix(q[b].double()).numpy(), t[b].double().numpy())
         labels = pred[b].argmax(0).numpy()
-        sil, face = _ious(labels, targets[lv][1], self.num_classes)
+        sil, face = _ious(labels, target.labels[y0:y1, x0:x1], self.num_classes)
         confidence = float(np.clip(face, 0.0, 1.0))
         runner, runner_loss = None, None
         for i in order[1:]:
@@ -520,18 +564,19 @@ class CoarseToFineEstimator:
         t = torch.tensor(T0[:, :3, 3], dtype=torch.float32)
         lv0 = cfg.levels[0]
         with torch.no_grad():
-            b = int(torch.argmin(eq1_loss(self.G(q, t, lv0), targets[lv0][0])))
+            window, tgt = self._window(t, lv0, targets[lv0])
+            b = int(torch.argmin(eq1_loss(self.G(q, t, lv0, window), tgt)))
         q, t = q[b : b + 1].clone(), t[b : b + 1].clone()
         history, poses, done_iters = [], [], {}
         for lv in cfg.levels:
-            tgt, _ = targets[lv]
             frozen_q = torch.zeros(4, dtype=torch.bool)
             frozen_t = torch.zeros(3, dtype=torch.bool)
             n_it = 0
             for it in range(cfg.max_iters[lv]):
                 q.requires_grad_(True)
                 t.requires_grad_(True)
-                loss = eq1_loss(self.G(q, t, lv), tgt)
+                window, tgt = self._window(t, lv, targets[lv])
+                loss = eq1_loss(self.G(q, t, lv, window), tgt)
                 gq, gt = torch.autograd.grad(loss.sum(), (q, t))  # Eq. 2
                 with torch.no_grad():
                     q, t, fq, ft = paper_update(q, t, gq, gt, lv, float(loss), frozen_q[None], frozen_t[None])  # Eq. 3
@@ -542,11 +587,7 @@ class CoarseToFineEstimator:
                 if bool(frozen_q.all() and frozen_t.all()):
                     break
             done_iters[self.dcfg.levels_px[lv]] = n_it
-        lv = cfg.levels[-1]
-        with torch.no_grad():
-            pred = self.G(q, t, lv)
-            loss = eq1_loss(pred, targets[lv][0])
-        return self._result(q, t, loss, pred, lv, targets, history, poses, done_iters)
+        return self._result(q.detach(), t.detach(), cfg.levels[-1], targets[cfg.levels[-1]], history, poses, done_iters)
 
 
 def paper_update(q, t, grad_q, grad_t, level: int, loss: float, frozen_q, frozen_t):

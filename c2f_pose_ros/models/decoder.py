@@ -204,6 +204,13 @@ class PaperDecoder(nn.Module):
 
 CROP_SUPERSAMPLE = 2  # the exact generator's crops (codebook) are rendered at 2x and area-pooled
 
+# Learned levels below this size are the next finer crop warped at 2x and area-pooled; from it up,
+# a level's own crop is warped directly. Held-out face IoU at 160 px (48 poses): sandwich 0.947 vs
+# 0.945 own crop, lunchbox 0.902 vs 0.902, at about half the cost (the 160 px level then runs the
+# network to the 96/64 px crop instead of the 192/128 px one); at 20/40/80 px the own crop loses
+# 0.07/0.03/0.01 (sandwich), so they keep the finer one.
+FINER_CROP_BELOW_PX = 160
+
 
 class PoseDecoder(nn.Module):
     """G(q, t): the paper's interface over either architecture.
@@ -238,6 +245,8 @@ class PoseDecoder(nn.Module):
         # The exact generator renders the levels below the top at 2x and area-pools them, so its
         # output is close to the area-downsampled label image the targets are, not point samples
         # (sandwich, face IoU at 20/40/80 px: 0.37/0.67/0.86 point-sampled, 0.87/0.95/0.97 at 2x).
+        if cfg.architecture == "exact":  # the exact footprint's sphere: every vertex of both meshes
+            self._radius_m = float(max(net.vertices.norm(dim=-1).max() for net in (self.net, self.net_coarse)))
         top = cfg.levels_px[-1]
         self._supersample = [2 if 2 * n <= top else 1 for n in cfg.levels_px]
         self._fine_cams = [cfg.native_camera.square_view(n * k) for n, k in zip(cfg.levels_px, self._supersample)]
@@ -251,25 +260,83 @@ class PoseDecoder(nn.Module):
             self._product = load_product(self.cfg.product)
         return self._product
 
-    def forward(self, q: torch.Tensor, t: torch.Tensor, level: int) -> torch.Tensor:
+    def forward(self, q: torch.Tensor, t: torch.Tensor, level: int, window: tuple[int, int, int, int] | None = None) -> torch.Tensor:
+        """(B, C, N, N) class probabilities of level ``level``; with ``window = (x0, y0, x1, y1)`` (pixels of
+        that level, half-open) only that part of the image, (B, C, y1 - y0, x1 - x0), computed alone
+        (the estimator's window around the product: :meth:`footprint`)."""
         if q.ndim != 2 or q.shape[-1] != 4 or t.shape != (q.shape[0], 3):
             raise ValueError(f"q must be (B, 4) and t (B, 3), got {tuple(q.shape)} and {tuple(t.shape)}")
+        n = self.cfg.levels_px[level]
+        x0, y0, x1, y1 = window if window is not None else (0, 0, n, n)
+        if not (0 <= x0 < x1 <= n and 0 <= y0 < y1 <= n):
+            raise ValueError(f"window {window} is not a non-empty box inside the {n} px level")
+
+        def part(cam: PinholeCamera, k: int) -> PinholeCamera:  # the window of a camera k times the level's size
+            return cam if window is None else cam.cropped(k * x0, k * y0, k * (x1 - x0), k * (y1 - y0))
+
         if self.cfg.architecture == "exact":
             cam = self._fine_cams[level]
             net = self.net_coarse if cam.width <= 80 else self.net
-            with torch.autocast(q.device.type, enabled=False):  # vertex positions need float32
-                img = net(q.float(), t.float(), cam)
             k = self._supersample[level]
+            with torch.autocast(q.device.type, enabled=False):  # vertex positions need float32
+                img = net(q.float(), t.float(), part(cam, k))
             return F.avg_pool2d(img, k) if k > 1 else img
         if self.cfg.architecture == "paper":
-            return torch.softmax(self.net(q, t, max_level=level)[level].float(), dim=1)
+            return torch.softmax(self.net(q, t, max_level=level)[level].float(), dim=1)[..., y0:y1, x0:x1]
         R = quat_to_matrix(q)
         R_allo = allocentric(R, t)
-        # Below the top level, warp the next finer crop at twice the size and area-pool: the
+        # Below FINER_CROP_BELOW_PX, warp the next finer crop at twice the size and area-pool: the
         # output is then the area-downsampled label image, as the paper's targets are.
-        src = min(level + 1, len(self._cams) - 1)
-        img = warp_crops(self.crops(R_allo, t.norm(dim=-1), src), t, self._cams[src], self.cfg.diameter_m, self.cfg.fill)
-        return F.avg_pool2d(img, 2) if src != level else img
+        src = self.source_level(level)
+        k = 2 if src != level else 1
+        img = warp_crops(self.crops(R_allo, t.norm(dim=-1), src), t, part(self._cams[src], k), self.cfg.diameter_m, self.cfg.fill)
+        return F.avg_pool2d(img, 2) if k > 1 else img
+
+    def source_level(self, level: int) -> int:
+        """The level whose crop the learned decoder warps (at twice the size when it is the next finer
+        one) to make level ``level``'s image."""
+        fine = self.cfg.levels_px[level] < FINER_CROP_BELOW_PX and level + 1 < len(self._cams)
+        return level + 1 if fine else level
+
+    @torch.no_grad()
+    def footprint(self, t: torch.Tensor, level: int) -> tuple[int, int, int, int]:
+        """``(x0, y0, x1, y1)``: the pixel box of level ``level`` (half-open, clipped to the image) outside
+        which G(q, t) is exactly background, for every rotation and each of the centres ``t`` (B, 3) metres.
+
+        Eq. 1 skips background/background pixels, so the loss over this box and the target's
+        foreground is the full image's loss, at the cost of the box alone. The bound is a sphere
+        around ``t`` whose tangent cone holds everything G can draw: the crop's square (one crop
+        pixel grown for the bilinear sampling) for the crop architecture, the mesh (plus the soft
+        rasteriser's margin) for the exact one; the paper architecture's output has no bound (the
+        whole image). The sphere's box in the image is exact: its extreme columns (rows) are the
+        planes through the camera's y (x) axis tangent to it.
+        """
+        n = self.cfg.levels_px[level]
+        if self.cfg.architecture == "paper":
+            return 0, 0, n, n
+        t = t.detach().double().reshape(-1, 3)
+        dist = t.norm(dim=-1).clamp_min(1e-6)
+        if self.cfg.architecture == "crop":
+            S = self.cfg.crop_px[self.source_level(level)]
+            tan_a = 2**0.5 * (S + 1) * self.cfg.diameter_m / (2 * self.cfg.fill * S * dist)  # the crop square's corner
+            radius = dist * torch.sin(torch.atan(tan_a))
+            margin = 1
+        else:
+            radius = torch.full_like(dist, self._radius_m)
+            margin = 1 + self.net.config.margin_px
+        cam = self._cams[level]
+        box = []
+        for axis, f, c in ((0, cam.fx, cam.cx), (1, cam.fy, cam.cy)):
+            lateral, z = t[:, axis], t[:, 2]
+            reach = torch.hypot(lateral, z)
+            half = torch.asin((radius / reach).clamp_max(1.0))
+            lo_a, hi_a = torch.atan2(lateral, z) - half, torch.atan2(lateral, z) + half
+            if bool((radius >= reach).any() or (lo_a <= -torch.pi / 2).any() or (hi_a >= torch.pi / 2).any()):
+                return 0, 0, n, n  # a centre at or behind the camera plane: no bound
+            box.append((int(torch.floor(f * torch.tan(lo_a).min() + c)) - margin, int(torch.ceil(f * torch.tan(hi_a).max() + c)) + margin + 1))
+        (u0, u1), (v0, v1) = box
+        x0, y0, x1, y1 = max(u0, 0), max(v0, 0), min(u1, n), min(v1, n)
+        return (x0, y0, x1, y1) if x0 < x1 and y0 < y1 else (0, 0, 1, 1)  # off the image: one (background) pixel
 
     def crops(self, R_allo: torch.Tensor, distance_m: torch.Tensor, level: int) -> torch.Tensor:
         """(B, C, S, S) class probabilities of the object-centred crop of ``level`` (S = ``crop_px[level]``).
