@@ -230,6 +230,9 @@ class CoarseToFineEstimator:
         self._bf16 = use_bf16(config.bf16)  # resolved once: only where the CPU has bf16 instructions
         use_codebook = config.preset == "ours" and config.codebook_size and decoder.cfg.architecture != "paper"
         self._codebook = self._build_codebook() if use_codebook else None
+        # The first torch.optim.Adam of a process imports torch._dynamo (3 s on this CPU): here, not in
+        # the first estimate a pose node answers.
+        torch.optim.Adam([torch.zeros(1, requires_grad=True)])
 
     @torch.inference_mode()
     def _build_codebook(self) -> tuple[torch.Tensor, torch.Tensor]:

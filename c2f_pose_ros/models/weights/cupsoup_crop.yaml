@@ -10,13 +10,14 @@ decoder:
   distance_range_m: [0.36, 0.58]
   channels: [256, 128, 96, 64, 32, 16]
   fc_dim: 512
-train: {batch: 16, lr: 0.001, weight_decay: 1.0e-05, optimizer: adamw, momentum: 0.9, ce_weight: 0.1,
+train: {batch: 16, lr: 0.0003, weight_decay: 1.0e-05, optimizer: adamw, momentum: 0.9, ce_weight: 0.1,
   bf16: true, seed: 0, eval_every_s: 300.0, checkpoint_every_s: 120.0, eval_poses: 48, lr_schedule: cosine,
   lr_final: 5.0e-05, workers: 0}
-step: 1448
-train_time_s: 3176.6
+step: 2040
+train_time_s: 4643.4
 commands: [c2f_train_decoder --product cupsoup --out /work/main/runs/cupsoup_crop --budget-min 55 --eval-every-s
-    300 --threads 1]
+    300 --threads 1, c2f_train_decoder --product cupsoup --out runs/cupsoup_crop2 --resume runs/cupsoup_crop.pt
+    --budget-min 25 --lr 3e-4 --threads 1]
 history:
 - step: 172
   train_time_s: 301.6
@@ -106,3 +107,43 @@ history:
   - {level_px: 80, silhouette_iou: 0.9836420969649192, face_iou: 0.9388301781689913}
   - {level_px: 160, silhouette_iou: 0.9811244189764148, face_iou: 0.933755915256589}
   - {level_px: 320, silhouette_iou: 0.98565123439786, face_iou: 0.9427820104689523}
+- step: 1572
+  train_time_s: 3477.4
+  eval:
+  - {level_px: 20, silhouette_iou: 0.9730392156862745, face_iou: 0.9213971550227843}
+  - {level_px: 40, silhouette_iou: 0.979535068547586, face_iou: 0.926302594709577}
+  - {level_px: 80, silhouette_iou: 0.9815670467951239, face_iou: 0.9151897116200409}
+  - {level_px: 160, silhouette_iou: 0.9780687237198583, face_iou: 0.9103284398233981}
+  - {level_px: 320, silhouette_iou: 0.9819734895285163, face_iou: 0.9144444678922659}
+- step: 1697
+  train_time_s: 3777.6
+  eval:
+  - {level_px: 20, silhouette_iou: 0.9778688524590164, face_iou: 0.9334762754118154}
+  - {level_px: 40, silhouette_iou: 0.9832535885167464, face_iou: 0.9421375090091981}
+  - {level_px: 80, silhouette_iou: 0.9841700364927508, face_iou: 0.9290374175593081}
+  - {level_px: 160, silhouette_iou: 0.9811580825795335, face_iou: 0.9269389850748505}
+  - {level_px: 320, silhouette_iou: 0.9843470222918727, face_iou: 0.9294281048799706}
+- step: 1817
+  train_time_s: 4078.9
+  eval:
+  - {level_px: 20, silhouette_iou: 0.980327868852459, face_iou: 0.9432005931574122}
+  - {level_px: 40, silhouette_iou: 0.9852442671984047, face_iou: 0.9528359940263084}
+  - {level_px: 80, silhouette_iou: 0.9855880756132471, face_iou: 0.9452127001018918}
+  - {level_px: 160, silhouette_iou: 0.9837345237508015, face_iou: 0.9362021456229995}
+  - {level_px: 320, silhouette_iou: 0.9862435808998237, face_iou: 0.9439863997720496}
+- step: 1936
+  train_time_s: 4380.1
+  eval:
+  - {level_px: 20, silhouette_iou: 0.9811320754716981, face_iou: 0.9451411122066746}
+  - {level_px: 40, silhouette_iou: 0.9846399361659685, face_iou: 0.9452459102274994}
+  - {level_px: 80, silhouette_iou: 0.9854850654159467, face_iou: 0.9468059654477319}
+  - {level_px: 160, silhouette_iou: 0.9838576414152002, face_iou: 0.9422933159943051}
+  - {level_px: 320, silhouette_iou: 0.9869753802170566, face_iou: 0.9468467921408301}
+- step: 2040
+  train_time_s: 4643.4
+  eval:
+  - {level_px: 20, silhouette_iou: 0.9811475409836066, face_iou: 0.9479489282371892}
+  - {level_px: 40, silhouette_iou: 0.985839648982848, face_iou: 0.951257836321747}
+  - {level_px: 80, silhouette_iou: 0.9859467455621301, face_iou: 0.9482940841068243}
+  - {level_px: 160, silhouette_iou: 0.9831785828633353, face_iou: 0.9422253085462899}
+  - {level_px: 320, silhouette_iou: 0.9876438005965061, face_iou: 0.9518851081800158}
