@@ -434,10 +434,13 @@ class CoarseToFineEstimator:
             best = torch.full((q.shape[0],), float("inf"))
             stall = torch.zeros(q.shape[0], dtype=torch.long)
             loss = torch.full((q.shape[0],), float("inf"))  # each hypothesis's Eq. 1 at its current pose
+            render = active.clone()
             n_it = 0
             for it in range(iters[lv]):
-                # Only the hypotheses still running are rendered (a stopped one keeps its pose and loss).
-                idx = torch.nonzero(active).squeeze(1)
+                # Rendered: the hypotheses still running, and those that stopped at the last iteration
+                # (once more, for the loss at the pose their last step left them at); the others
+                # keep their pose and loss.
+                idx = torch.nonzero(render).squeeze(1)
                 z = torch.exp(s[idx, 2:3])
                 t = torch.cat([s[idx, :2] * z, z], dim=1)
                 window, tgt = self._window(t, lv, targets[lv])
@@ -450,18 +453,17 @@ class CoarseToFineEstimator:
                     q_prev, s_prev = q.detach().clone(), s.detach().clone()
                 opt.step()
                 with torch.no_grad():
+                    q[~active] = q_prev[~active]
+                    s[~active] = s_prev[~active]
+                    q.copy_(quat_normalize(q))
                     run_loss = run_loss.detach()
                     loss[idx] = run_loss
-                    # Each start stops on its own: no relative improvement of its loss for `patience` iterations;
-                    # it stops at the pose its last loss was computed at, so that loss stays its own.
+                    # Each start stops on its own: no relative improvement of its loss for `patience` iterations.
                     improved = run_loss < best[idx] * (1.0 - cfg.rel_tol)
                     best[idx] = torch.minimum(best[idx], run_loss)
                     stall[idx] = torch.where(improved, torch.zeros_like(stall[idx]), stall[idx] + 1)
-                    active[idx] = stall[idx] < cfg.patience
-                    hold = ~active
-                    q[hold] = q_prev[hold]
-                    s[hold] = s_prev[hold]
-                    q.copy_(quat_normalize(q))
+                    render = active.clone()
+                    active &= stall < cfg.patience
                 b = int(torch.argmin(loss))
                 zb = float(np.exp(float(s_prev[b, 2])))
                 history.append((self.dcfg.levels_px[lv], it, float(loss[b])))
