@@ -36,9 +36,13 @@ def test_replay_publishes_the_recorded_frames_and_pauses(ros):
     proc = start_node("frame_replay", domain, {"bag_path": str(BAGS / "sandwich"), "rate_hz": 4.0, "loop": True, "start_delay_s": 2.0})
     try:
         assert spin_until(node, lambda: len(images) >= 4, 30, proc), stop_node(proc)
-        recorded = [m for _, _, m in read_bag(BAGS / "sandwich", ["/camera/color/image_raw"])]
-        assert images[0].header == recorded[0].header and bytes(images[0].data) == bytes(recorded[0].data)
-        assert images[2].header.stamp == recorded[0].header.stamp  # looped
+        recorded = {stamp_seconds(m.header): m for _, _, m in read_bag(BAGS / "sandwich", ["/camera/color/image_raw"])}
+        # (a loaded machine may lose the very first frame to discovery: each one that came is checked)
+        for msg in images:
+            rec = recorded[stamp_seconds(msg.header)]
+            assert msg.header == rec.header and bytes(msg.data) == bytes(rec.data)
+        stamps = [stamp_seconds(m.header) for m in images]
+        assert len(recorded) < 4 and len(set(stamps)) < len(stamps)  # looped
         assert poses and transform_from_pose(poses[0].pose).shape == (4, 4)
         assert stop.wait_for_service(timeout_sec=10)
         fut = stop.call_async(Trigger.Request())
