@@ -304,9 +304,12 @@ class CoarseToFineEstimator:
             )
         return square_view_image(mask.astype(np.uint8), top, "nearest")
 
-    def _targets(self, target320: np.ndarray) -> dict[int, Target]:
+    def _targets(self, target320: np.ndarray, levels=None) -> dict[int, Target]:
+        """The destination image at ``levels`` (default: every level an estimate may use)."""
         out = {}
-        for lv in sorted(set(self.cfg.levels) | set(self.cfg.track_levels) | {self.cfg.codebook_level}):
+        if levels is None:
+            levels = set(self.cfg.levels) | set(self.cfg.track_levels) | {self.cfg.codebook_level}
+        for lv in sorted(set(levels)):
             lab = downsample_labels(target320, self.num_classes, self.dcfg.levels_px[lv])
             v, u = np.nonzero(lab)
             box = (int(u.min()), int(v.min()), int(u.max()) + 1, int(v.max()) + 1) if len(u) else None
@@ -360,13 +363,13 @@ class CoarseToFineEstimator:
         if n_fg < self.cfg.min_mask_px:
             return EstimateResult(np.eye(4), float("inf"), 0.0, 0.0, 0.0, True, f"mask has {n_fg} px (< {self.cfg.min_mask_px})",
                                   has_pose=False, time_s=time.perf_counter() - t0)
-        targets = self._targets(target320)
+        warm = None if self.cfg.preset == "paper" else init if init is not None else self._last if track else None
+        # A tracking update needs the destination image at its levels only (the others cost ~40 ms).
+        targets = self._targets(target320, self.cfg.track_levels if warm is not None else None)
         if self.cfg.preset == "paper":
             res = self._estimate_paper(targets, target320)
-        elif init is not None:
-            res = self._estimate_ours(targets, target320, warm=np.asarray(init, dtype=np.float64))
-        elif track and self._last is not None:
-            res = self._estimate_ours(targets, target320, warm=self._last)
+        elif warm is not None:
+            res = self._estimate_ours(targets, target320, warm=np.asarray(warm, dtype=np.float64))
         else:
             res = self._estimate_ours(targets, target320)
             for attempt in range(1, self.cfg.retries + 1):
