@@ -258,17 +258,15 @@ class CoarseToFineEstimator:
 
         R_allo, crops = self._codebook
         lv = self.cfg.codebook_level
-        src = self.G.source_level(lv)
-        k = 2 if src != lv else 1
         t = torch.tensor(t_init[None], dtype=torch.float32)
-        (x0, y0, x1, y1), target = self._window(t, lv, targets[lv])
-        cam = self.dcfg.level_camera(src).cropped(k * x0, k * y0, k * (x1 - x0), k * (y1 - y0))
+        window, target = self._window(t, lv, targets[lv])
+        src, cam = self.G.source(lv, window)
         losses = []
         for i in range(0, len(crops), 250):
             c = crops[i : i + 250].float()
             img = warp_crops(c, t.expand(len(c), 3), cam, self.dcfg.diameter_m, self.dcfg.fill)
-            if k > 1:
-                img = torch.nn.functional.avg_pool2d(img, k)
+            if src != lv:
+                img = torch.nn.functional.avg_pool2d(img, 2)
             losses.append(eq1_loss(img, target))
         loss = torch.cat(losses)
         R = (ray_rotation(t) @ R_allo).double().numpy()

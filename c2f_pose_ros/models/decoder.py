@@ -270,16 +270,14 @@ class PoseDecoder(nn.Module):
         x0, y0, x1, y1 = window if window is not None else (0, 0, n, n)
         if not (0 <= x0 < x1 <= n and 0 <= y0 < y1 <= n):
             raise ValueError(f"window {window} is not a non-empty box inside the {n} px level")
-
-        def part(cam: PinholeCamera, k: int) -> PinholeCamera:  # the window of a camera k times the level's size
-            return cam if window is None else cam.cropped(k * x0, k * y0, k * (x1 - x0), k * (y1 - y0))
-
         if self.cfg.architecture == "exact":
             cam = self._fine_cams[level]
             net = self.net_coarse if cam.width <= 80 else self.net
             k = self._supersample[level]
+            if window is not None:  # that window of the level, at the supersampled scale
+                cam = cam.cropped(k * x0, k * y0, k * (x1 - x0), k * (y1 - y0))
             with torch.autocast(q.device.type, enabled=False):  # vertex positions need float32
-                img = net(q.float(), t.float(), part(cam, k))
+                img = net(q.float(), t.float(), cam)
             return F.avg_pool2d(img, k) if k > 1 else img
         if self.cfg.architecture == "paper":
             return torch.softmax(self.net(q, t, max_level=level)[level].float(), dim=1)[..., y0:y1, x0:x1]
@@ -287,16 +285,27 @@ class PoseDecoder(nn.Module):
         R_allo = allocentric(R, t)
         # Below FINER_CROP_BELOW_PX, warp the next finer crop at twice the size and area-pool: the
         # output is then the area-downsampled label image, as the paper's targets are.
-        src = self.source_level(level)
-        k = 2 if src != level else 1
-        img = warp_crops(self.crops(R_allo, t.norm(dim=-1), src), t, part(self._cams[src], k), self.cfg.diameter_m, self.cfg.fill)
-        return F.avg_pool2d(img, 2) if k > 1 else img
+        src, cam = self.source(level, window)
+        img = warp_crops(self.crops(R_allo, t.norm(dim=-1), src), t, cam, self.cfg.diameter_m, self.cfg.fill)
+        return F.avg_pool2d(img, 2) if src != level else img
 
     def source_level(self, level: int) -> int:
         """The level whose crop the learned decoder warps (at twice the size when it is the next finer
         one) to make level ``level``'s image."""
         fine = self.cfg.levels_px[level] < FINER_CROP_BELOW_PX and level + 1 < len(self._cams)
         return level + 1 if fine else level
+
+    def source(self, level: int, window: tuple[int, int, int, int] | None = None) -> tuple[int, PinholeCamera]:
+        """``(source level, camera)``: the crop level warped for level ``level`` and the camera it is warped
+        into (the source level's square view; with ``window``, that window of level ``level`` at the
+        source's scale). Area-pooling by 2 when the source is finer gives the level's image."""
+        src = self.source_level(level)
+        cam = self._cams[src]
+        if window is None:
+            return src, cam
+        k = 2 if src != level else 1
+        x0, y0, x1, y1 = window
+        return src, cam.cropped(k * x0, k * y0, k * (x1 - x0), k * (y1 - y0))
 
     @torch.no_grad()
     def footprint(self, t: torch.Tensor, level: int) -> tuple[int, int, int, int]:
