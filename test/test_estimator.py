@@ -6,7 +6,7 @@ import torch
 
 from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat, quat_to_matrix, rotation_about
 from c2f_pose_ros.core.metrics import per_axis_errors, rotation_error_deg
-from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig, _flipped
+from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig, _flipped, pose_confidence
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR
 from c2f_pose_ros.models.decoder_training import load_decoder
 from c2f_pose_ros.products import load_product
@@ -81,6 +81,22 @@ def test_empty_mask_fails_cleanly(decoder, native_camera):
     est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0))
     res = est.estimate(np.zeros((480, 640), np.uint8), native_camera)
     assert res.failed and res.confidence == 0.0 and "mask" in res.reason
+
+
+def test_confidence_ignores_faces_seen_edge_on_and_drops_on_a_swapped_face():
+    """A face seen edge-on (a 1 px strip) is off by a pixel even at the true pose: it must not drag the
+    confidence down, while the big faces' classes swapped (a flip) must."""
+    target = np.zeros((100, 100), np.uint8)
+    target[20:60, 20:80] = 1  # lid, 2400 px
+    target[60:80, 20:80] = 2  # long side, 1200 px
+    target[80, 20:70] = 3  # short side edge-on, 50 px: with its 1 px offset, a 100 px union, under 3% of the product
+    pred = target.copy()
+    pred[80, 20:70], pred[81, 20:70] = 0, 3  # the strip one pixel off: its IoU is 0
+    assert pose_confidence(pred, target, 4) == pytest.approx(1.0)
+    swapped = pred.copy()
+    swapped[target == 1], swapped[target == 2] = 2, 1
+    assert pose_confidence(swapped, target, 4) < 0.3
+    assert pose_confidence(np.zeros_like(target), target, 4) == 0.0
 
 
 def test_another_products_mask_gives_low_confidence(decoder, native_camera):

@@ -136,7 +136,8 @@ class EstimateResult:
         loss: final Eq. 1 value at the finest level used.
         iou: silhouette IoU of argmax G vs the destination image at that level.
         face_iou: mean face-class IoU at that level.
-        confidence: in [0, 1]; low means "do not trust".
+        confidence: in [0, 1]; low means "do not trust": the mean face-class IoU over the faces that
+            are more than slivers (:func:`pose_confidence`).
         failed: True when no reliable pose came out (no pose, or confidence < ``confidence_min``).
         reason: why it failed ("" if not).
         has_pose: False when no pose was computed at all (e.g. an empty mask); ``T_cam_obj`` is then
@@ -199,6 +200,37 @@ def _ious(pred_labels: np.ndarray, target_labels: np.ndarray, num_classes: int) 
     from c2f_pose_ros.models.decoder_training import iou_scores
 
     return iou_scores(pred_labels[None], target_labels[None], num_classes)
+
+
+# A face class counts in the confidence when its union covers at least this share of the product's
+# pixels (and CONFIDENCE_MIN_PX): a face seen edge-on is a sliver a few pixels wide whose IoU is noise
+# even at the true pose (lunchbox sides 9 px at 160 px: IoU 0-0.3 at the truth).
+CONFIDENCE_MIN_SHARE = 0.03
+CONFIDENCE_MIN_PX = 10
+
+
+def pose_confidence(pred_labels: np.ndarray, target_labels: np.ndarray, num_classes: int) -> float:
+    """Mean IoU over the face classes that are more than slivers (see ``CONFIDENCE_MIN_SHARE``).
+
+    Measured on 25 ground-truth frames per product at the true pose and at the best of 15 face flips
+    (180/+-120/+-90 deg about each axis), argmax G at 320 px: mean over all classes puts 8 of 100
+    true poses under 0.6 (lunchbox 5, its minimum 0.50) and 1 flip over it; this puts no true pose
+    under 0.73 and 2 flips over 0.6 (one sandwich view where the flip is a symmetry of what is seen, one
+    rice-ball view where only slivers tell a 120 deg turn); all classes pooled (sum I / sum U) passed
+    13 rice-ball flips, whose big front/back triangles match.
+
+    Args:
+        pred_labels, target_labels: (H, W) class ids (0 = background).
+    """
+    fg = int(np.logical_or(pred_labels > 0, target_labels > 0).sum())
+    floor = max(CONFIDENCE_MIN_PX, CONFIDENCE_MIN_SHARE * fg)
+    ious = []
+    for c in range(1, num_classes):
+        p, t = pred_labels == c, target_labels == c
+        union = int(np.logical_or(p, t).sum())
+        if union >= floor:
+            ious.append(np.logical_and(p, t).sum() / union)
+    return float(np.mean(ious)) if ious else 0.0
 
 
 _FLIPS = [rotation_about(axis, np.radians(a)) for a in (180.0, 120.0, -120.0, 90.0, -90.0) for axis in np.eye(3)]
@@ -537,7 +569,7 @@ class CoarseToFineEstimator:
         T = make_transform(quat_to_matrix(q[b].double()).numpy(), t[b].double().numpy())
         labels = pred[b].argmax(0).numpy()
         sil, face = _ious(labels, target.labels[y0:y1, x0:x1], self.num_classes)
-        confidence = float(np.clip(face, 0.0, 1.0))
+        confidence = pose_confidence(labels, target.labels[y0:y1, x0:x1], self.num_classes)
         runner, runner_loss = None, None
         for i in order[1:]:
             Ti = make_transform(quat_to_matrix(q[i].double()).numpy(), t[i].double().numpy())
