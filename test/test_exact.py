@@ -9,7 +9,7 @@ from c2f_pose_ros.core.geometry import matrix_to_quat
 from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.estimation.estimator import eq1_loss
 from c2f_pose_ros.models.decoder import downsample_labels, exact_decoder
-from c2f_pose_ros.models.exact import SoftRasterizer
+from c2f_pose_ros.models.exact import SoftRasterizer, decimated
 from c2f_pose_ros.products import SHIPPED, load_product
 from c2f_pose_ros.rendering.raycast import LabelRenderer, one_hot
 
@@ -29,26 +29,37 @@ def test_hard_limit_is_the_ray_cast(name):
     ref = np.stack([LabelRenderer(p).render_labels(Ti, cam) for Ti in T])
     seen = (ref > 0) | (hard > 0)
     agree = (hard[seen] == ref[seen]).mean()
-    # Exact for meshes under the decimation limit; the cup soup (576 faces) is decimated to 300.
-    assert agree > (0.999 if len(p.mesh.faces) <= sr.config.max_faces else 0.97), agree
+    # Exact where the mesh is kept whole (every shipped product: decimating the cup soup moved its borders).
+    assert agree > (0.999 if len(sr.faces) == len(p.mesh.faces) else 0.97), agree
 
 
 @pytest.mark.parametrize("name", SHIPPED)
-def test_decimation_keeps_every_class(name):
-    """Quadric decimation does not see class borders: at 64 triangles the cup soup's lid mark vanished.
-    The budget grows until every class keeps its area within 10%."""
-    import trimesh
-
-    from c2f_pose_ros.models.exact import decimated
+def test_decimation_keeps_the_labels_it_shows(name):
+    """Quadric decimation does not see class borders: at 64 triangles the cup soup's lid mark vanished and
+    at 300 its label / back-panel borders moved (2% of its pixels mislabelled). The budget grows until
+    the decimated mesh's label images match the full mesh's on 99% of the product's pixels."""
+    from c2f_pose_ros.models.exact import label_views
 
     p = load_product(name)
-    area = np.bincount(p.face_labels, weights=p.mesh.area_faces)
+    reference = label_views(p.mesh.vertices, p.mesh.faces, p.face_labels)
     for budget in (64, 300):
         v, f, c = decimated(p.mesh.vertices, p.mesh.faces, p.face_labels, budget)
-        kept = np.bincount(c, weights=trimesh.Trimesh(v, f, process=False).area_faces, minlength=len(area))
-        np.testing.assert_allclose(kept[1:], area[1:], rtol=0.1)
+        views = label_views(v, f, c)
+        assert np.count_nonzero(views != reference) <= 0.01 * np.logical_or(views > 0, reference > 0).sum()
+        np.testing.assert_array_equal(np.unique(c), np.unique(p.face_labels))
     G = exact_decoder(p)
-    assert len(G.net_coarse.faces) <= len(G.net.faces) <= 300
+    assert len(G.net_coarse.faces) <= len(G.net.faces) <= len(p.mesh.faces)
+
+
+def test_decimation_of_a_finely_tessellated_box_is_large():
+    """A planar box subdivided into 768 triangles, one class per side: decimation keeps its labels and
+    takes it far under the budget's doubling (the criterion does not undo decimation where it is free)."""
+    import trimesh
+
+    box = trimesh.creation.box((0.2, 0.15, 0.07)).subdivide().subdivide().subdivide()
+    classes = np.argmax(np.abs(box.face_normals), axis=1) * 2 + (box.face_normals.sum(1) > 0) + 1
+    v, f, c = decimated(box.vertices, box.faces, classes, 64)
+    assert len(f) <= 64 and set(np.unique(c)) == set(np.unique(classes))
 
 
 def test_soft_output_is_a_probability_image_close_to_the_ray_cast():

@@ -233,7 +233,7 @@ class PoseDecoder(nn.Module):
             self.net = SoftRasterizer(p.mesh.vertices, p.mesh.faces, p.face_labels, cfg.num_classes)
             # A coarser mesh for renders up to 80 px, where 300 triangles are mostly sub-pixel (the 4-class cup
             # soup, 20 px, 12 hypotheses: 232 -> 41 ms); the same mesh when it is small already, or when
-            # fewer triangles would lose a class (the 6-class cup soup's lid mark: decimated()).
+            # fewer triangles would show its labels wrong (the 6-class cup soup's borders: decimated()).
             coarse = SoftRasterConfig(max_faces=64)
             self.net_coarse = self.net
             if len(p.mesh.faces) > coarse.max_faces:

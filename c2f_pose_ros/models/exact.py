@@ -47,7 +47,7 @@ class SoftRasterConfig:
         outside_decay: extra quadratic fall-off of a triangle's depth weight outside it, in
             (distance / softness)^2, so that depth only decides between covering triangles.
         max_faces: decimate meshes with more triangles than this, to about this many (more
-            where a class would lose over 10% of its area: :func:`decimated`).
+            where the decimated mesh would show over 1% of the labels wrong: :func:`decimated`).
         margin_px: pixels rasterised around the projected box.
         tile_px: with more than ``dense_max_faces`` visible triangles, the box is cut into tiles
             of this side and each tile is shaded only by the triangles near it.
@@ -62,14 +62,49 @@ class SoftRasterConfig:
     dense_max_faces: int = 32
 
 
-def decimated(vertices: np.ndarray, faces: np.ndarray, face_classes: np.ndarray, max_faces: int, area_tol: float = 0.1):
-    """``(vertices, faces, face_classes)`` with about ``max_faces`` triangles, every class kept.
+# The labels a decimated mesh may get wrong, as a share of the product's pixels over DECIMATION_VIEWS
+# seeded views at DECIMATION_VIEW_PX (measured, 24 views at 160 px: the 6-class cup soup 2.1% at 300
+# triangles, 1.5% at 450, its label / back-panel borders moved; a scan-noisy planar carton 0.3-0.4% at
+# any budget from 64 up, the noise floor of the check itself).
+DECIMATION_MISMATCH_TOL = 0.01
+DECIMATION_VIEWS = 24
+DECIMATION_VIEW_PX = 160
+
+
+def label_views(vertices: np.ndarray, faces: np.ndarray, face_classes: np.ndarray, n: int = DECIMATION_VIEWS,
+                px: int = DECIMATION_VIEW_PX, seed: int = 0) -> np.ndarray:
+    """(n, px, px) ray-cast class ids of a labelled mesh seen from ``n`` seeded directions, filling ~80%
+    of the image (the same views for any mesh of the same size and centre)."""
+    import trimesh
+
+    from c2f_pose_ros.core.geometry import make_transform, random_rotations
+    from c2f_pose_ros.rendering.raycast import MeshRaycaster
+
+    mesh = trimesh.Trimesh(vertices, faces, process=False)
+    centre = (np.asarray(vertices).min(0) + np.asarray(vertices).max(0)) / 2
+    radius = float(np.linalg.norm(np.asarray(vertices) - centre, axis=1).max())
+    z = 0.45
+    f = 0.4 * px * z / radius
+    cam = PinholeCamera(px, px, f, f, px / 2, px / 2)
+    caster = MeshRaycaster(mesh)
+    classes = np.asarray(face_classes)
+    out = np.zeros((n, px, px), np.int64)
+    for i, R in enumerate(random_rotations(n, np.random.default_rng(seed))):
+        hits = caster.cast(make_transform(R, np.array([0.0, 0.0, z]) - R @ centre), cam)
+        out[i][hits.mask] = classes[hits.face[hits.mask]]
+    return out
+
+
+def decimated(vertices: np.ndarray, faces: np.ndarray, face_classes: np.ndarray, max_faces: int,
+              tol: float = DECIMATION_MISMATCH_TOL):
+    """``(vertices, faces, face_classes)`` with about ``max_faces`` triangles and the labels it shows kept.
 
     Quadric decimation (trimesh / fast-simplification); each new face takes the class of the
-    original face nearest to its centroid. Decimation does not see class borders, so a small
-    class can shrink or vanish (the cup soup's lid mark, 2% of its surface, has no triangle left
-    at 64): the budget is doubled until every class keeps its area within ``area_tol`` (relative),
-    up to the full mesh.
+    original face nearest to its centroid. Decimation does not see class borders, so it moves
+    them, and a small class can vanish (the cup soup's lid mark, 2% of its surface, had no
+    triangle left at 64): the budget is doubled, up to the full mesh, until the decimated mesh's
+    label images (:func:`label_views`) differ from the full mesh's on at most ``tol`` of the
+    product's pixels.
     """
     classes = np.asarray(face_classes)
     if len(faces) <= max_faces:
@@ -78,15 +113,15 @@ def decimated(vertices: np.ndarray, faces: np.ndarray, face_classes: np.ndarray,
     from scipy.spatial import cKDTree
 
     mesh = trimesh.Trimesh(vertices, faces, process=False)
-    area = np.bincount(classes, weights=mesh.area_faces)
-    present = area > 0
+    reference = label_views(vertices, faces, classes)
     budget = max_faces
     while budget < len(faces):
         small = mesh.simplify_quadric_decimation(face_count=budget)
         _, nearest = cKDTree(mesh.triangles_center).query(small.triangles_center)
         c = classes[nearest]
-        kept = np.bincount(c, weights=small.area_faces, minlength=len(area))[: len(area)]
-        if np.all(np.abs(kept[present] - area[present]) <= area_tol * area[present]):
+        views = label_views(np.asarray(small.vertices), np.asarray(small.faces), c)
+        seen = np.logical_or(reference > 0, views > 0).sum()
+        if np.count_nonzero(views != reference) <= tol * max(seen, 1):
             return np.asarray(small.vertices), np.asarray(small.faces), c
         budget *= 2
     return vertices, faces, classes
