@@ -69,11 +69,16 @@ class EstimatorConfig:
         patience: ... for this many iterations (ours; early exit).
         min_mask_px: fewer foreground pixels in the 320 px view than this: no estimate.
         confidence_min: results with a lower confidence are flagged as failures.
-        retries: a full estimate that comes out flagged is run again this many times from the
+        retry_face_iou: a full estimate is also doubted, and retried as a flagged one is, when its
+            mean IoU over every face class (``face_iou``, slivers included) is below this: a pose
+            15-20 deg off can keep the big faces' IoU, the confidence, at 0.76-0.79 while only the
+            faces seen edge-on tell it (2 of 25 rice-ball frames, measured); a retry keeps the lower
+            loss, so doubting a right pose costs time, not accuracy.
+        retries: a full estimate that comes out flagged (or doubted) is run again this many times from the
             codebook's next-best starts (the ones the previous attempt did not use); the attempt
             with the lowest loss is kept (ours). Failed searches have 3-10x the loss of good ones,
             so this costs time only where it is needed.
-        flip_retry: a result still flagged after the retries is optimised once more from itself turned
+        flip_retry: a result still flagged (or doubted) after the retries is optimised once more from itself turned
             about each object axis by 180, +-120 and +-90 deg (the face flips of box- and prism-like
             products, which the codebook cannot tell apart at its coarse level); the lower loss is
             kept (ours).
@@ -103,6 +108,7 @@ class EstimatorConfig:
     patience: int = 3
     min_mask_px: int = 150
     confidence_min: float = 0.6
+    retry_face_iou: float = 0.6
     retries: int = 1
     flip_retry: bool = True
     moment_match: bool = True
@@ -217,7 +223,8 @@ def pose_confidence(pred_labels: np.ndarray, target_labels: np.ndarray, num_clas
     true poses under 0.6 (lunchbox 5, its minimum 0.50) and 1 flip over it; this puts no true pose
     under 0.73 and 2 flips over 0.6 (one sandwich view where the flip is a symmetry of what is seen, one
     rice-ball view where only slivers tell a 120 deg turn); all classes pooled (sum I / sum U) passed
-    13 rice-ball flips, whose big front/back triangles match.
+    13 rice-ball flips, whose big front/back triangles match. Slivers still decide whether an estimate
+    is searched again (``EstimatorConfig.retry_face_iou``).
 
     Args:
         pred_labels, target_labels: (H, W) class ids (0 = background).
@@ -403,14 +410,18 @@ class CoarseToFineEstimator:
         else:
             res = self._estimate_ours(targets, target320)
             for attempt in range(1, self.cfg.retries + 1):
-                if not res.failed or self._codebook is None:
+                if not self._doubtful(res) or self._codebook is None:
                     break
                 res = self._better(res, self._estimate_ours(targets, target320, skip=attempt * self.cfg.num_starts))
-            if res.failed and res.has_pose and self.cfg.flip_retry:
+            if self._doubtful(res) and res.has_pose and self.cfg.flip_retry:
                 res = self._better(res, self._estimate_ours(targets, target320, starts=_flipped(res.T_cam_obj, self._centre_obj)))
         res.time_s = time.perf_counter() - t0
         self._last = None if res.failed else res.T_cam_obj.copy()
         return res
+
+    def _doubtful(self, res: EstimateResult) -> bool:
+        """Worth searching again: flagged, or a face class (slivers too) matches badly (``retry_face_iou``)."""
+        return res.failed or res.face_iou < self.cfg.retry_face_iou
 
     @staticmethod
     def _better(res: EstimateResult, again: EstimateResult) -> EstimateResult:
