@@ -45,10 +45,6 @@ class SegNetConfig:
         roi_margin: margin per side (fraction of the box side) of the second pass's square
             around the product found by the first pass (:meth:`Segmenter.segment`); 0 = one
             pass over the centred view only (for networks not trained on product views).
-        skips: each decoder stage also sees the encoder's features of its resolution
-            (concatenated after unpooling, as U-Net does), besides the pooling indices. Plain
-            SegNet's decoder rebuilds the borders from the sparse unpooled maps alone, and a small
-            one gives blobby faces (False: plain SegNet, as the weights trained before it).
     """
 
     product: str
@@ -57,7 +53,6 @@ class SegNetConfig:
     channels: tuple[int, ...] = (16, 32, 64, 96)
     convs_per_stage: int = 2
     roi_margin: float = 0.2
-    skips: bool = True
 
     def __post_init__(self) -> None:
         if self.input_px % (2 ** len(self.channels)):
@@ -68,7 +63,6 @@ class SegNetConfig:
 
     @classmethod
     def from_dict(cls, d: dict) -> SegNetConfig:
-        d = {"skips": False, **d}  # saved before skips existed: plain SegNet
         return cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in d.items()})
 
 
@@ -80,15 +74,14 @@ def _stage(cin: int, cout: int, n: int) -> nn.Sequential:
 
 
 class SegNet(nn.Module):
-    """SegNet with pooling indices (and encoder skips, ``cfg.skips``): (B, 3, S, S) normalised RGB -> (B, C, S, S) logits."""
+    """SegNet with pooling indices: (B, 3, S, S) normalised RGB -> (B, C, S, S) logits."""
 
     def __init__(self, cfg: SegNetConfig) -> None:
         super().__init__()
         self.cfg = cfg
         ch = cfg.channels
         self.enc = nn.ModuleList([_stage(3 if i == 0 else ch[i - 1], c, cfg.convs_per_stage) for i, c in enumerate(ch)])
-        k = 2 if cfg.skips else 1
-        self.dec = nn.ModuleList([_stage(k * ch[i], ch[i - 1] if i > 0 else ch[0], cfg.convs_per_stage) for i in reversed(range(len(ch)))])
+        self.dec = nn.ModuleList([_stage(ch[i], ch[i - 1] if i > 0 else ch[0], cfg.convs_per_stage) for i in reversed(range(len(ch)))])
         self.pool = nn.MaxPool2d(2, 2, return_indices=True)
         self.unpool = nn.MaxUnpool2d(2, 2)
         self.head = nn.Conv2d(ch[0], cfg.num_classes, 3, padding=1)
@@ -97,15 +90,15 @@ class SegNet(nn.Module):
                 nn.init.kaiming_normal_(m.weight, nonlinearity="relu")
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        indices, features = [], []
+        indices, sizes = [], []
         for stage in self.enc:
             x = stage(x)
-            features.append(x)
+            sizes.append(x.shape)
             x, idx = self.pool(x)
             indices.append(idx)
-        for stage, idx, skip in zip(self.dec, reversed(indices), reversed(features)):
-            x = self.unpool(x, idx, output_size=skip.shape)
-            x = stage(torch.cat([x, skip], dim=1) if self.cfg.skips else x)
+        for stage, idx, size in zip(self.dec, reversed(indices), reversed(sizes)):
+            x = self.unpool(x, idx, output_size=size)
+            x = stage(x)
         return self.head(x)
 
 

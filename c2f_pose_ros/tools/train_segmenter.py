@@ -36,7 +36,6 @@ def main(argv=None) -> int:
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--input-px", type=int, default=SegNetConfig.input_px, help="network input side (new runs only)")
     ap.add_argument("--channels", type=int, nargs="+", default=list(SegNetConfig.channels), help="encoder channels per stage (new runs only)")
-    ap.add_argument("--no-skips", dest="skips", action="store_false", help="plain SegNet: no encoder skips (new runs only)")
     args = ap.parse_args(argv)
     out = prepare(args)
     if args.export is not None:
@@ -48,7 +47,7 @@ def main(argv=None) -> int:
     net_cfg = None
     if args.resume is None:
         p = load_product(product)
-        net_cfg = SegNetConfig(product=p.name, num_classes=p.num_classes, input_px=args.input_px, channels=tuple(args.channels), skips=args.skips)
+        net_cfg = SegNetConfig(product=p.name, num_classes=p.num_classes, input_px=args.input_px, channels=tuple(args.channels))
     path = train_segmenter(product, out.with_suffix(".pt"), args.budget_min * 60, resume=args.resume, train=train, net_cfg=net_cfg,
                            progress=sys.stderr.isatty(), log=lambda m: print(m, flush=True),
                            command="c2f_train_segmenter " + " ".join(sys.argv[1:] if argv is None else argv))
