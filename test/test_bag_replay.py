@@ -66,9 +66,9 @@ def test_bag_through_pose_node_matches_ground_truth(ros, name):
     truth = _truth(BAGS / name)
     poses = []
     sub = node.create_subscription(PoseStamped, "pose", poses.append, 10)
-    # The bags are 320x240 (small to ship): their masks are upsampled 4/3 into the 320 px view, so
-    # their face IoU, the confidence, is lower than at 640x480; gate at 0.5 here.
-    pose_proc = start_node("pose_node", domain, {"product": name, "estimator.codebook_size": 300, "min_confidence": 0.5},
+    # The bags are 320x240 (small to ship): their masks are upsampled 4/3 into the 320 px view; the
+    # default confidence gate holds (confidence 0.84-0.95 on these frames, session 8).
+    pose_proc = start_node("pose_node", domain, {"product": name, "estimator.codebook_size": 300},
                            remaps={"surface_mask": "ground_truth/surface_mask", "camera_info": "camera/color/camera_info"})
     replay = None
     try:

@@ -62,7 +62,7 @@ def test_pose_node_survives_fuzz_and_bursts_then_recovers(ros):
     info_pub = node.create_publisher(CameraInfo, "camera_info", 10)
     poses = []
     sub = node.create_subscription(PoseStamped, "pose", poses.append, 10)
-    proc = start_node("pose_node", domain, {"product": "sandwich", "estimator.codebook_size": 200, "min_confidence": 0.5, "mask_reliability": "reliable", "qos_depth": 5})
+    proc = start_node("pose_node", domain, {"product": "sandwich", "estimator.codebook_size": 200, "mask_reliability": "reliable", "qos_depth": 5})
     rng = np.random.default_rng(0)
     try:
         assert spin_until(node, lambda: mask_pub.get_subscription_count() > 0 and sub.get_publisher_count() > 0, 60, proc), stop_node(proc)

@@ -16,7 +16,7 @@ from c2f_pose_ros.rendering.raycast import LabelRenderer
 from c2f_pose_ros.ros.conversions import image_from_array, transform_from_pose
 
 CAM = PinholeCamera.realsense_d435_color()
-FAST = {"estimator.codebook_size": 300, "torch_threads": 2, "min_confidence": 0.5}
+FAST = {"estimator.codebook_size": 300, "torch_threads": 2}
 
 
 def _info(stamp, frame="camera_color_optical_frame"):
