@@ -44,7 +44,7 @@ def test_decimation_keeps_the_labels_it_shows(name):
     reference = label_views(p.mesh.vertices, p.mesh.faces, p.face_labels)
     for budget in (64, 300):
         v, f, c = decimated(p.mesh.vertices, p.mesh.faces, p.face_labels, budget)
-        views = label_views(v, f, c)
+        views = label_views(v, f, c, like=p.mesh.vertices)
         assert np.count_nonzero(views != reference) <= 0.01 * np.logical_or(views > 0, reference > 0).sum()
         np.testing.assert_array_equal(np.unique(c), np.unique(p.face_labels))
     G = exact_decoder(p)

@@ -72,17 +72,23 @@ DECIMATION_VIEW_PX = 160
 
 
 def label_views(vertices: np.ndarray, faces: np.ndarray, face_classes: np.ndarray, n: int = DECIMATION_VIEWS,
-                px: int = DECIMATION_VIEW_PX, seed: int = 0) -> np.ndarray:
+                px: int = DECIMATION_VIEW_PX, seed: int = 0, like: np.ndarray | None = None) -> np.ndarray:
     """(n, px, px) ray-cast class ids of a labelled mesh seen from ``n`` seeded directions, filling ~80%
-    of the image (the same views for any mesh of the same size and centre)."""
+    of the image.
+
+    Args:
+        like: (V', 3) vertices of another mesh whose views these must be (same centre and scale:
+            a decimated mesh seen as its original is); default ``vertices``.
+    """
     import trimesh
 
     from c2f_pose_ros.core.geometry import make_transform, random_rotations
     from c2f_pose_ros.rendering.raycast import MeshRaycaster
 
     mesh = trimesh.Trimesh(vertices, faces, process=False)
-    centre = (np.asarray(vertices).min(0) + np.asarray(vertices).max(0)) / 2
-    radius = float(np.linalg.norm(np.asarray(vertices) - centre, axis=1).max())
+    ref = np.asarray(vertices if like is None else like)
+    centre = (ref.min(0) + ref.max(0)) / 2
+    radius = float(np.linalg.norm(ref - centre, axis=1).max())
     z = 0.45
     f = 0.4 * px * z / radius
     cam = PinholeCamera(px, px, f, f, px / 2, px / 2)
@@ -119,7 +125,7 @@ def decimated(vertices: np.ndarray, faces: np.ndarray, face_classes: np.ndarray,
         small = mesh.simplify_quadric_decimation(face_count=budget)
         _, nearest = cKDTree(mesh.triangles_center).query(small.triangles_center)
         c = classes[nearest]
-        views = label_views(np.asarray(small.vertices), np.asarray(small.faces), c)
+        views = label_views(np.asarray(small.vertices), np.asarray(small.faces), c, like=vertices)
         seen = np.logical_or(reference > 0, views > 0).sum()
         if np.count_nonzero(views != reference) <= tol * max(seen, 1):
             return np.asarray(small.vertices), np.asarray(small.faces), c
