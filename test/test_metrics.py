@@ -31,6 +31,16 @@ def test_per_axis_errors_wrap_around_180():
     assert per_axis_errors(T_est, T_gt)["rz_deg"] == pytest.approx(10.0, abs=1e-6)
 
 
+def test_per_axis_errors_are_small_for_a_small_error_at_gimbal_lock():
+    """A pose pitched 89 deg (x-y-z Euler angles ill-conditioned) estimated 3 deg off: no axis may
+    show more than the 3 deg (differencing each pose's Euler angles gave tens of degrees)."""
+    T_gt = make_transform(rotation_about([0, 1, 0], np.radians(89.0)) @ rotation_about([1, 0, 0], 0.4), [0, 0, 0.5])
+    T_est = make_transform(rotation_about([0.3, 0.2, 1.0], np.radians(3.0)) @ T_gt[:3, :3], [0, 0, 0.5])
+    e = per_axis_errors(T_est, T_gt)
+    assert max(e["rx_deg"], e["ry_deg"], e["rz_deg"]) <= 3.0 + 1e-6
+    assert rotation_error_deg(T_est, T_gt) == pytest.approx(3.0, abs=1e-6)
+
+
 def test_translation_errors_in_mm():
     T_est = T_GT.copy()
     T_est[:3, 3] += [0.001, -0.002, 0.004]

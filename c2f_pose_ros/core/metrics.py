@@ -45,18 +45,19 @@ def rotation_error_deg(T_est: np.ndarray, T_gt: np.ndarray, symmetries=None) -> 
 def per_axis_errors(T_est: np.ndarray, T_gt: np.ndarray, symmetries=None) -> dict[str, float]:
     """The paper's Table III errors: per-axis Euler-angle (deg) and translation (mm) errors.
 
-    Both rotations are converted to x-y-z Euler angles (roll, pitch, yaw of the object in
-    the camera frame) and compared axis by axis, each difference wrapped to [0, 180] deg.
-    With symmetries, the ground truth is first replaced by its symmetric equivalent
-    closest to the estimate, so a rotation the product cannot show is not counted.
+    The rotation error ``R_est R_gt^T`` (in the camera frame) is converted to x-y-z Euler angles
+    (roll, pitch, yaw about the camera's axes), each taken as its absolute value. Differencing the
+    two poses' own Euler angles instead blows up near their gimbal lock (pitch near +-90 deg): a cup
+    soup estimate 7.0 deg off scored 91 deg about x and 92 deg about z that way (session 8). The two
+    agree for an error about one camera axis. With symmetries, the ground truth is first replaced
+    by its symmetric equivalent closest to the estimate, so a rotation the product cannot show is
+    not counted.
 
     Returns:
         ``{"rx_deg", "ry_deg", "rz_deg", "tx_mm", "ty_mm", "tz_mm"}``, all non-negative.
     """
     T = closest_symmetric_pose(T_est, T_gt, symmetries)
-    e_est = euler_xyz_from_matrix(T_est[:3, :3])
-    e_gt = euler_xyz_from_matrix(T[:3, :3])
-    d = np.abs(np.degrees(np.angle(np.exp(1j * (e_est - e_gt)))))
+    d = np.abs(np.degrees(euler_xyz_from_matrix(T_est[:3, :3] @ T[:3, :3].T)))
     dt = np.abs(T_est[:3, 3] - T[:3, 3]) * 1000.0
     return {
         "rx_deg": float(d[0]),
