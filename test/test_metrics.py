@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from c2f_pose_ros.core.geometry import make_transform, rotation_about
-from c2f_pose_ros.core.metrics import add, add_s, mspd, mssd, per_axis_errors, rotation_error_deg, score_pose
+from c2f_pose_ros.core.metrics import add, add_s, class_ious, mspd, mssd, per_axis_errors, rotation_error_deg, score_pose
 from c2f_pose_ros.products import load_product
 
 T_GT = make_transform(rotation_about([0.2, 1.0, 0.3], 0.7), [0.01, -0.02, 0.45])
@@ -84,3 +84,12 @@ def test_mspd_of_a_lateral_shift(view320):
 def test_symmetries_shape_checked():
     with pytest.raises(ValueError, match="K, 4, 4"):
         rotation_error_deg(T_GT, T_GT, np.eye(3))
+
+
+def test_class_ious_sum_over_the_set_and_skip_background():
+    pred = np.array([[[0, 1, 1], [2, 2, 0]], [[1, 0, 0], [3, 3, 3]]])
+    gt = np.array([[[0, 1, 2], [2, 2, 2]], [[1, 1, 0], [3, 0, 0]]])
+    ious, unions = class_ious(pred, gt, 5)
+    # class 1: 2 shared of 4 pixels; class 2: 2 of 4; class 3: 1 of 3; class 4: absent from both
+    np.testing.assert_allclose(ious, [2 / 4, 2 / 4, 1 / 3, 0.0])
+    np.testing.assert_array_equal(unions, [4, 4, 3, 0])

@@ -1,4 +1,4 @@
-"""Pose errors: the paper's per-axis errors, geodesic error, and BOP's ADD, ADD-S, MSSD, MSPD.
+"""Pose errors (the paper's per-axis errors, geodesic error, BOP's ADD, ADD-S, MSSD, MSPD) and label-image IoUs.
 
 All poses are ``T_cam_obj`` (4, 4) in metres. Symmetries are given as a stack of
 object-frame transforms ``S`` (K, 4, 4), identity included, such that the object
@@ -17,6 +17,19 @@ from c2f_pose_ros.core.camera import PinholeCamera
 from c2f_pose_ros.core.geometry import euler_xyz_from_matrix, geodesic_angle, transform_points
 
 _IDENTITY = np.eye(4)[None]
+
+
+def class_ious(pred: np.ndarray, gt: np.ndarray, num_classes: int) -> tuple[np.ndarray, np.ndarray]:
+    """``(ious, unions)``, each (num_classes - 1,), of the surface classes 1..C-1 of label images.
+
+    Intersections and unions are summed over every pixel of ``pred`` and ``gt`` (any equal
+    shapes: one image or a set); the IoU of a class with an empty union is 0 (select by ``unions``).
+    """
+    pred = np.asarray(pred, np.int64).ravel()
+    gt = np.asarray(gt, np.int64).ravel()
+    inter = np.bincount(gt[pred == gt], minlength=num_classes)[1:num_classes]
+    unions = (np.bincount(pred, minlength=num_classes) + np.bincount(gt, minlength=num_classes))[1:num_classes] - inter
+    return np.where(unions > 0, inter / np.maximum(unions, 1), 0.0), unions
 
 
 def _syms(symmetries) -> np.ndarray:

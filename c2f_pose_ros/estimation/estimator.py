@@ -38,6 +38,7 @@ from c2f_pose_ros.core.geometry import (
     random_rotations,
     rotation_about,
 )
+from c2f_pose_ros.core.metrics import class_ious
 from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.models.decoder import PoseDecoder, downsample_labels
 from c2f_pose_ros.models.precision import use_bf16
@@ -230,14 +231,9 @@ def pose_confidence(pred_labels: np.ndarray, target_labels: np.ndarray, num_clas
         pred_labels, target_labels: (H, W) class ids (0 = background).
     """
     fg = int(np.logical_or(pred_labels > 0, target_labels > 0).sum())
-    floor = max(CONFIDENCE_MIN_PX, CONFIDENCE_MIN_SHARE * fg)
-    ious = []
-    for c in range(1, num_classes):
-        p, t = pred_labels == c, target_labels == c
-        union = int(np.logical_or(p, t).sum())
-        if union >= floor:
-            ious.append(np.logical_and(p, t).sum() / union)
-    return float(np.mean(ious)) if ious else 0.0
+    ious, unions = class_ious(pred_labels, target_labels, num_classes)
+    counted = unions >= max(CONFIDENCE_MIN_PX, CONFIDENCE_MIN_SHARE * fg)
+    return float(ious[counted].mean()) if counted.any() else 0.0
 
 
 _FLIPS = [rotation_about(axis, np.radians(a)) for a in (180.0, 120.0, -120.0, 90.0, -90.0) for axis in np.eye(3)]

@@ -17,6 +17,7 @@ import torch
 import torch.nn.functional as F
 
 from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat
+from c2f_pose_ros.core.metrics import class_ious
 from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
 from c2f_pose_ros.models.decoder import DecoderConfig, PoseDecoder, downsample_labels
@@ -161,12 +162,8 @@ def iou_scores(pred: np.ndarray, gt: np.ndarray, num_classes: int) -> tuple[floa
     """
     sil_i = np.logical_and(pred > 0, gt > 0).sum()
     sil_u = np.logical_or(pred > 0, gt > 0).sum()
-    ious = []
-    for c in range(1, num_classes):
-        u = np.logical_or(pred == c, gt == c).sum()
-        if u:
-            ious.append(np.logical_and(pred == c, gt == c).sum() / u)
-    return float(sil_i / max(sil_u, 1)), float(np.mean(ious) if ious else 0.0)
+    ious, unions = class_ious(pred, gt, num_classes)
+    return float(sil_i / max(sil_u, 1)), float(ious[unions > 0].mean() if unions.any() else 0.0)
 
 
 @torch.inference_mode()

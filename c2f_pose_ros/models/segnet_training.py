@@ -20,6 +20,7 @@ import torch.nn.functional as F
 import yaml
 
 from c2f_pose_ros.core.camera import PinholeCamera
+from c2f_pose_ros.core.metrics import class_ious
 from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
 from c2f_pose_ros.models.precision import use_bf16
 from c2f_pose_ros.models.segnet import Segmenter, SegmenterInput, SegNet, SegNetConfig, normalize
@@ -125,12 +126,8 @@ def seg_loss(logits: torch.Tensor, labels: torch.Tensor, dice_weight: float, fg_
 
 def surface_iou(pred: np.ndarray, gt: np.ndarray, num_classes: int) -> float:
     """Mean IoU over the surface classes (1..C-1) that occur in ``gt`` or ``pred``, summed over the set."""
-    ious = []
-    for c in range(1, num_classes):
-        u = np.logical_or(pred == c, gt == c).sum()
-        if u:
-            ious.append(np.logical_and(pred == c, gt == c).sum() / u)
-    return float(np.mean(ious)) if ious else 0.0
+    ious, unions = class_ious(pred, gt, num_classes)
+    return float(ious[unions > 0].mean()) if unions.any() else 0.0
 
 
 def heldout_set(product: Product, n: int, seed: int = 777, look: bool = True) -> tuple[np.ndarray, np.ndarray]:
@@ -164,10 +161,8 @@ def evaluate_segmenter(net: SegNet, product: Product, rgb: np.ndarray, labels: n
     net.eval()
     seg = Segmenter(net)
     pred = np.stack([seg.segment(x, refine=refine) for x in rgb])
-    per_class = {}
-    for c in range(1, product.num_classes):
-        u = np.logical_or(pred == c, labels == c).sum()
-        per_class[product.class_names[c]] = float(np.logical_and(pred == c, labels == c).sum() / u) if u else None
+    ious, unions = class_ious(pred, labels, product.num_classes)
+    per_class = {product.class_names[c]: float(ious[c - 1]) if unions[c - 1] else None for c in range(1, product.num_classes)}
     return {"mean_surface_iou": surface_iou(pred, labels, product.num_classes), "per_class": per_class,
             "silhouette_iou": silhouette_iou(pred, labels)}
 
