@@ -17,7 +17,7 @@ from c2f_pose_ros.models.decoder_training import (
     model_outputs,
     train_decoder,
 )
-from c2f_pose_ros.models.warp import allocentric, crop_camera, egocentric, ray_rotation, warp_crops
+from c2f_pose_ros.models.warp import allocentric, crop_camera, crop_view, egocentric, ray_rotation, warp_crops
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.rendering.raycast import LabelRenderer, one_hot
 
@@ -79,6 +79,26 @@ def test_warp_is_exact_against_the_renderer_for_translations(name):
         truth = r.render_labels(make_transform(R, t), cam)
         sil, face = iou_scores(warped[None], truth[None], p.num_classes)
         assert sil > 0.985 and face > 0.97, (t, sil, face)
+
+
+def test_crop_view_is_what_the_crop_camera_sees():
+    """crop_view of a rendered label image is the crop rendered by the virtual camera of its centre
+    (the inverse of the warp), off the optical axis too."""
+    p = load_product("sandwich")
+    cfg = decoder_config_for(p)
+    r = LabelRenderer(p)
+    R_allo = rotation_about([0.4, 1.0, 0.2], 1.1)
+    S = cfg.crop_px[2]
+    for t in ([0.0, 0.0, 0.45], [0.06, -0.05, 0.40]):
+        t = np.array(t)
+        d = np.linalg.norm(t)
+        image = r.render_labels(make_transform(egocentric(R_allo, t)[0], t), cfg.level_camera(4))
+        view = crop_view(torch.from_numpy(one_hot(image, p.num_classes)), torch.tensor(t), cfg.level_camera(4), S, cfg.diameter_m, cfg.fill)
+        assert view.shape == (p.num_classes, S, S)
+        torch.testing.assert_close(view.sum(0), torch.ones(S, S))
+        crop = r.render_labels(make_transform(R_allo, [0, 0, d]), crop_camera(d, S, cfg.diameter_m, cfg.fill))
+        sil, face = iou_scores(view.argmax(0).numpy()[None], crop[None], p.num_classes)
+        assert sil > 0.95 and face > 0.9, (t, sil, face)
 
 
 def test_downsample_labels_is_area_majority():

@@ -10,7 +10,7 @@ from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorCo
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR
 from c2f_pose_ros.models.decoder_training import load_decoder
 from c2f_pose_ros.products import load_product
-from c2f_pose_ros.rendering.raycast import LabelRenderer
+from c2f_pose_ros.rendering.raycast import LabelRenderer, one_hot
 
 WEIGHTS = WEIGHTS_DIR / "sandwich_crop.pt"
 
@@ -148,7 +148,7 @@ def test_the_window_around_the_product_gives_the_full_images_loss_and_gradients(
     T[4, :3, 3] = [0.17, -0.12, 0.40]  # partly outside the square view
     mask = LabelRenderer(p).render_labels(T[0], native_camera)
     est = CoarseToFineEstimator(G, EstimatorConfig(codebook_size=0))
-    targets = est._targets(est.prepare_target(mask, native_camera))
+    targets = est._targets(est.prepare_target(mask, native_camera), levels=range(5))
     for lv in range(5):
         for sel in ([1], [2], [4], [1, 3]):  # each alone, and a batch (its window is the union)
             q = torch.tensor(matrix_to_quat(T[sel, :3, :3]), dtype=torch.float32, requires_grad=True)
@@ -173,3 +173,25 @@ def test_the_window_around_the_product_gives_the_full_images_loss_and_gradients(
             g_part = torch.autograd.grad(l_part.sum(), (q, t))
             for a, b in zip(g_part, g_full):
                 torch.testing.assert_close(a, b, atol=1e-4, rtol=5e-3)
+
+
+def test_codebook_scores_are_eq1_of_each_crop(decoder, scene, native_camera):
+    """The codebook's one matrix product gives each entry's Eq. 1 against the mask's crop view, and the
+    starts it picks for a rendered mask include one near the truth."""
+    from c2f_pose_ros.estimation.estimator import eq1_loss
+    from c2f_pose_ros.models.warp import crop_view
+
+    p, T_gt = scene
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=300))
+    cb = est._codebook
+    target = est.prepare_target(LabelRenderer(p).render_labels(T_gt, native_camera), native_camera)
+    view = crop_view(torch.from_numpy(one_hot(target, p.num_classes)), torch.tensor(T_gt[:3, 3]), decoder.cfg.level_camera(4),
+                     cb.crop_px, decoder.cfg.diameter_m, decoder.cfg.fill)
+    binary = torch.nn.functional.one_hot(view.argmax(0), p.num_classes).permute(2, 0, 1).float()
+    near, far = decoder.cfg.distance_range_m
+    with torch.no_grad():
+        crops = decoder.crops(cb.R_allo, torch.full((len(cb.R_allo),), (near + far) / 2), est.cfg.codebook_level)
+    torch.testing.assert_close(est._codebook_losses(binary), eq1_loss(crops, binary), atol=2e-3, rtol=2e-3)
+    starts = quat_to_matrix(torch.tensor(est._codebook_starts(T_gt[:3, 3], target, 5), dtype=torch.float64)).numpy()
+    errs = [rotation_error_deg(make_transform(R, T_gt[:3, 3]), T_gt) for R in starts]
+    assert min(errs) < 25.0, errs

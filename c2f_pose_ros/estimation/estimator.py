@@ -57,7 +57,10 @@ class EstimatorConfig:
     Attributes:
         preset: ``"ours"`` or ``"paper"``.
         num_starts: random initial rotations (the paper: 20).
-        levels: decoder levels used, coarse to fine (indices into 20/40/80/160/320).
+        levels: decoder levels used, coarse to fine (indices into 20/40/80/160/320). Ours start at
+            40 px: from the codebook's starts the 20 px level's iterations changed nothing and took a
+            fifth of the time (12 sandwich frames: 0.31/0.49/0.38 deg with it, 0.22/0.37/0.34 without;
+            median 10.8 -> 8.4 s). The paper's preset runs all five.
         max_iters: most iterations per level (ours) / safety cap per level (paper).
         beam: hypotheses optimised together at each level, pruned to the best distinct ones (ours).
         codebook_size: allocentric rotations whose crops are precomputed once; the starts are the
@@ -98,7 +101,7 @@ class EstimatorConfig:
 
     preset: str = "ours"
     num_starts: int = 20
-    levels: tuple[int, ...] = (0, 1, 2, 3, 4)
+    levels: tuple[int, ...] = (1, 2, 3, 4)
     max_iters: tuple[int, ...] = (30, 20, 15, 10, 10)
     beam: tuple[int, ...] = (12, 6, 4, 2, 1)
     codebook_size: int = 1000
@@ -131,7 +134,7 @@ class EstimatorConfig:
     @classmethod
     def paper(cls, **overrides) -> EstimatorConfig:
         """The paper's preset (Tables I and II), with a 150-iteration safety cap per level."""
-        return cls(**{"preset": "paper", "max_iters": (150, 150, 150, 150, 150), **overrides})
+        return cls(**{"preset": "paper", "levels": (0, 1, 2, 3, 4), "max_iters": (150, 150, 150, 150, 150), **overrides})
 
 
 @dataclass
@@ -248,6 +251,20 @@ def _flipped(T_cam_obj: np.ndarray, centre_obj: np.ndarray) -> tuple[np.ndarray,
     return q, t_new
 
 
+class _Codebook(NamedTuple):
+    """Precomputed starts (:meth:`CoarseToFineEstimator._codebook_starts`).
+
+    R_allo: (K, 3, 3) allocentric rotations. tables: (K, (C + 3) S^2) float16, per entry the crop
+    maps ``|P|^2 + 1``, ``A (|P|^2 + 1)``, ``A P_0`` and ``P_1..P_C-1`` (P: G's (C, S, S) crop, A: its
+    argmax is a product class). fg: (K, S^2) float16, A. crop_px: S.
+    """
+
+    R_allo: torch.Tensor
+    tables: torch.Tensor
+    fg: torch.Tensor
+    crop_px: int
+
+
 class CoarseToFineEstimator:
     """Estimates ``T_cam_obj`` from a surface-label mask with a frozen :class:`PoseDecoder`."""
 
@@ -270,41 +287,42 @@ class CoarseToFineEstimator:
         torch.optim.Adam([torch.zeros(1, requires_grad=True)])
 
     @torch.inference_mode()
-    def _build_codebook(self) -> tuple[torch.Tensor, torch.Tensor]:
-        """``(R_allo (K, 3, 3), crops (K, C, S, S))``: G's crops for ``codebook_level`` at mid range."""
+    def _build_codebook(self) -> _Codebook:
+        """G's crops of ``codebook_level`` (its own crop size) for ``codebook_size`` allocentric rotations at
+        mid range, kept as the tables that score all of them against a target in one matrix product."""
         rng = np.random.default_rng(12345)
         R = torch.tensor(random_rotations(self.cfg.codebook_size, rng), dtype=torch.float32)
         near, far = self.dcfg.distance_range_m
         d = torch.full((len(R),), (near + far) / 2)
-        src = self.G.source_level(self.cfg.codebook_level)
-        crops = []
+        tables, fg = [], []
         for i in range(0, len(R), 250):
             with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
-                crops.append(self.G.crops(R[i : i + 250], d[i : i + 250], src).half())  # half the memory; scored in float
-        return R, torch.cat(crops)
+                P = self.G.crops(R[i : i + 250], d[i : i + 250], self.cfg.codebook_level).float()  # (k, C, S, S)
+            A = (P[:, 1:].amax(dim=1) > P[:, 0]).float()  # argmax is a product class: a valid pixel (Eq. 1)
+            n = (P**2).sum(dim=1) + 1.0
+            tables.append(torch.cat([m.flatten(1) for m in (n, A * n, A * P[:, 0], P[:, 1:])], dim=1).half())
+            fg.append(A.flatten(1).half())
+        return _Codebook(R, torch.cat(tables), torch.cat(fg), int(P.shape[-1]))
 
     @torch.inference_mode()
-    def _codebook_starts(self, t_init: np.ndarray, targets: dict[int, Target], n: int, skip: int = 0) -> np.ndarray:
-        """(n, 4) quaternions: the codebook rotations with the lowest Eq. 1 at ``codebook_level``.
+    def _codebook_starts(self, t_init: np.ndarray, target320: np.ndarray, n: int, skip: int = 0) -> np.ndarray:
+        """(n, 4) quaternions: the codebook rotations with the lowest Eq. 1 against the mask at ``t_init``.
 
+        Scored in the crop camera of ``t_init`` (:func:`~c2f_pose_ros.models.warp.crop_view`), where
+        every codebook crop is compared with one view of the mask: for a one-hot target T, Eq. 1's
+        sum over its valid pixels is linear in T's channels, ``sum_p [T_fg (|P|^2 + 1) + T_0 A (|P|^2 + 1)
+        - 2 T_0 A P_0 - 2 sum_c>0 T_c P_c]`` (A: G's argmax is not background), so all codebook
+        entries cost one matrix-vector product (sandwich, 1000 entries: 1.1 s -> ms).
         ``skip``: leave out the first ``skip`` distinct ones (a retry explores the next best).
         """
-        from c2f_pose_ros.models.warp import ray_rotation, warp_crops
+        from c2f_pose_ros.models.warp import crop_view, ray_rotation
 
-        R_allo, crops = self._codebook
-        lv = self.cfg.codebook_level
-        t = torch.tensor(t_init[None], dtype=torch.float32)
-        window, target = self._window(t, lv, targets[lv])
-        src, cam = self.G.source(lv, window)
-        losses = []
-        for i in range(0, len(crops), 250):
-            c = crops[i : i + 250].float()
-            img = warp_crops(c, t.expand(len(c), 3), cam, self.dcfg.diameter_m, self.dcfg.fill)
-            if src != lv:
-                img = torch.nn.functional.avg_pool2d(img, 2)
-            losses.append(eq1_loss(img, target))
-        loss = torch.cat(losses)
-        R = (ray_rotation(t) @ R_allo).double().numpy()
+        cb = self._codebook
+        top = len(self.dcfg.levels_px) - 1
+        image = torch.from_numpy(one_hot(target320, self.num_classes))
+        T = crop_view(image, torch.tensor(t_init), self.dcfg.level_camera(top), cb.crop_px, self.dcfg.diameter_m, self.dcfg.fill)
+        loss = self._codebook_losses(T)
+        R = (ray_rotation(torch.tensor(t_init[None], dtype=torch.float32)) @ cb.R_allo).double().numpy()
         chosen: list[int] = []
         for i in torch.argsort(loss).tolist():
             if all(np.degrees(geodesic_angle(R[i], R[j])) > 15.0 for j in chosen):
@@ -312,6 +330,17 @@ class CoarseToFineEstimator:
             if len(chosen) == n + skip:
                 break
         return matrix_to_quat(R[chosen[skip:] or chosen[-n:]])
+
+    def _codebook_losses(self, T: torch.Tensor) -> torch.Tensor:
+        """(K,) Eq. 1 of every codebook crop against ``T`` (C, S, S), a target in the crop camera."""
+        cb = self._codebook
+        t_fg = 1.0 - T[0]
+        g = torch.cat([t_fg.flatten(), T[0].flatten(), -2.0 * T[0].flatten(), -2.0 * T[1:].flatten()])
+        err, valid = [], []
+        for i in range(0, len(cb.tables), 500):
+            err.append(cb.tables[i : i + 500].float() @ g)
+            valid.append(cb.fg[i : i + 500].float() @ T[0].flatten())
+        return torch.cat(err) / (t_fg.sum() + torch.cat(valid)).clamp_min(1.0)
 
     # ------------------------------------------------------------------ inputs
     def prepare_target(self, mask: np.ndarray, camera: PinholeCamera) -> np.ndarray:
@@ -405,10 +434,11 @@ class CoarseToFineEstimator:
             res = self._estimate_ours(targets, target320, warm=np.asarray(warm, dtype=np.float64))
         else:
             res = self._estimate_ours(targets, target320)
+            used = min(self.cfg.num_starts, self.cfg.beam[self.cfg.levels[0]])  # the starts the first level ran
             for attempt in range(1, self.cfg.retries + 1):
                 if not self._doubtful(res) or self._codebook is None:
                     break
-                res = self._better(res, self._estimate_ours(targets, target320, skip=attempt * self.cfg.num_starts))
+                res = self._better(res, self._estimate_ours(targets, target320, skip=attempt * used))
             if self._doubtful(res) and res.has_pose and self.cfg.flip_retry:
                 res = self._better(res, self._estimate_ours(targets, target320, starts=_flipped(res.T_cam_obj, self._centre_obj)))
         res.time_s = time.perf_counter() - t0
@@ -450,7 +480,7 @@ class CoarseToFineEstimator:
         else:
             t_init = self._init_translation(target320)
             if self._codebook is not None:
-                q0 = self._codebook_starts(t_init, targets, cfg.num_starts, skip)
+                q0 = self._codebook_starts(t_init, target320, cfg.num_starts, skip)
             else:
                 q0 = self._initial_rotations(cfg.num_starts, rng)
             t0 = np.repeat(t_init[None], len(q0), axis=0)

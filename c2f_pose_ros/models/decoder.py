@@ -150,11 +150,26 @@ class CropDecoder(nn.Module):
         last = len(self.blocks) - 1 if max_level is None else max_level
         for i, (block, head) in enumerate(zip(self.blocks, self.heads)):
             h = F.interpolate(h, scale_factor=2, mode="nearest")
-            h = block(torch.cat([h, d[:, :, None, None].expand(-1, 1, *h.shape[-2:]).to(h.dtype)], dim=1))
+            h = block[1:](self._first_conv(block[0], h, d))
             outs.append(head(h))
             if i == last:
                 break
         return outs
+
+    @staticmethod
+    def _first_conv(conv: nn.Conv2d, h: torch.Tensor, d: torch.Tensor) -> torch.Tensor:
+        """``conv`` of ``h`` (B, cin, S, S) with the distance ``d`` (B, 1) appended as a constant channel.
+
+        The same as convolving the concatenation, computed without it: the distance channel's part
+        is d times the convolution of an all-ones (zero-padded) image, one (cout, S, S) map, so the
+        big convolution runs on cin channels instead of cin + 1 (an odd count that costs oneDNN up
+        to a third more: 64 px crop, 4 poses, forward and backward 51 -> 33 ms on this CPU).
+        """
+        w = conv.weight
+        ones = torch.ones(1, 1, *h.shape[-2:], dtype=h.dtype, device=h.device)
+        m = F.conv2d(ones, w[:, -1:], padding=conv.padding)  # (1, cout, S, S)
+        y = F.conv2d(h, w[:, :-1], conv.bias, padding=conv.padding)
+        return y + d[:, :, None, None].to(y.dtype) * m.to(y.dtype)
 
 
 class PaperDecoder(nn.Module):

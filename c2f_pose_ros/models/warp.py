@@ -99,3 +99,38 @@ def warp_crops(crops: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, diam
     fg = F.grid_sample(crops[:, 1:].float(), grid, mode="bilinear", padding_mode="zeros", align_corners=True)
     bg = (1.0 - fg.sum(dim=1, keepdim=True)).clamp_min(0.0)
     return torch.cat([bg, fg], dim=1).to(dtype)
+
+
+def crop_view(image: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, crop_px: int, diameter_m: float, fill: float,
+              supersample: int = 4) -> torch.Tensor:
+    """The inverse of :func:`warp_crops`: ``image`` as the virtual crop camera of the centre ``t`` sees it.
+
+    Every crop pixel is the mean of ``supersample``^2 nearest samples of ``image`` (an area
+    average, like the area-downsampled labels the crops are trained on); outside ``image`` is
+    background. Comparing this with G's crops scores rotations at a translation without warping
+    each crop into the image.
+
+    Args:
+        image: (C, H, W) class probabilities or one-hot in ``camera``, channel 0 = background.
+        t: (3,) object centre in the camera frame, metres (z > 0).
+        crop_px: S, the crop side.
+
+    Returns:
+        (C, S, S) class probabilities.
+    """
+    S, k = crop_px, supersample
+    tt = torch.as_tensor(t, dtype=torch.float32).reshape(1, 3)
+    f_v = float(crop_focal_px(float(tt.norm()), S, diameter_m, fill))
+    pos = torch.arange(S * k, dtype=torch.float32) / k + (0.5 / k - 0.5)  # sub-pixel centres in crop pixels
+    yv, xv = torch.meshgrid(pos, pos, indexing="ij")
+    c_v = (S - 1) / 2.0
+    rays_v = torch.stack([(xv - c_v) / f_v, (yv - c_v) / f_v, torch.ones_like(xv)], dim=-1)  # (Sk, Sk, 3)
+    rays = rays_v @ ray_rotation(tt)[0].T  # R_ray applied to every virtual ray
+    z = rays[..., 2].clamp_min(1e-6)
+    u = camera.fx * rays[..., 0] / z + camera.cx
+    v = camera.fy * rays[..., 1] / z + camera.cy
+    H, W = image.shape[-2:]
+    grid = torch.stack([u / (W - 1) * 2 - 1, v / (H - 1) * 2 - 1], dim=-1)[None]
+    fg = F.grid_sample(image[None, 1:].float(), grid, mode="nearest", padding_mode="zeros", align_corners=True)
+    fg = F.avg_pool2d(fg, k)[0]
+    return torch.cat([(1.0 - fg.sum(dim=0, keepdim=True)).clamp_min(0.0), fg])
