@@ -29,15 +29,16 @@ def test_hard_limit_is_the_ray_cast(name):
     ref = np.stack([LabelRenderer(p).render_labels(Ti, cam) for Ti in T])
     seen = (ref > 0) | (hard > 0)
     agree = (hard[seen] == ref[seen]).mean()
-    # Exact where the mesh is kept whole (every shipped product: decimating the cup soup moved its borders).
+    # Exact where the mesh is kept whole (the shipped products but the cup soup, decimated by class).
     assert agree > (0.999 if len(sr.faces) == len(p.mesh.faces) else 0.97), agree
 
 
 @pytest.mark.parametrize("name", SHIPPED)
 def test_decimation_keeps_the_labels_it_shows(name):
-    """Quadric decimation does not see class borders: at 64 triangles the cup soup's lid mark vanished and
-    at 300 its label / back-panel borders moved (2% of its pixels mislabelled). The budget grows until
-    the decimated mesh's label images match the full mesh's on 99% of the product's pixels."""
+    """Whole-mesh quadric decimation does not see class borders: at 64 triangles the cup soup's lid mark
+    vanished and at 300 its label / back-panel borders moved (2% of its pixels mislabelled); decimated by
+    class with the borders kept it is right at 408. The budget grows until the decimated mesh's label
+    images match the full mesh's on 99% of the product's pixels."""
     from c2f_pose_ros.models.exact import label_views
 
     p = load_product(name)
@@ -49,6 +50,8 @@ def test_decimation_keeps_the_labels_it_shows(name):
         np.testing.assert_array_equal(np.unique(c), np.unique(p.face_labels))
     G = exact_decoder(p)
     assert len(G.net_coarse.faces) <= len(G.net.faces) <= len(p.mesh.faces)
+    if name == "cupsoup":  # whole-mesh decimation kept it whole; by class it shrinks
+        assert len(G.net.faces) <= 0.75 * len(p.mesh.faces), len(G.net.faces)
 
 
 def test_decimation_of_a_finely_tessellated_box_is_large():

@@ -105,32 +105,61 @@ def decimated(vertices: np.ndarray, faces: np.ndarray, face_classes: np.ndarray,
               tol: float = DECIMATION_MISMATCH_TOL):
     """``(vertices, faces, face_classes)`` with about ``max_faces`` triangles and the labels it shows kept.
 
-    Quadric decimation (trimesh / fast-simplification); each new face takes the class of the
-    original face nearest to its centroid. Decimation does not see class borders, so it moves
-    them, and a small class can vanish (the cup soup's lid mark, 2% of its surface, had no
-    triangle left at 64): the budget is doubled, up to the full mesh, until the decimated mesh's
-    label images (:func:`label_views`) differ from the full mesh's on at most ``tol`` of the
-    product's pixels.
+    Two quadric decimations (fast-simplification) compete at each budget: the whole mesh, each
+    new face taking the class of the original face nearest to its centroid (it does not see class
+    borders, so it moves them, and a small class can vanish: the cup soup's lid mark, 2% of its
+    surface, had no triangle left at 64); and each class region on its own with its border kept
+    (no edge touching it collapses, so the borders stay exactly where they were, but a region
+    whose border is finely divided cannot shrink far: a subdivided box). The budget is doubled,
+    up to the full mesh, until one of them gives label images (:func:`label_views`) that differ
+    from the full mesh's on at most ``tol`` of the product's pixels; the one with fewer triangles
+    wins.
     """
     classes = np.asarray(face_classes)
     if len(faces) <= max_faces:
         return vertices, faces, classes
-    import trimesh
-    from scipy.spatial import cKDTree
-
-    mesh = trimesh.Trimesh(vertices, faces, process=False)
     reference = label_views(vertices, faces, classes)
     budget = max_faces
     while budget < len(faces):
-        small = mesh.simplify_quadric_decimation(face_count=budget)
-        _, nearest = cKDTree(mesh.triangles_center).query(small.triangles_center)
-        c = classes[nearest]
-        views = label_views(np.asarray(small.vertices), np.asarray(small.faces), c, like=vertices)
-        seen = np.logical_or(reference > 0, views > 0).sum()
-        if np.count_nonzero(views != reference) <= tol * max(seen, 1):
-            return np.asarray(small.vertices), np.asarray(small.faces), c
+        passing = []
+        for v, f, c in (_decimate_whole(vertices, faces, classes, budget), _decimate_by_class(vertices, faces, classes, budget)):
+            views = label_views(v, f, c, like=vertices)
+            seen = np.logical_or(reference > 0, views > 0).sum()
+            if len(f) < len(faces) and np.count_nonzero(views != reference) <= tol * max(seen, 1):
+                passing.append((v, f, c))
+        if passing:
+            return min(passing, key=lambda m: len(m[1]))
         budget *= 2
     return vertices, faces, classes
+
+
+def _decimate_whole(vertices, faces, classes, budget: int):
+    """The whole mesh to ``budget`` triangles; each new face takes its nearest original face's class."""
+    import fast_simplification
+    from scipy.spatial import cKDTree
+
+    v, f = fast_simplification.simplify(np.asarray(vertices, np.float64), np.asarray(faces, np.int32), target_count=budget)
+    centres = lambda v_, f_: np.asarray(v_)[np.asarray(f_)].mean(axis=1)  # noqa: E731
+    _, nearest = cKDTree(centres(vertices, faces)).query(centres(v, f))
+    return v, f, classes[nearest]
+
+
+def _decimate_by_class(vertices, faces, classes, budget: int):
+    """Each class region to its share of ``budget`` triangles, its border vertices kept in place."""
+    import fast_simplification
+
+    vs, fs, cs, offset = [], [], [], 0
+    for c in np.unique(classes):
+        used, inverse = np.unique(np.asarray(faces)[classes == c], return_inverse=True)
+        v, f = np.asarray(vertices, np.float64)[used], inverse.reshape(-1, 3).astype(np.int32)
+        share = max(round(budget * len(f) / len(faces)), 1)
+        if len(f) > share:
+            v, f = fast_simplification.simplify(v, f, target_count=share, preserve_border=True)
+        vs.append(v)
+        fs.append(np.asarray(f, np.int64) + offset)
+        cs.append(np.full(len(f), c))
+        offset += len(v)
+    return np.concatenate(vs), np.concatenate(fs), np.concatenate(cs)
 
 
 class SoftRasterizer(torch.nn.Module):
