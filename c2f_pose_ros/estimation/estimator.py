@@ -57,10 +57,10 @@ class EstimatorConfig:
     Attributes:
         preset: ``"ours"`` or ``"paper"``.
         num_starts: random initial rotations (the paper: 20).
-        levels: decoder levels used, coarse to fine (indices into 20/40/80/160/320). Ours start at
-            40 px: from the codebook's starts the 20 px level's iterations changed nothing and took a
-            fifth of the time (12 sandwich frames: 0.31/0.49/0.38 deg with it, 0.22/0.37/0.34 without;
-            median 10.8 -> 8.4 s). The paper's preset runs all five.
+        levels: decoder levels used, coarse to fine (indices into 20/40/80/160/320). Starting at 40 px
+            saved the sandwich a fifth of its time at equal accuracy (12 frames) but cost the cup soup
+            accuracy and no time (25 frames: mean rotation errors 2.12/1.10/0.98 -> 2.76/1.04/1.28
+            deg, tz 1.82 -> 2.73 mm; median 9.8 vs 9.3 s): all five are kept.
         max_iters: most iterations per level (ours) / safety cap per level (paper).
         beam: hypotheses optimised together at each level, pruned to the best distinct ones (ours).
         codebook_size: allocentric rotations whose crops are precomputed once; the starts are the
@@ -101,7 +101,7 @@ class EstimatorConfig:
 
     preset: str = "ours"
     num_starts: int = 20
-    levels: tuple[int, ...] = (1, 2, 3, 4)
+    levels: tuple[int, ...] = (0, 1, 2, 3, 4)
     max_iters: tuple[int, ...] = (30, 20, 15, 10, 10)
     beam: tuple[int, ...] = (12, 6, 4, 2, 1)
     codebook_size: int = 1000
@@ -134,7 +134,7 @@ class EstimatorConfig:
     @classmethod
     def paper(cls, **overrides) -> EstimatorConfig:
         """The paper's preset (Tables I and II), with a 150-iteration safety cap per level."""
-        return cls(**{"preset": "paper", "levels": (0, 1, 2, 3, 4), "max_iters": (150, 150, 150, 150, 150), **overrides})
+        return cls(**{"preset": "paper", "max_iters": (150, 150, 150, 150, 150), **overrides})
 
 
 @dataclass
