@@ -65,8 +65,9 @@ class EstimatorConfig:
         beam: hypotheses optimised together at each level, pruned to the best distinct ones (ours).
         codebook_size: allocentric rotations whose crops are precomputed once; the starts are the
             best of them by Eq. 1 against the mask (ours; 0: ``num_starts`` random rotations).
-        codebook_level: the level (index) the codebook is scored at; 40 px tells faces apart on small
-            products where 20 px cannot.
+        codebook_level: the level (index) whose own crop the codebook keeps; the mask is scored
+            against it in that crop's camera. 40 px's tells faces apart on small products where
+            20 px's cannot.
         lr_rot: Adam step on q per level (ours).
         lr_trans: Adam step on (x/z, y/z, log z) per level (ours).
         rel_tol: a start stops at a level when its loss has not improved by this fraction ...

@@ -139,8 +139,7 @@ def _decimate_whole(vertices, faces, classes, budget: int):
     from scipy.spatial import cKDTree
 
     v, f = fast_simplification.simplify(np.asarray(vertices, np.float64), np.asarray(faces, np.int32), target_count=budget)
-    centres = lambda v_, f_: np.asarray(v_)[np.asarray(f_)].mean(axis=1)  # noqa: E731
-    _, nearest = cKDTree(centres(vertices, faces)).query(centres(v, f))
+    _, nearest = cKDTree(np.asarray(vertices)[np.asarray(faces)].mean(axis=1)).query(v[f].mean(axis=1))  # triangle centres
     return v, f, classes[nearest]
 
 
