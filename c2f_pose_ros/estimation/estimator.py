@@ -303,7 +303,7 @@ class CoarseToFineEstimator:
             n = (P**2).sum(dim=1) + 1.0
             tables.append(torch.cat([m.flatten(1) for m in (n, A * n, A * P[:, 0], P[:, 1:])], dim=1).half())
             fg.append(A.flatten(1).half())
-        return _Codebook(R, torch.cat(tables), torch.cat(fg), int(P.shape[-1]))
+        return _Codebook(R, torch.cat(tables), torch.cat(fg), self.dcfg.crop_px[self.cfg.codebook_level])
 
     @torch.inference_mode()
     def _codebook_starts(self, t_init: np.ndarray, target320: np.ndarray, n: int, skip: int = 0) -> np.ndarray:
@@ -371,7 +371,7 @@ class CoarseToFineEstimator:
         """The destination image at ``levels`` (default: every level an estimate may use)."""
         out = {}
         if levels is None:
-            levels = set(self.cfg.levels) | set(self.cfg.track_levels) | {self.cfg.codebook_level}
+            levels = set(self.cfg.levels) | set(self.cfg.track_levels)  # the codebook scores target320 itself
         for lv in sorted(set(levels)):
             lab = downsample_labels(target320, self.num_classes, self.dcfg.levels_px[lv])
             v, u = np.nonzero(lab)
