@@ -63,6 +63,24 @@ def test_the_flip_search_turns_a_face_flipped_pose_back(decoder, scene, native_c
     assert rotation_error_deg(res.T_cam_obj, T) < 3.0 and not res.failed
 
 
+def test_the_flip_check_offers_the_truth_for_a_flip_and_nothing_for_the_truth(decoder, scene, native_camera):
+    """A result 180 deg off scores its own turns above the truth's, so the check hands the truth to the
+    flip search; the truth's turns score far above it on this unambiguous view, so it hands none."""
+    p, T = scene
+    mask = LabelRenderer(p).render_labels(T, native_camera)
+    com = p.center_of_mass_m
+    F = rotation_about([0.0, 1.0, 0.0], np.pi)
+    wrong = make_transform(T[:3, :3] @ F, T[:3, 3] + T[:3, :3] @ com - T[:3, :3] @ F @ com)
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0))
+    target320 = est.prepare_target(mask, native_camera)
+    targets = est._targets(target320)
+    assert est._close_flips(T, target320, targets) is None
+    q, t = est._close_flips(wrong, target320, targets)
+    errors = [rotation_error_deg(make_transform(quat_to_matrix(qi), ti), T) for qi, ti in zip(q, t)]
+    assert min(errors) < 1e-6, errors
+    assert CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0, flip_check_ratio=0))._close_flips(wrong, target320, targets) is None
+
+
 def test_moment_matching_corrects_a_depth_and_position_left_off(decoder, scene, native_camera):
     """Right rotation, 8% too far and 6 mm aside: matching the silhouette's area and centroid brings both back."""
     p, T = scene

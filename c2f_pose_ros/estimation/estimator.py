@@ -61,7 +61,11 @@ class EstimatorConfig:
             saved the sandwich a fifth of its time at equal accuracy (12 frames) but cost the cup soup
             accuracy and no time (25 frames: mean rotation errors 2.12/1.10/0.98 -> 2.76/1.04/1.28
             deg, tz 1.82 -> 2.73 mm; median 9.8 vs 9.3 s): all five are kept.
-        max_iters: most iterations per level (ours) / safety cap per level (paper).
+        max_iters: most iterations per level (ours) / safety cap per level (paper). 30 at 160 and 320 px
+            instead of 10 (25 frames each, learned decoders: rice ball mean rotation errors 1.33 / 1.26 /
+            0.39 -> 1.03 / 0.90 / 0.32 deg and tz 3.15 -> 2.75 mm, sandwich 1.31 / 1.04 / 0.52 -> 1.13 /
+            0.93 / 0.46 deg, median time +3-5%; the exact rice ball tz 3.23 -> 1.79 mm): 10 cut the
+            fine levels off while the pose still moved.
         beam: hypotheses optimised together at each level, pruned to the best distinct ones (ours).
         codebook_size: allocentric rotations whose crops are precomputed once; the starts are the
             best of them by Eq. 1 against the mask (ours; 0: ``num_starts`` random rotations).
@@ -87,6 +91,14 @@ class EstimatorConfig:
             about each object axis by 180, +-120 and +-90 deg (the face flips of box- and prism-like
             products, which the codebook cannot tell apart at its coarse level); the lower loss is
             kept (ours).
+        flip_check_ratio: a result that is not doubted is still turned by 180 deg about each object axis
+            and the three turns scored, unoptimised, at ``flip_check_level``; those whose Eq. 1 is below
+            this multiple of the result's own are optimised as the flip retry's starts (0: off; ours).
+            A near-symmetric product's 180 deg flip can match the mask at 0.96-0.99 and end with a
+            low loss that no doubt catches (sandwich, exact generator, 1 of 25 frames); measured at
+            160 px on 16 sandwich frames, the turns of right poses score 8-47x the result's loss but
+            for one frame at 2.5x, the turn of the flipped pose 1.0x.
+        flip_check_level: the level (index) the flip check scores at.
         moment_match: before each level after the first, every hypothesis's depth and image position
             are corrected in closed form so that G's silhouette has the mask's area (area ~ 1 / z^2)
             and centroid; kept where Eq. 1 improves (ours). The fine levels' small translation steps
@@ -103,7 +115,7 @@ class EstimatorConfig:
     preset: str = "ours"
     num_starts: int = 20
     levels: tuple[int, ...] = (0, 1, 2, 3, 4)
-    max_iters: tuple[int, ...] = (30, 20, 15, 10, 10)
+    max_iters: tuple[int, ...] = (30, 20, 15, 30, 30)
     beam: tuple[int, ...] = (12, 6, 4, 2, 1)
     codebook_size: int = 1000
     codebook_level: int = 1
@@ -116,6 +128,8 @@ class EstimatorConfig:
     retry_face_iou: float = 0.6
     retries: int = 1
     flip_retry: bool = True
+    flip_check_ratio: float = 3.0
+    flip_check_level: int = 3
     moment_match: bool = True
     runner_up_ratio: float = 1.5
     track_levels: tuple[int, ...] = (3,)
@@ -240,15 +254,13 @@ def pose_confidence(pred_labels: np.ndarray, target_labels: np.ndarray, num_clas
     return float(ious[counted].mean()) if counted.any() else 0.0
 
 
-_FLIPS = [rotation_about(axis, np.radians(a)) for a in (180.0, 120.0, -120.0, 90.0, -90.0) for axis in np.eye(3)]
-
-
-def _flipped(T_cam_obj: np.ndarray, centre_obj: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(15, 4) quaternions and (15, 3) translations: the pose turned by 180, +-120, +-90 deg about
+def _flipped(T_cam_obj: np.ndarray, centre_obj: np.ndarray, angles_deg=(180.0, 120.0, -120.0, 90.0, -90.0)) -> tuple[np.ndarray, np.ndarray]:
+    """(3K, 4) quaternions and (3K, 3) translations: the pose turned by each of the K ``angles_deg`` about
     each object axis through ``centre_obj`` (the centre of mass stays where the silhouette put it)."""
     R, t = T_cam_obj[:3, :3], T_cam_obj[:3, 3]
-    q = np.array([matrix_to_quat(R @ F) for F in _FLIPS])
-    t_new = np.array([t + R @ centre_obj - R @ F @ centre_obj for F in _FLIPS])
+    flips = [rotation_about(axis, np.radians(a)) for a in angles_deg for axis in np.eye(3)]
+    q = np.array([matrix_to_quat(R @ F) for F in flips])
+    t_new = np.array([t + R @ centre_obj - R @ F @ centre_obj for F in flips])
     return q, t_new
 
 
@@ -440,11 +452,30 @@ class CoarseToFineEstimator:
                 if not self._doubtful(res) or self._codebook is None:
                     break
                 res = self._better(res, self._estimate_ours(targets, target320, skip=attempt * used))
-            if self._doubtful(res) and res.has_pose and self.cfg.flip_retry:
-                res = self._better(res, self._estimate_ours(targets, target320, starts=_flipped(res.T_cam_obj, self._centre_obj)))
+            if res.has_pose and self.cfg.flip_retry:
+                starts = _flipped(res.T_cam_obj, self._centre_obj) if self._doubtful(res) else self._close_flips(res.T_cam_obj, target320, targets)
+                if starts is not None:
+                    res = self._better(res, self._estimate_ours(targets, target320, starts=starts))
         res.time_s = time.perf_counter() - t0
         self._last = None if res.failed else res.T_cam_obj.copy()
         return res
+
+    @torch.no_grad()
+    def _close_flips(self, T_cam_obj: np.ndarray, target320: np.ndarray, targets: dict[int, Target]) -> tuple[np.ndarray, np.ndarray] | None:
+        """The 180 deg turns of ``T_cam_obj`` (:func:`_flipped`) whose Eq. 1 at ``flip_check_level`` is below
+        ``flip_check_ratio`` times its own, as ``(K, 4)`` quaternions and ``(K, 3)`` translations (None: none)."""
+        if self.cfg.flip_check_ratio <= 0:
+            return None
+        lv = self.cfg.flip_check_level
+        target = targets[lv] if lv in targets else self._targets(target320, [lv])[lv]
+        q_flip, t_flip = _flipped(T_cam_obj, self._centre_obj, angles_deg=(180.0,))
+        q = torch.tensor(np.vstack([matrix_to_quat(T_cam_obj[:3, :3])[None], q_flip]), dtype=torch.float32)
+        t = torch.tensor(np.vstack([T_cam_obj[:3, 3][None], t_flip]), dtype=torch.float32)
+        window, tgt = self._window(t, lv, target)
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
+            loss = eq1_loss(self.G(q, t, lv, window).float(), tgt)
+        close = (loss[1:] < self.cfg.flip_check_ratio * loss[0]).numpy()
+        return (q_flip[close], t_flip[close]) if close.any() else None
 
     def _doubtful(self, res: EstimateResult) -> bool:
         """Worth searching again: flagged, or a face class (slivers too) matches badly (``retry_face_iou``)."""
