@@ -13,12 +13,13 @@ pose_node:
     torch_threads: 0
     estimator.preset: ours
     estimator.num_starts: 20
-    estimator.max_iters: [30, 20, 15, 10, 10]
+    estimator.max_iters: [30, 20, 15, 30, 30]
     estimator.beam: [12, 6, 4, 2, 1]
     estimator.codebook_size: 1000
     estimator.min_mask_px: 150
     estimator.retries: 1
     estimator.flip_retry: true
+    estimator.flip_check_ratio: 3.0
     estimator.moment_match: true
     estimator.track_iters: 6
     estimator.bf16: true
