@@ -200,7 +200,7 @@ def test_codebook_scores_are_eq1_of_each_crop(decoder, scene, native_camera):
     from c2f_pose_ros.models.warp import crop_view
 
     p, T_gt = scene
-    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=300))
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=300, codebook_depths=5))
     cb = est._codebook
     target = est.prepare_target(LabelRenderer(p).render_labels(T_gt, native_camera), native_camera)
     view = crop_view(torch.from_numpy(one_hot(target, p.num_classes)), torch.tensor(T_gt[:3, 3]), decoder.cfg.level_camera(4),
@@ -210,6 +210,16 @@ def test_codebook_scores_are_eq1_of_each_crop(decoder, scene, native_camera):
     with torch.no_grad():
         crops = decoder.crops(cb.R_allo, torch.full((len(cb.R_allo),), (near + far) / 2), est.cfg.codebook_level)
     torch.testing.assert_close(est._codebook_losses(binary), eq1_loss(crops, binary), atol=2e-3, rtol=2e-3)
-    starts = quat_to_matrix(torch.tensor(est._codebook_starts(T_gt[:3, 3], target, 5), dtype=torch.float64)).numpy()
+    q, t = est._codebook_starts(T_gt[:3, 3], target, 5)
+    starts = quat_to_matrix(torch.tensor(q, dtype=torch.float64)).numpy()
     errs = [rotation_error_deg(make_transform(R, T_gt[:3, 3]), T_gt) for R in starts]
     assert min(errs) < 25.0, errs
+    # Every start lies on the mask's ray, and the one nearest the truth at about its distance.
+    rays = t / np.linalg.norm(t, axis=1, keepdims=True)
+    np.testing.assert_allclose(rays, np.broadcast_to(T_gt[:3, 3] / np.linalg.norm(T_gt[:3, 3]), rays.shape), atol=1e-9)
+    best = int(np.argmin(errs))
+    assert abs(np.linalg.norm(t[best]) / np.linalg.norm(T_gt[:3, 3]) - 1.0) < 0.08, np.linalg.norm(t, axis=1)
+    # D views at once give each view's scores.
+    both = est._codebook_losses(torch.stack([binary, binary.flip(-1)]))
+    torch.testing.assert_close(both[:, 0], est._codebook_losses(binary))
+    torch.testing.assert_close(both[:, 1], est._codebook_losses(binary.flip(-1)))

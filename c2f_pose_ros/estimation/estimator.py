@@ -69,6 +69,16 @@ class EstimatorConfig:
         beam: hypotheses optimised together at each level, pruned to the best distinct ones (ours).
         codebook_size: allocentric rotations whose crops are precomputed once; the starts are the
             best of them by Eq. 1 against the mask (ours; 0: ``num_starts`` random rotations).
+        codebook_depths: distances along the mask's centroid ray, spaced evenly in log over the area's depth
+            (``_init_translation``) divided and multiplied by ``1 + codebook_depth_range``, at which the
+            codebook scores every entry; each start keeps its best (1: the area's depth alone). None:
+            5 for the exact generator, 1 for a learned decoder. Measured on the same 25 rice-ball
+            frames: the exact generator 1.21 / 1.22 / 0.37 -> 0.74 / 0.41 / 0.25 deg, 0.28 / 0.40 /
+            1.79 -> 0.17 / 0.22 / 1.17 mm (the area's depth is off wherever a view shows less or more
+            than the mean projected area, and the starts it picked fit that wrong depth); the learned
+            decoder 1.03 / 0.90 / 0.32 -> 1.37 / 0.92 / 0.44 deg, tz 2.75 -> 2.92 mm, and over 9
+            depths from near to far 1.22 / 0.79 / 0.30 deg, tz 3.52 mm: not for it.
+        codebook_depth_range: see ``codebook_depths``.
         codebook_level: the level (index) whose own crop the codebook keeps; the mask is scored
             against it in that crop's camera. 40 px's tells faces apart on small products where
             20 px's cannot.
@@ -119,6 +129,8 @@ class EstimatorConfig:
     beam: tuple[int, ...] = (12, 6, 4, 2, 1)
     codebook_size: int = 1000
     codebook_level: int = 1
+    codebook_depths: int | None = None
+    codebook_depth_range: float = 0.2
     lr_rot: tuple[float, ...] = (0.06, 0.03, 0.015, 0.006, 0.003)
     lr_trans: tuple[float, ...] = (0.02, 0.01, 0.005, 0.002, 0.001)
     rel_tol: float = 0.003
@@ -318,14 +330,19 @@ class CoarseToFineEstimator:
         return _Codebook(R, torch.cat(tables), torch.cat(fg), self.dcfg.crop_px[self.cfg.codebook_level])
 
     @torch.inference_mode()
-    def _codebook_starts(self, t_init: np.ndarray, target320: np.ndarray, n: int, skip: int = 0) -> np.ndarray:
-        """(n, 4) quaternions: the codebook rotations with the lowest Eq. 1 against the mask at ``t_init``.
+    def _codebook_starts(self, t_init: np.ndarray, target320: np.ndarray, n: int, skip: int = 0) -> tuple[np.ndarray, np.ndarray]:
+        """(n, 4) quaternions and (n, 3) translations: the codebook rotations with the lowest Eq. 1 against
+        the mask on the ray of ``t_init``, each at the distance along it where it scores best.
 
-        Scored in the crop camera of ``t_init`` (:func:`~c2f_pose_ros.models.warp.crop_view`), where
-        every codebook crop is compared with one view of the mask: for a one-hot target T, Eq. 1's
+        Scored in the crop camera of a centre on that ray (:func:`~c2f_pose_ros.models.warp.crop_view`),
+        where every codebook crop is compared with one view of the mask: for a one-hot target T, Eq. 1's
         sum over its valid pixels is linear in T's channels, ``sum_p [T_fg (|P|^2 + 1) + T_0 A (|P|^2 + 1)
         - 2 T_0 A P_0 - 2 sum_c>0 T_c P_c]`` (A: G's argmax is not background), so all codebook
-        entries cost one matrix-vector product (sandwich, 1000 entries: 1.1 s -> ms).
+        entries cost one matrix product (sandwich, 1000 entries: 1.1 s -> ms). The crop camera turns
+        a change of distance along the ray into a zoom of the mask's view, so the mask is seen at
+        ``codebook_depths`` distances and each entry keeps its best: the area's depth alone
+        (``t_init``) is wrong wherever the view shows less or more than the mean projected area,
+        and it picked rotations whose area fits the wrong depth.
         ``skip``: leave out the first ``skip`` distinct ones (a retry explores the next best).
         """
         from c2f_pose_ros.models.warp import crop_view, ray_rotation
@@ -333,8 +350,17 @@ class CoarseToFineEstimator:
         cb = self._codebook
         top = len(self.dcfg.levels_px) - 1
         image = torch.from_numpy(one_hot(target320, self.num_classes))
-        T = crop_view(image, torch.tensor(t_init), self.dcfg.level_camera(top), cb.crop_px, self.dcfg.diameter_m, self.dcfg.fill)
-        loss = self._codebook_losses(T)
+        n_depths = self.cfg.codebook_depths
+        if n_depths is None:
+            n_depths = 5 if self.dcfg.architecture == "exact" else 1
+        if n_depths > 1:
+            k = 1.0 + self.cfg.codebook_depth_range
+            centres = np.geomspace(1.0 / k, k, n_depths)[:, None] * t_init
+        else:
+            centres = t_init[None]
+        views = torch.stack([crop_view(image, torch.tensor(c), self.dcfg.level_camera(top), cb.crop_px, self.dcfg.diameter_m, self.dcfg.fill)
+                             for c in centres])
+        loss, depth = self._codebook_losses(views).min(dim=1)  # (K,): each entry at its best distance
         R = (ray_rotation(torch.tensor(t_init[None], dtype=torch.float32)) @ cb.R_allo).double().numpy()
         chosen: list[int] = []
         for i in torch.argsort(loss).tolist():
@@ -342,18 +368,23 @@ class CoarseToFineEstimator:
                 chosen.append(i)
             if len(chosen) == n + skip:
                 break
-        return matrix_to_quat(R[chosen[skip:] or chosen[-n:]])
+        picked = chosen[skip:] or chosen[-n:]
+        return matrix_to_quat(R[picked]), centres[depth[picked].numpy()]
 
     def _codebook_losses(self, T: torch.Tensor) -> torch.Tensor:
-        """(K,) Eq. 1 of every codebook crop against ``T`` (C, S, S), a target in the crop camera."""
+        """(K,) Eq. 1 of every codebook crop against ``T`` (C, S, S), a target in the crop camera; (K, D) for
+        D targets ``T`` (D, C, S, S)."""
         cb = self._codebook
-        t_fg = 1.0 - T[0]
-        g = torch.cat([t_fg.flatten(), T[0].flatten(), -2.0 * T[0].flatten(), -2.0 * T[1:].flatten()])
+        views = T.reshape(-1, *T.shape[-3:])
+        t_fg = 1.0 - views[:, 0].flatten(1)  # (D, S^2)
+        t_bg = views[:, 0].flatten(1)
+        g = torch.cat([t_fg, t_bg, -2.0 * t_bg, -2.0 * views[:, 1:].flatten(1)], dim=1).T  # (4 S^2 + ..., D)
         err, valid = [], []
         for i in range(0, len(cb.tables), 500):
             err.append(cb.tables[i : i + 500].float() @ g)
-            valid.append(cb.fg[i : i + 500].float() @ T[0].flatten())
-        return torch.cat(err) / (t_fg.sum() + torch.cat(valid)).clamp_min(1.0)
+            valid.append(cb.fg[i : i + 500].float() @ t_bg.T)
+        loss = torch.cat(err) / (t_fg.sum(dim=1) + torch.cat(valid)).clamp_min(1.0)
+        return loss if T.ndim == 4 else loss[:, 0]
 
     # ------------------------------------------------------------------ inputs
     def prepare_target(self, mask: np.ndarray, camera: PinholeCamera) -> np.ndarray:
@@ -512,10 +543,10 @@ class CoarseToFineEstimator:
         else:
             t_init = self._init_translation(target320)
             if self._codebook is not None:
-                q0 = self._codebook_starts(t_init, target320, cfg.num_starts, skip)
+                q0, t0 = self._codebook_starts(t_init, target320, cfg.num_starts, skip)
             else:
                 q0 = self._initial_rotations(cfg.num_starts, rng)
-            t0 = np.repeat(t_init[None], len(q0), axis=0)
+                t0 = np.repeat(t_init[None], len(q0), axis=0)
             levels = list(cfg.levels)
             iters = {lv: cfg.max_iters[lv] for lv in levels}
         q = torch.tensor(q0, dtype=torch.float32)
