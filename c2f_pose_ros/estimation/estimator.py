@@ -71,13 +71,14 @@ class EstimatorConfig:
             best of them by Eq. 1 against the mask (ours; 0: ``num_starts`` random rotations).
         codebook_depths: distances along the mask's centroid ray, spaced evenly in log over the area's depth
             (``_init_translation``) divided and multiplied by ``1 + codebook_depth_range``, at which the
-            codebook scores every entry; each start keeps its best (1: the area's depth alone). None:
-            5 for the exact generator, 1 for a learned decoder. Measured on the same 25 rice-ball
-            frames: the exact generator 1.21 / 1.22 / 0.37 -> 0.74 / 0.41 / 0.25 deg, 0.28 / 0.40 /
-            1.79 -> 0.17 / 0.22 / 1.17 mm (the area's depth is off wherever a view shows less or more
-            than the mean projected area, and the starts it picked fit that wrong depth); the learned
-            decoder 1.03 / 0.90 / 0.32 -> 1.37 / 0.92 / 0.44 deg, tz 2.75 -> 2.92 mm, and over 9
-            depths from near to far 1.22 / 0.79 / 0.30 deg, tz 3.52 mm: not for it.
+            codebook scores every entry, each start kept at its best (1, the default: the area's depth
+            alone). Measured on the same 25 frames per product (session 10), 5 depths: the exact
+            generator's rice ball 1.21 / 1.22 / 0.37 -> 0.74 / 0.41 / 0.25 deg and 0.28 / 0.40 / 1.79 ->
+            0.17 / 0.22 / 1.17 mm, but its sandwich 1.00 / 0.74 / 0.22 -> 2.38 / 2.64 / 13.88 deg with
+            failures 0 -> 2 (a wrong rotation at a wrong depth can fit the mask's outline better at the
+            codebook's 40 px); the learned rice ball 1.03 / 0.90 / 0.32 -> 1.37 / 0.92 / 0.44 deg, tz
+            2.75 -> 2.92 mm (9 depths from near to far: 1.22 / 0.79 / 0.30 deg, tz 3.52 mm). Not a
+            default.
         codebook_depth_range: see ``codebook_depths``.
         codebook_level: the level (index) whose own crop the codebook keeps; the mask is scored
             against it in that crop's camera. 40 px's tells faces apart on small products where
@@ -129,7 +130,7 @@ class EstimatorConfig:
     beam: tuple[int, ...] = (12, 6, 4, 2, 1)
     codebook_size: int = 1000
     codebook_level: int = 1
-    codebook_depths: int | None = None
+    codebook_depths: int = 1
     codebook_depth_range: float = 0.2
     lr_rot: tuple[float, ...] = (0.06, 0.03, 0.015, 0.006, 0.003)
     lr_trans: tuple[float, ...] = (0.02, 0.01, 0.005, 0.002, 0.001)
@@ -271,8 +272,8 @@ def _flipped(T_cam_obj: np.ndarray, centre_obj: np.ndarray, angles_deg=(180.0, 1
     each object axis through ``centre_obj`` (the centre of mass stays where the silhouette put it)."""
     R, t = T_cam_obj[:3, :3], T_cam_obj[:3, 3]
     flips = [rotation_about(axis, np.radians(a)) for a in angles_deg for axis in np.eye(3)]
-    q = np.array([matrix_to_quat(R @ F) for F in flips])
-    t_new = np.array([t + R @ centre_obj - R @ F @ centre_obj for F in flips])
+    q = np.array([matrix_to_quat(R @ Rf) for Rf in flips])
+    t_new = np.array([t + R @ centre_obj - R @ Rf @ centre_obj for Rf in flips])
     return q, t_new
 
 
@@ -351,8 +352,6 @@ class CoarseToFineEstimator:
         top = len(self.dcfg.levels_px) - 1
         image = torch.from_numpy(one_hot(target320, self.num_classes))
         n_depths = self.cfg.codebook_depths
-        if n_depths is None:
-            n_depths = 5 if self.dcfg.architecture == "exact" else 1
         if n_depths > 1:
             k = 1.0 + self.cfg.codebook_depth_range
             centres = np.geomspace(1.0 / k, k, n_depths)[:, None] * t_init
