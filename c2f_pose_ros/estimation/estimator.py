@@ -108,7 +108,8 @@ class EstimatorConfig:
             A near-symmetric product's 180 deg flip can match the mask at 0.96-0.99 and end with a
             low loss that no doubt catches (sandwich, exact generator, 1 of 25 frames); measured at
             160 px on 16 sandwich frames, the turns of right poses score 8-47x the result's loss but
-            for one frame at 2.5x, the turn of the flipped pose 1.0x.
+            for one frame at 2.5x, the turn of the flipped pose 1.0x. The same 25 sandwich frames:
+            exact generator failures 1 -> 0; learned decoder the same errors; median +6% for both.
         flip_check_level: the level (index) the flip check scores at.
         moment_match: before each level after the first, every hypothesis's depth and image position
             are corrected in closed form so that G's silhouette has the mask's area (area ~ 1 / z^2)
@@ -333,17 +334,18 @@ class CoarseToFineEstimator:
     @torch.inference_mode()
     def _codebook_starts(self, t_init: np.ndarray, target320: np.ndarray, n: int, skip: int = 0) -> tuple[np.ndarray, np.ndarray]:
         """(n, 4) quaternions and (n, 3) translations: the codebook rotations with the lowest Eq. 1 against
-        the mask on the ray of ``t_init``, each at the distance along it where it scores best.
+        the mask on the ray of ``t_init``, each at the distance along it where it scores best (``t_init``'s
+        own with the default ``codebook_depths`` 1).
 
         Scored in the crop camera of a centre on that ray (:func:`~c2f_pose_ros.models.warp.crop_view`),
         where every codebook crop is compared with one view of the mask: for a one-hot target T, Eq. 1's
         sum over its valid pixels is linear in T's channels, ``sum_p [T_fg (|P|^2 + 1) + T_0 A (|P|^2 + 1)
         - 2 T_0 A P_0 - 2 sum_c>0 T_c P_c]`` (A: G's argmax is not background), so all codebook
         entries cost one matrix product (sandwich, 1000 entries: 1.1 s -> ms). The crop camera turns
-        a change of distance along the ray into a zoom of the mask's view, so the mask is seen at
-        ``codebook_depths`` distances and each entry keeps its best: the area's depth alone
-        (``t_init``) is wrong wherever the view shows less or more than the mean projected area,
-        and it picked rotations whose area fits the wrong depth.
+        a change of distance along the ray into a zoom of the mask's view, so with ``codebook_depths``
+        > 1 the mask is seen at that many distances and each entry keeps its best (the area's depth is
+        off wherever a view shows less or more than the mean projected area; measured, it helped
+        the exact rice ball and cost the exact sandwich two failures: off by default).
         ``skip``: leave out the first ``skip`` distinct ones (a retry explores the next best).
         """
         from c2f_pose_ros.models.warp import crop_view, ray_rotation
