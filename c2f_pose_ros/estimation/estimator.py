@@ -104,7 +104,8 @@ class EstimatorConfig:
             kept (ours).
         flip_check_ratio: a result that is not doubted is still turned by 180 deg about each object axis
             and the three turns scored, unoptimised, at ``flip_check_level``; those whose Eq. 1 is below
-            this multiple of the result's own are optimised as the flip retry's starts (0: off; ours).
+            this multiple of the result's own are optimised as the flip retry's starts (0 or ``flip_retry``
+            False: off; ours).
             A near-symmetric product's 180 deg flip can match the mask at 0.96-0.99 and end with a
             low loss that no doubt catches (sandwich, exact generator, 1 of 25 frames); measured at
             160 px on 16 sandwich frames, the turns of right poses score 8-47x the result's loss but
