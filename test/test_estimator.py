@@ -223,3 +223,53 @@ def test_codebook_scores_are_eq1_of_each_crop(decoder, scene, native_camera):
     both = est._codebook_losses(torch.stack([binary, binary.flip(-1)]))
     torch.testing.assert_close(both[:, 0], est._codebook_losses(binary))
     torch.testing.assert_close(both[:, 1], est._codebook_losses(binary.flip(-1)))
+
+
+def test_the_blurred_target_keeps_the_labels_and_gives_eq1_a_minimum_over_a_noisy_outline(decoder, native_camera):
+    """``target_blur_px``: each level's target stays a partition of unity whose argmax is the labels away
+    from class borders, inside its box; the paper's preset keeps hard labels. Against an outline moved
+    2 px out in some places and 2 px in at others (a segmenter's), the hard target's Eq. 1 is nearly flat
+    over +-1% of depth at the true rotation, the blurred one's is not."""
+    import cv2
+
+    from c2f_pose_ros.estimation.estimator import eq1_loss
+
+    p = load_product("sandwich")
+    rng = np.random.default_rng(0)
+    hard = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0, target_blur_px=0.0))
+    blurred = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0))
+    assert EstimatorConfig.paper().target_blur_px == 0.0 and blurred.cfg.target_blur_px > 0
+    ratios = []
+    for view in range(3):
+        T = make_transform(rotation_about(rng.normal(size=3), rng.uniform(0.3, 2.5)), [0.015, -0.01, 0.45])
+        mask = LabelRenderer(p).render_labels(T, native_camera)
+        fg = (mask > 0).astype(np.uint8)
+        kernel = np.ones((5, 5), np.uint8)
+        dil, ero = cv2.dilate(mask, kernel), cv2.erode(fg, kernel)
+        side = cv2.GaussianBlur(np.random.default_rng(view).random(mask.shape).astype(np.float32), (0, 0), 4) > 0.5
+        noisy = mask.copy()
+        grow = (fg == 0) & (dil > 0) & side
+        noisy[grow] = dil[grow]
+        noisy[(fg > 0) & (ero == 0) & ~side] = 0
+        target320 = hard.prepare_target(noisy, native_camera)
+        for lv, tg in blurred._targets(target320).items():
+            oh = tg.onehot.numpy()
+            np.testing.assert_allclose(oh.sum(0), 1.0, atol=1e-5)
+            uniform = cv2.erode(tg.labels, np.ones((3, 3), np.uint8)) == cv2.dilate(tg.labels, np.ones((3, 3), np.uint8))
+            assert (oh.argmax(0) == tg.labels)[uniform].all()
+            x0, y0, x1, y1 = tg.box
+            outside = np.ones(oh.shape[1:], bool)
+            outside[y0:y1, x0:x1] = False
+            assert (oh[0][outside] > 0.5).all(), lv  # every pixel Eq. 1 counts for the target is in the box
+            np.testing.assert_array_equal(hard._targets(target320, [lv])[lv].onehot.numpy(), one_hot(tg.labels, p.num_classes))
+        ds = np.linspace(-0.01, 0.01, 11)
+        q = torch.tensor(np.repeat(matrix_to_quat(T[:3, :3])[None], len(ds), 0), dtype=torch.float32)
+        t = torch.tensor(T[:3, 3][None] * (1 + ds[:, None]), dtype=torch.float32)
+        spans = []
+        for est in (hard, blurred):
+            window, tgt = est._window(t, 4, est._targets(target320, [4])[4])
+            with torch.no_grad():
+                loss = eq1_loss(decoder(q, t, 4, window), tgt).numpy()
+            spans.append(np.ptp(loss) / loss.min())
+        ratios.append(spans[1] / spans[0])
+    assert np.mean(ratios) > 1.5, ratios

@@ -25,6 +25,7 @@ import time
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
+import cv2
 import numpy as np
 import torch
 
@@ -119,6 +120,15 @@ class EstimatorConfig:
         runner_up_ratio: a distinct hypothesis (> 30 deg away) within this loss ratio is reported.
         track_levels: levels a tracking update runs (ours).
         track_iters: iterations per tracking level.
+        target_blur_px: the destination image's one-hot is blurred by a Gaussian of this sigma (pixels of
+            the 320 px level, scaled down with the level; none below 0.3 px) before Eq. 1 (ours; 0:
+            off, the paper's hard labels). A segmenter's outline is a few pixels noisy, and Eq. 1
+            against a hard, noisy outline is flat over the noise band while its valid-pixel
+            denominator grows with G's silhouette, so the fit drifts to the larger silhouette, i.e.
+            too near. Measured (learned rice ball, the same 25 frames, AMD EPYC, session 11): boundary
+            noise alone, 12 frames: tz 4.88 -> 3.60 mm (sigma 1.5); corrupted masks tz 8.71 -> 5.86
+            mm (1.5); ground truth: mean signed depth error -2.1 -> +0.1 mm, rotations 1.01 / 0.88 /
+            0.30 -> 0.77 / 0.65 / 0.40 deg (1.0; 1.5 overshoots to a far bias: 3.64 mm).
         seed: random seed of the initial rotations (None: fresh every call).
         bf16: run G under bfloat16 autocast where the CPU computes bf16 natively (ours; the loss
             stays float32; :func:`~c2f_pose_ros.models.precision.use_bf16`).
@@ -149,6 +159,7 @@ class EstimatorConfig:
     runner_up_ratio: float = 1.5
     track_levels: tuple[int, ...] = (3,)
     track_iters: int = 6
+    target_blur_px: float = 1.0
     seed: int | None = 0
     bf16: bool = True
     area: PickingArea = field(default_factory=PickingArea)
@@ -164,7 +175,7 @@ class EstimatorConfig:
     @classmethod
     def paper(cls, **overrides) -> EstimatorConfig:
         """The paper's preset (Tables I and II), with a 150-iteration safety cap per level."""
-        return cls(**{"preset": "paper", "max_iters": (150, 150, 150, 150, 150), **overrides})
+        return cls(**{"preset": "paper", "max_iters": (150, 150, 150, 150, 150), "target_blur_px": 0.0, **overrides})
 
 
 @dataclass
@@ -210,9 +221,10 @@ class Target(NamedTuple):
     """The destination image at one level.
 
     Attributes:
-        onehot: (C, N, N) float32 one-hot of the labels.
+        onehot: (C, N, N) float32 one-hot of the labels, blurred by ``target_blur_px``.
         labels: (N, N) class ids.
-        box: ``(x0, y0, x1, y1)`` half-open pixel box of its foreground (None: no foreground).
+        box: ``(x0, y0, x1, y1)`` half-open pixel box of its foreground, grown by the blur's reach
+            (None: no foreground).
     """
 
     onehot: torch.Tensor
@@ -417,11 +429,20 @@ class CoarseToFineEstimator:
         out = {}
         if levels is None:
             levels = set(self.cfg.levels) | set(self.cfg.track_levels)  # the codebook scores target320 itself
+        top = self.dcfg.levels_px[-1]
         for lv in sorted(set(levels)):
-            lab = downsample_labels(target320, self.num_classes, self.dcfg.levels_px[lv])
+            px = self.dcfg.levels_px[lv]
+            lab = downsample_labels(target320, self.num_classes, px)
+            onehot = one_hot(lab, self.num_classes)
             v, u = np.nonzero(lab)
             box = (int(u.min()), int(v.min()), int(u.max()) + 1, int(v.max()) + 1) if len(u) else None
-            out[lv] = Target(torch.from_numpy(one_hot(lab, self.num_classes)), lab, box)
+            sigma = self.cfg.target_blur_px * px / top
+            if sigma >= 0.3 and box is not None:
+                # Channels stay a partition of unity; the box grows by the blur's reach.
+                onehot = np.ascontiguousarray(cv2.GaussianBlur(onehot.transpose(1, 2, 0), (0, 0), sigma).reshape(px, px, -1).transpose(2, 0, 1))
+                r = int(np.ceil(2 * sigma))
+                box = (max(0, box[0] - r), max(0, box[1] - r), min(px, box[2] + r), min(px, box[3] + r))
+            out[lv] = Target(torch.from_numpy(onehot), lab, box)
         return out
 
     def _window(self, t: torch.Tensor, lv: int, target: Target) -> tuple[tuple[int, int, int, int], torch.Tensor]:
