@@ -120,15 +120,13 @@ class EstimatorConfig:
         runner_up_ratio: a distinct hypothesis (> 30 deg away) within this loss ratio is reported.
         track_levels: levels a tracking update runs (ours).
         track_iters: iterations per tracking level.
-        target_blur_px: the destination image's one-hot is blurred by a Gaussian of this sigma (pixels of
-            the 320 px level, scaled down with the level; none below 0.3 px) before Eq. 1 (ours; 0:
-            off, the paper's hard labels). A segmenter's outline is a few pixels noisy, and Eq. 1
-            against a hard, noisy outline is flat over the noise band while its valid-pixel
-            denominator grows with G's silhouette, so the fit drifts to the larger silhouette, i.e.
-            too near. Measured (learned rice ball, the same 25 frames, AMD EPYC, session 11): boundary
-            noise alone, 12 frames: tz 4.88 -> 3.60 mm (sigma 1.5); corrupted masks tz 8.71 -> 5.86
-            mm (1.5); ground truth: mean signed depth error -2.1 -> +0.1 mm, rotations 1.01 / 0.88 /
-            0.30 -> 0.77 / 0.65 / 0.40 deg (1.0; 1.5 overshoots to a far bias: 3.64 mm).
+        target_blur_px: the finest level's destination image (320 px) has its one-hot blurred by a
+            Gaussian of this sigma in pixels before Eq. 1 (ours; 0: off, the paper's hard labels). A
+            segmenter's outline is a few pixels noisy, and Eq. 1 against a hard, noisy outline is
+            flat over the noise band while its valid-pixel denominator grows with G's silhouette,
+            so the last level's fit drifted too near. The coarser levels, the flip check's
+            included, keep hard labels: blurring 160 px's too (0.5 px) moved two of 50 searches
+            into other basins (sandwich frame 12 turned 180 deg, cup soup frame 11 7 -> 22 deg).
         seed: random seed of the initial rotations (None: fresh every call).
         bf16: run G under bfloat16 autocast where the CPU computes bf16 natively (ours; the loss
             stays float32; :func:`~c2f_pose_ros.models.precision.use_bf16`).
@@ -221,7 +219,7 @@ class Target(NamedTuple):
     """The destination image at one level.
 
     Attributes:
-        onehot: (C, N, N) float32 one-hot of the labels, blurred by ``target_blur_px``.
+        onehot: (C, N, N) float32 one-hot of the labels (blurred by ``target_blur_px`` at the finest level).
         labels: (N, N) class ids.
         box: ``(x0, y0, x1, y1)`` half-open pixel box of its foreground, grown by the blur's reach
             (None: no foreground).
@@ -436,8 +434,8 @@ class CoarseToFineEstimator:
             onehot = one_hot(lab, self.num_classes)
             v, u = np.nonzero(lab)
             box = (int(u.min()), int(v.min()), int(u.max()) + 1, int(v.max()) + 1) if len(u) else None
-            sigma = self.cfg.target_blur_px * px / top
-            if sigma >= 0.3 and box is not None:
+            sigma = self.cfg.target_blur_px if px == top else 0.0
+            if sigma > 0 and box is not None:
                 # Channels stay a partition of unity; the box grows by the blur's reach.
                 onehot = np.ascontiguousarray(cv2.GaussianBlur(onehot.transpose(1, 2, 0), (0, 0), sigma).reshape(px, px, -1).transpose(2, 0, 1))
                 r = int(np.ceil(2 * sigma))
