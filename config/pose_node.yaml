@@ -22,5 +22,5 @@ pose_node:
     estimator.flip_check_ratio: 3.0
     estimator.moment_match: true
     estimator.track_iters: 6
-    estimator.target_blur_px: 1.0
+    estimator.target_blur_px: -1.0
     estimator.bf16: true

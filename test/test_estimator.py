@@ -226,10 +226,11 @@ def test_codebook_scores_are_eq1_of_each_crop(decoder, scene, native_camera):
 
 
 def test_the_blurred_target_keeps_the_labels_and_gives_eq1_a_minimum_over_a_noisy_outline(decoder, native_camera):
-    """``target_blur_px``: each level's target stays a partition of unity whose argmax is the labels away
-    from class borders, inside its box; the paper's preset keeps hard labels. Against an outline moved
-    2 px out in some places and 2 px in at others (a segmenter's), the hard target's Eq. 1 is nearly flat
-    over +-1% of depth at the true rotation, the blurred one's is not."""
+    """``target_blur_px`` (by default with a learned decoder only): each level's target stays a partition
+    of unity whose argmax is the labels away from class borders, inside its box; the paper's preset keeps
+    hard labels. Against an outline moved 2 px out in some places and 2 px in at others (a segmenter's),
+    the hard target's Eq. 1 is nearly flat over +-1% of depth at the true rotation, the blurred one's
+    is not."""
     import cv2
 
     from c2f_pose_ros.estimation.estimator import eq1_loss
@@ -238,7 +239,10 @@ def test_the_blurred_target_keeps_the_labels_and_gives_eq1_a_minimum_over_a_nois
     rng = np.random.default_rng(0)
     hard = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0, target_blur_px=0.0))
     blurred = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0))
-    assert EstimatorConfig.paper().target_blur_px == 0.0 and blurred.cfg.target_blur_px > 0
+    from c2f_pose_ros.models.decoder import exact_decoder
+
+    assert EstimatorConfig.paper().target_blur_px == 0.0 and blurred._target_blur_px > 0
+    assert CoarseToFineEstimator(exact_decoder("sandwich"), EstimatorConfig(codebook_size=0))._target_blur_px == 0.0
     ratios = []
     for view in range(3):
         T = make_transform(rotation_about(rng.normal(size=3), rng.uniform(0.3, 2.5)), [0.015, -0.01, 0.45])

@@ -45,6 +45,11 @@ from c2f_pose_ros.models.decoder import PoseDecoder, downsample_labels
 from c2f_pose_ros.models.precision import use_bf16
 from c2f_pose_ros.rendering.raycast import one_hot
 
+# The 320 px target's blur (pixels) with a learned decoder (``EstimatorConfig.target_blur_px``): the same 25
+# frames per product, learned decoders: ground-truth sandwich tz 2.18 -> 1.60 mm, cup soup every axis better,
+# corrupted rice ball tz 8.71 -> 7.31 mm, cup soup failures 8% -> 4% (docs/eval/blur/report.md).
+LEARNED_TARGET_BLUR_PX = 1.0
+
 # The paper's Table I (update rates) and Table II (thresholds), per level 20/40/80/160/320.
 PAPER_ETA_Q = ((0.01, 0.01), (0.01, 0.01), (0.03, 0.005), (0.03, 0.005), (0.03, 0.005))  # (loss >= 0.2, < 0.2)
 PAPER_ETA_T = ((1e-4, 1e-4), (1e-4, 1e-4), (5e-4, 1e-4), (5e-4, 1e-4), (5e-4, 1e-4))
@@ -121,12 +126,16 @@ class EstimatorConfig:
         track_levels: levels a tracking update runs (ours).
         track_iters: iterations per tracking level.
         target_blur_px: the finest level's destination image (320 px) has its one-hot blurred by a
-            Gaussian of this sigma in pixels before Eq. 1 (ours; 0: off, the paper's hard labels). A
-            segmenter's outline is a few pixels noisy, and Eq. 1 against a hard, noisy outline is
-            flat over the noise band while its valid-pixel denominator grows with G's silhouette,
-            so the last level's fit drifted too near. The coarser levels, the flip check's
-            included, keep hard labels: blurring 160 px's too (0.5 px) moved two of 50 searches
-            into other basins (sandwich frame 12 turned 180 deg, cup soup frame 11 7 -> 22 deg).
+            Gaussian of this sigma in pixels before Eq. 1 (ours; 0: off, the paper's hard labels;
+            negative, the default: ``LEARNED_TARGET_BLUR_PX`` with a learned decoder, 0 with the
+            exact generator). A segmenter's outline is a few pixels noisy, and Eq. 1 against a
+            hard, noisy outline is flat over the noise band while its valid-pixel denominator grows
+            with G's silhouette, so the last level's fit drifted too near. The coarser levels, the
+            flip check's included, keep hard labels: blurring 160 px's too (0.5 px) moved two of 50
+            searches into other basins (sandwich frame 12 turned 180 deg, cup soup frame 11 7 -> 22
+            deg). The exact generator's edges are sharp, and a blurred target cost it depth (the
+            same 25 frames: sandwich tz 1.28 -> 1.98 mm, rice ball 1.30 -> 3.60 mm), so it keeps
+            hard labels. Measured: ``docs/eval/blur/report.md``.
         seed: random seed of the initial rotations (None: fresh every call).
         bf16: run G under bfloat16 autocast where the CPU computes bf16 natively (ours; the loss
             stays float32; :func:`~c2f_pose_ros.models.precision.use_bf16`).
@@ -157,7 +166,7 @@ class EstimatorConfig:
     runner_up_ratio: float = 1.5
     track_levels: tuple[int, ...] = (3,)
     track_iters: int = 6
-    target_blur_px: float = 1.0
+    target_blur_px: float = -1.0
     seed: int | None = 0
     bf16: bool = True
     area: PickingArea = field(default_factory=PickingArea)
@@ -318,6 +327,10 @@ class CoarseToFineEstimator:
         self._mean_area_m2 = decoder.product.mesh.area / 4.0
         self._centre_obj = decoder.product.center_of_mass_m
         self._bf16 = use_bf16(config.bf16)  # resolved once: only where the CPU has bf16 instructions
+        if config.target_blur_px >= 0:
+            self._target_blur_px = config.target_blur_px
+        else:  # the default: a learned decoder's soft edges gain from it, the exact generator's sharp ones lose
+            self._target_blur_px = 0.0 if decoder.cfg.architecture == "exact" else LEARNED_TARGET_BLUR_PX
         use_codebook = config.preset == "ours" and config.codebook_size and decoder.cfg.architecture != "paper"
         self._codebook = self._build_codebook() if use_codebook else None
         # The first torch.optim.Adam of a process imports torch._dynamo (3 s on this CPU): here, not in
@@ -434,7 +447,7 @@ class CoarseToFineEstimator:
             onehot = one_hot(lab, self.num_classes)
             v, u = np.nonzero(lab)
             box = (int(u.min()), int(v.min()), int(u.max()) + 1, int(v.max()) + 1) if len(u) else None
-            sigma = self.cfg.target_blur_px if px == top else 0.0
+            sigma = self._target_blur_px if px == top else 0.0
             if sigma > 0 and box is not None:
                 # Channels stay a partition of unity; the box grows by the blur's reach.
                 onehot = np.ascontiguousarray(cv2.GaussianBlur(onehot.transpose(1, 2, 0), (0, 0), sigma).reshape(px, px, -1).transpose(2, 0, 1))
