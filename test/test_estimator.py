@@ -241,8 +241,8 @@ def test_the_blurred_target_keeps_the_labels_and_gives_eq1_a_minimum_over_a_nois
     blurred = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0))
     from c2f_pose_ros.models.decoder import exact_decoder
 
-    assert EstimatorConfig.paper().target_blur_px == 0.0 and blurred._target_blur_px > 0
-    assert CoarseToFineEstimator(exact_decoder("sandwich"), EstimatorConfig(codebook_size=0))._target_blur_px == 0.0
+    exact = CoarseToFineEstimator(exact_decoder("sandwich"), EstimatorConfig(codebook_size=0))
+    assert EstimatorConfig.paper().target_blur_px == 0.0
     ratios = []
     for view in range(3):
         T = make_transform(rotation_about(rng.normal(size=3), rng.uniform(0.3, 2.5)), [0.015, -0.01, 0.45])
@@ -256,6 +256,9 @@ def test_the_blurred_target_keeps_the_labels_and_gives_eq1_a_minimum_over_a_nois
         noisy[grow] = dil[grow]
         noisy[(fg > 0) & (ero == 0) & ~side] = 0
         target320 = hard.prepare_target(noisy, native_camera)
+        clean320 = hard.prepare_target(mask, native_camera)
+        assert blurred.target_blur_sigma(clean320) == 1.0 and blurred.target_blur_sigma(target320) > 1.0
+        assert exact.target_blur_sigma(target320) == 0.0 and hard.target_blur_sigma(target320) == 0.0
         for lv, tg in blurred._targets(target320).items():
             oh = tg.onehot.numpy()
             np.testing.assert_allclose(oh.sum(0), 1.0, atol=1e-5)
@@ -277,3 +280,24 @@ def test_the_blurred_target_keeps_the_labels_and_gives_eq1_a_minimum_over_a_nois
             spans.append(np.ptp(loss) / loss.min())
         ratios.append(spans[1] / spans[0])
     assert np.mean(ratios) > 1.5, ratios
+
+
+def test_outline_roughness_tells_a_segmenters_outline_from_a_rendered_one(native_camera):
+    """The blur's sigma follows the mask's outline: rendered outlines score at the blur's lower end (1 px),
+    the evaluation's corrupted ones well above it; an empty mask scores 0."""
+    from c2f_pose_ros.core.camera import square_view_image
+    from c2f_pose_ros.core.sampling import PickingArea
+    from c2f_pose_ros.estimation.estimator import BLUR_ROUGHNESS_PX, outline_roughness_px
+    from c2f_pose_ros.estimation.evaluation import corrupt_labels
+
+    rng = np.random.default_rng(5)
+    for name in ("sandwich", "riceball"):
+        p = load_product(name)
+        for T in PickingArea().sample_free(4, rng):
+            mask = LabelRenderer(p).render_labels(T, native_camera)
+            clean = outline_roughness_px(square_view_image(mask, 320, "nearest"))
+            rough = outline_roughness_px(square_view_image(corrupt_labels(mask, p.num_classes, rng), 320, "nearest"))
+            lo, hi = BLUR_ROUGHNESS_PX
+            # sigma: at most a fifth of the way from 1 px to 2 px for a rendered outline, past a third for a corrupted one
+            assert clean < lo + 0.2 * (hi - lo) and rough > lo + 0.33 * (hi - lo), (name, clean, rough)
+    assert outline_roughness_px(np.zeros((320, 320), np.uint8)) == 0.0

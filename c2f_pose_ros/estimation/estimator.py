@@ -45,10 +45,12 @@ from c2f_pose_ros.models.decoder import PoseDecoder, downsample_labels
 from c2f_pose_ros.models.precision import use_bf16
 from c2f_pose_ros.rendering.raycast import one_hot
 
-# The 320 px target's blur (pixels) with a learned decoder (``EstimatorConfig.target_blur_px``): the same 25
-# frames per product, learned decoders: ground-truth sandwich tz 2.18 -> 1.60 mm, cup soup every axis better,
-# corrupted rice ball tz 8.71 -> 7.31 mm, cup soup failures 8% -> 4% (docs/eval/blur/report.md).
-LEARNED_TARGET_BLUR_PX = 1.0
+# The 320 px target's blur with a learned decoder (``EstimatorConfig.target_blur_px`` < 0): sigma from
+# LEARNED_BLUR_PX[0] for a clean outline to LEARNED_BLUR_PX[1] for a rough one, linear in the mask's
+# ``outline_roughness_px`` between BLUR_ROUGHNESS_PX. Rendered masks measure 0.02-0.16 px, corrupted ones
+# 0.14-0.54 (25 frames per product); docs/eval/blur/report.md has the paired runs behind both ends.
+LEARNED_BLUR_PX = (1.0, 2.0)
+BLUR_ROUGHNESS_PX = (0.15, 0.35)
 
 # The paper's Table I (update rates) and Table II (thresholds), per level 20/40/80/160/320.
 PAPER_ETA_Q = ((0.01, 0.01), (0.01, 0.01), (0.03, 0.005), (0.03, 0.005), (0.03, 0.005))  # (loss >= 0.2, < 0.2)
@@ -126,16 +128,21 @@ class EstimatorConfig:
         track_levels: levels a tracking update runs (ours).
         track_iters: iterations per tracking level.
         target_blur_px: the finest level's destination image (320 px) has its one-hot blurred by a
-            Gaussian of this sigma in pixels before Eq. 1 (ours; 0: off, the paper's hard labels;
-            negative, the default: ``LEARNED_TARGET_BLUR_PX`` with a learned decoder, 0 with the
-            exact generator). A segmenter's outline is a few pixels noisy, and Eq. 1 against a
-            hard, noisy outline is flat over the noise band while its valid-pixel denominator grows
-            with G's silhouette, so the last level's fit drifted too near. The coarser levels, the
-            flip check's included, keep hard labels: blurring 160 px's too (0.5 px) moved two of 50
-            searches into other basins (sandwich frame 12 turned 180 deg, cup soup frame 11 7 -> 22
-            deg). The exact generator's edges are sharp, and a blurred target cost it depth (the
-            same 25 frames: sandwich tz 1.28 -> 1.98 mm, rice ball 1.30 -> 3.60 mm), so it keeps
-            hard labels. Measured: ``docs/eval/blur/report.md``.
+            Gaussian of this sigma in pixels before Eq. 1 (ours; 0: off, the paper's hard labels).
+            Negative, the default: with a learned decoder, 1 px for a clean outline up to 2 px for a
+            rough one (``LEARNED_BLUR_PX`` over ``BLUR_ROUGHNESS_PX`` of ``outline_roughness_px``);
+            with the exact generator, 0. A segmenter's outline is a few pixels noisy, and Eq. 1
+            against a hard, noisy outline is flat over the noise band while its valid-pixel
+            denominator grows with G's silhouette, so the last level's fit drifted too near. The
+            same 25 frames per product (``docs/eval/blur/report.md``): 1 px took the ground truth's
+            sandwich tz 2.18 -> 1.60 mm and bettered every cup soup axis; corrupted rice ball tz
+            8.71 -> 7.31 mm, cup soup failures 8% -> 4%; 2 px on clean masks gave a far bias (rice
+            ball tz 4.80 mm, a 120 deg failure) but on rough ones took the rice ball to 5.88 mm,
+            hence the sigma from the outline (rice ball corrupted 7.31 -> 5.89 mm, gt unchanged).
+            The coarser levels, the flip check's included, keep hard labels: blurring 160 px's too
+            (0.5 px) moved two of 50 searches into other basins. The exact generator's edges are
+            sharp, and a blurred target cost it depth (sandwich tz 1.28 -> 1.98 mm, rice ball 1.30
+            -> 3.60 mm).
         seed: random seed of the initial rotations (None: fresh every call).
         bf16: run G under bfloat16 autocast where the CPU computes bf16 natively (ours; the loss
             stays float32; :func:`~c2f_pose_ros.models.precision.use_bf16`).
@@ -255,6 +262,18 @@ def eq1_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     return (err * valid).sum(dim=(1, 2)) / valid.sum(dim=(1, 2)).clamp_min(1)
 
 
+def outline_roughness_px(labels: np.ndarray) -> float:
+    """How far, in pixels on average, the outline of ``labels``' (H, W) foreground strays from its smoothed
+    self: the pixels where the silhouette and its Gaussian-smoothed (sigma 2 px) version disagree, per
+    pixel of outline (0: no foreground). A segmenter's noisy outline scores high, a rendered one low."""
+    fg = (np.asarray(labels) > 0).astype(np.uint8)
+    if not fg.any():
+        return 0.0
+    smooth = cv2.GaussianBlur(fg.astype(np.float32), (0, 0), 2.0) > 0.5
+    length = sum(cv2.arcLength(c, True) for c in cv2.findContours(fg, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)[0])
+    return float((smooth != (fg > 0)).sum() / max(length, 1.0))
+
+
 def _ious(pred_labels: np.ndarray, target_labels: np.ndarray, num_classes: int) -> tuple[float, float]:
     from c2f_pose_ros.models.decoder_training import iou_scores
 
@@ -327,10 +346,11 @@ class CoarseToFineEstimator:
         self._mean_area_m2 = decoder.product.mesh.area / 4.0
         self._centre_obj = decoder.product.center_of_mass_m
         self._bf16 = use_bf16(config.bf16)  # resolved once: only where the CPU has bf16 instructions
-        if config.target_blur_px >= 0:
-            self._target_blur_px = config.target_blur_px
-        else:  # the default: a learned decoder's soft edges gain from it, the exact generator's sharp ones lose
-            self._target_blur_px = 0.0 if decoder.cfg.architecture == "exact" else LEARNED_TARGET_BLUR_PX
+        # The 320 px target's blur: fixed, or (None) from each mask's outline. By default a learned decoder's
+        # soft edges gain from it and the exact generator's sharp ones lose.
+        self._target_blur_px: float | None = (
+            config.target_blur_px if config.target_blur_px >= 0 else 0.0 if decoder.cfg.architecture == "exact" else None
+        )
         use_codebook = config.preset == "ours" and config.codebook_size and decoder.cfg.architecture != "paper"
         self._codebook = self._build_codebook() if use_codebook else None
         # The first torch.optim.Adam of a process imports torch._dynamo (3 s on this CPU): here, not in
@@ -441,13 +461,14 @@ class CoarseToFineEstimator:
         if levels is None:
             levels = set(self.cfg.levels) | set(self.cfg.track_levels)  # the codebook scores target320 itself
         top = self.dcfg.levels_px[-1]
+        sigma_top = self.target_blur_sigma(target320) if len(self.dcfg.levels_px) - 1 in set(levels) else 0.0
         for lv in sorted(set(levels)):
             px = self.dcfg.levels_px[lv]
             lab = downsample_labels(target320, self.num_classes, px)
             onehot = one_hot(lab, self.num_classes)
             v, u = np.nonzero(lab)
             box = (int(u.min()), int(v.min()), int(u.max()) + 1, int(v.max()) + 1) if len(u) else None
-            sigma = self._target_blur_px if px == top else 0.0
+            sigma = sigma_top if px == top else 0.0
             if sigma > 0 and box is not None:
                 # Channels stay a partition of unity; the box grows by the blur's reach.
                 onehot = np.ascontiguousarray(cv2.GaussianBlur(onehot.transpose(1, 2, 0), (0, 0), sigma).reshape(px, px, -1).transpose(2, 0, 1))
@@ -455,6 +476,13 @@ class CoarseToFineEstimator:
                 box = (max(0, box[0] - r), max(0, box[1] - r), min(px, box[2] + r), min(px, box[3] + r))
             out[lv] = Target(torch.from_numpy(onehot), lab, box)
         return out
+
+    def target_blur_sigma(self, target320: np.ndarray) -> float:
+        """The sigma (px) the 320 px target ``target320`` (class ids) is blurred by (``target_blur_px``)."""
+        if self._target_blur_px is not None:
+            return self._target_blur_px
+        a = float(np.clip((outline_roughness_px(target320) - BLUR_ROUGHNESS_PX[0]) / (BLUR_ROUGHNESS_PX[1] - BLUR_ROUGHNESS_PX[0]), 0.0, 1.0))
+        return LEARNED_BLUR_PX[0] + a * (LEARNED_BLUR_PX[1] - LEARNED_BLUR_PX[0])
 
     def _window(self, t: torch.Tensor, lv: int, target: Target) -> tuple[tuple[int, int, int, int], torch.Tensor]:
         """The box of level ``lv`` that holds G's footprint for the centres ``t`` (B, 3) and the target's

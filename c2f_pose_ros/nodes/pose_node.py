@@ -84,8 +84,8 @@ ESTIMATOR_SPECS = {
     "flip_check_ratio": ParamSpec("A result not doubted is still searched from its 180 deg turns that score below this multiple "
                                   "of its own Eq. 1 at 160 px (0: off).", (0.0, 100.0), read_only=True),
     "target_blur_px": ParamSpec("Sigma in pixels of the Gaussian blur of the 320 px level's one-hot mask before Eq. 1 "
-                                "(a segmenter's outline is a few pixels noisy; 0: hard labels; negative: 1 px with a learned "
-                                "decoder, 0 with the exact generator).", (-1.0, 10.0), read_only=True),
+                                "(a segmenter's outline is a few pixels noisy; 0: hard labels; negative: with a learned decoder "
+                                "1-2 px by the mask's outline roughness, 0 with the exact generator).", (-1.0, 10.0), read_only=True),
     "min_mask_px": ParamSpec("Fewer mask pixels in the 320 px view: no estimate.", (1, 100000), read_only=True),
     "track_iters": ParamSpec("Iterations of a tracking update.", (1, 200), read_only=True),
     "bf16": ParamSpec("Run the decoder under bfloat16 autocast where the CPU has bf16 instructions.", read_only=True),
