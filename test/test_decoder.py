@@ -81,6 +81,61 @@ def test_warp_is_exact_against_the_renderer_for_translations(name):
         assert sil > 0.985 and face > 0.97, (t, sil, face)
 
 
+def test_a_turned_crop_is_the_crop_of_the_product_turned_about_the_viewing_ray():
+    """warp_crops(crops(R_allo), turn) is warp_crops(crops(Rz(turn) R_allo)): exact crops of the mesh."""
+    from c2f_pose_ros.models.decoder import exact_decoder
+
+    G = exact_decoder("sandwich")
+    R_allo = rotation_about([0.4, 1.0, 0.2], 1.1)
+    t = torch.tensor([[0.03, -0.02, 0.45]])
+    cam = G.cfg.level_camera(3)
+    d = t.norm(dim=-1)
+    for turn in (0.3, -1.2, 2.5):
+        turned = torch.tensor((rotation_about([0, 0, 1], turn) @ R_allo)[None], dtype=torch.float32)
+        a = warp_crops(G.crops(torch.tensor(R_allo[None], dtype=torch.float32), d, 3), t, cam, G.cfg.diameter_m, G.cfg.fill, torch.tensor([turn]))
+        b = warp_crops(G.crops(turned, d, 3), t, cam, G.cfg.diameter_m, G.cfg.fill)
+        sil, face = iou_scores(a.argmax(1).numpy(), b.argmax(1).numpy(), G.cfg.num_classes)
+        assert sil > 0.99 and face > 0.98, (turn, sil, face)
+
+
+def test_the_linearised_decoder_is_exact_at_its_point_and_first_order_near_it(rng):
+    """forward_linearized: G itself at the linearisation point; nearby (a turn about the viewing ray
+    and out of it, a step in depth) closer to G than G at the old pose; gradients flow to q and t;
+    CropLinearization.offset recovers the turn and the rest."""
+    from c2f_pose_ros.core.geometry import matrix_to_quat
+    from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR
+
+    G = load_decoder(WEIGHTS_DIR / "riceball_crop.pt")
+    R = rotation_about([0.3, -1.0, 0.4], 2.0)
+    q = torch.tensor(matrix_to_quat(R)[None], dtype=torch.float32)
+    t = torch.tensor([[0.02, -0.01, 0.45]])
+    step = 0.03
+    for level in (2, 4):
+        lin = G.linearize(q, t, level, step)
+        assert lin.level == G.source_level(level) and lin.jacobian.shape[1] == 3
+        w = G.footprint(t, level)
+        with torch.no_grad():
+            torch.testing.assert_close(G.forward_linearized(lin, q, t, level, w), G(q, t, level, w), atol=1e-5, rtol=0)
+        Rr = ray_rotation(t.double())[0].numpy()
+        for _ in range(3):
+            b = rng.normal(size=2)
+            b = b / np.linalg.norm(b) * step
+            turn = rng.uniform(-0.15, 0.15)
+            A = rotation_about([0, 0, 1], turn) @ rotation_about([*b, 0.0], np.linalg.norm(b))
+            q2 = torch.tensor(matrix_to_quat(Rr @ A @ Rr.T @ R)[None], dtype=torch.float32).requires_grad_(True)
+            t2 = (t * 1.01).requires_grad_(True)
+            got_turn, delta = lin.offset(allocentric(torch.tensor(Rr @ A @ Rr.T @ R, dtype=torch.float32)[None], t), t.norm(dim=-1))
+            assert abs(float(got_turn[0]) - turn) < 1e-3 and np.allclose(delta[0, :2].numpy(), b, atol=2e-3)
+            out = G.forward_linearized(lin, q2, t2, level, w)
+            with torch.no_grad():
+                truth, old = G(q2, t2, level, w), G(q, t2, level, w)
+            assert (out - truth).abs().sum() < 0.5 * (old - truth).abs().sum()
+            gq, gt = torch.autograd.grad(out[:, 1:].sum(), (q2, t2))
+            assert gq.abs().sum() > 0 and gt.abs().sum() > 0
+    with pytest.raises(ValueError, match="crop level"):
+        G.forward_linearized(G.linearize(q, t, 0, step), q, t, 4)
+
+
 def test_crop_view_is_what_the_crop_camera_sees():
     """crop_view of a rendered label image is the crop rendered by the virtual camera of its centre
     (the inverse of the warp), off the optical axis too."""
@@ -106,6 +161,19 @@ def test_downsample_labels_is_area_majority():
     lab[:2, :2] = 3
     lab[0, 2] = 2  # a minority pixel in its 2x2 block
     np.testing.assert_array_equal(downsample_labels(lab, 4, 2), [[3, 0], [0, 0]])
+
+
+def test_downsample_labels_pools_only_the_products_blocks_with_the_same_result(rng):
+    """The one-image path (pooling the product's bounding blocks only) equals pooling the whole image."""
+    p = load_product("cupsoup")
+    cam = decoder_config_for(p).level_camera(4)
+    mask = LabelRenderer(p).render_labels(make_transform(rotation_about([1.0, 0.3, 0.0], 0.8), [0.05, -0.03, 0.45]), cam)
+    noisy = mask.copy()
+    flip = rng.random(mask.shape) < 0.02  # stray labels anywhere, background included
+    noisy[flip] = rng.integers(0, p.num_classes, int(flip.sum()))
+    for image in (mask, noisy, np.zeros_like(mask)):
+        for size in (20, 40, 80, 160):
+            np.testing.assert_array_equal(downsample_labels(image, p.num_classes, size), downsample_labels(image[None], p.num_classes, size)[0])
 
 
 def test_tiny_training_lowers_the_loss():

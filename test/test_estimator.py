@@ -81,8 +81,10 @@ def test_the_flip_check_offers_the_truth_for_a_flip_and_nothing_for_the_truth(de
     assert CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0, flip_check_ratio=0))._close_flips(wrong, target320, targets) is None
 
 
-def test_moment_matching_corrects_a_depth_and_position_left_off(decoder, scene, native_camera):
-    """Right rotation, 8% too far and 6 mm aside: matching the silhouette's area and centroid brings both back."""
+@pytest.mark.parametrize("linearized", [False, True])
+def test_moment_matching_corrects_a_depth_and_position_left_off(decoder, scene, native_camera, linearized):
+    """Right rotation, 8% too far and 6 mm aside: matching the silhouette's area and centroid brings both
+    back, rendering with G or with its linearisation at the pose left off."""
     p, T = scene
     mask = LabelRenderer(p).render_labels(T, native_camera)
     est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0))
@@ -90,9 +92,37 @@ def test_moment_matching_corrects_a_depth_and_position_left_off(decoder, scene, 
     x, y, z = T[:3, 3]
     q = torch.tensor(matrix_to_quat(T[:3, :3])[None], dtype=torch.float32)
     off = torch.tensor([[x / z + 0.006 / z, y / z, np.log(z * 1.08)]], dtype=torch.float32)
-    new = est._match_moments(q, off, 3, targets[3])[0].double().numpy()
+    lin = est._linearize(q, off, 3) if linearized else None
+    new = est._match_moments(q, off, 3, targets[3], lin)[0].double().numpy()
     assert abs(np.exp(new[2]) - z) < 0.3 * 0.08 * z
     assert abs(new[0] - x / z) * z < 0.3 * 0.006 and abs(new[1] - y / z) * z < 0.002
+
+
+def test_tracking_on_the_linearised_decoder_runs_no_network_while_the_pose_stays_in_its_trust_region(decoder, scene, native_camera, monkeypatch):
+    """A tracking update starts from the last one's linearisation: at an unchanged view the second update
+    runs no network pass, and its loss is the exact G's at its pose (first order). The linearised update
+    lands where the network-in-every-iteration one does."""
+    p, T = scene
+    mask = LabelRenderer(p).render_labels(T, native_camera)
+    start = make_transform(rotation_about([1.0, 0.0, 0.5], np.radians(3.0)) @ T[:3, :3], T[:3, 3] + [0.002, -0.001, 0.004])
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0))
+    first = est.estimate(mask, native_camera, init=start)
+    exact = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0, linear_trust_px=0.0)).estimate(mask, native_camera, init=start)
+    assert rotation_error_deg(first.T_cam_obj, T) < rotation_error_deg(start, T) and first.loss < 1.1 * exact.loss
+    assert rotation_error_deg(first.T_cam_obj, exact.T_cam_obj) < 1.0
+    calls = []
+    forward = decoder.net.forward
+    monkeypatch.setattr(decoder.net, "forward", lambda *a, **k: calls.append(1) or forward(*a, **k))
+    second = est.estimate(mask, native_camera, track=True)
+    assert calls == [] and not second.failed
+    q = torch.tensor(matrix_to_quat(second.T_cam_obj[:3, :3])[None], dtype=torch.float32)
+    t = torch.tensor(second.T_cam_obj[None, :3, 3], dtype=torch.float32)
+    lv = est.cfg.track_levels[-1]
+    truth = est._result(q, t, lv, est._targets(est.prepare_target(mask, native_camera))[lv], [], [], {})
+    assert abs(second.loss - truth.loss) < 0.05 * truth.loss + 1e-4, (second.loss, truth.loss)
+    est.reset_tracking()
+    est.estimate(mask, native_camera, init=second.T_cam_obj)
+    assert calls, "after reset_tracking the update linearises afresh"
 
 
 def test_empty_mask_fails_cleanly(decoder, native_camera):

@@ -43,6 +43,7 @@ from c2f_pose_ros.core.metrics import class_ious
 from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.models.decoder import PoseDecoder, downsample_labels
 from c2f_pose_ros.models.precision import use_bf16
+from c2f_pose_ros.models.warp import allocentric
 from c2f_pose_ros.rendering.raycast import one_hot
 
 # The 320 px target's blur with a learned decoder (``EstimatorConfig.target_blur_px`` < 0): sigma from
@@ -143,6 +144,25 @@ class EstimatorConfig:
             (0.5 px) moved two of 50 searches into other basins. The exact generator's edges are
             sharp, and a blurred target cost it depth (sandwich tz 1.28 -> 1.98 mm, rice ball 1.30
             -> 3.60 mm).
+        linear_trust_px: with a learned crop decoder, each level's network is replaced by its linearisation
+            around each hypothesis (:meth:`~c2f_pose_ros.models.decoder.PoseDecoder.linearize`: one
+            forward pass of three poses per hypothesis, the crops' logits and their slopes in the two
+            rotation axes across the viewing ray; a turn about the ray is exact, it turns the crop),
+            and an iteration runs only the softmax, the exact warp and their backward pass. A
+            hypothesis is linearised again once its rotation across the ray has moved a point at the
+            product's radius this many pixels of the level (also the slopes' step), its turn about
+            the ray exceeds ``linear_trust_turn_deg`` (or that step, if larger), or its distance has
+            changed by ``linear_trust_m``. A tracking update starts from the last one's linearisation
+            while the pose is inside it, and scores its result on it (0: the network in every
+            iteration; ours). Paired on the same 16 frames per product (12 lunchbox), one thread,
+            ground-truth masks, 2 px against 0: median 2.6-2.7x faster for the sandwich and rice
+            ball, 2.2x lunchbox, 1.9x cup soup, at equal accuracy but for one cup soup frame
+            (1.0 -> 32 deg: 2 px is too coarse a model at 20-40 px there; 1 and 1.5 px find it);
+            tracking 2.2-2.8x faster (``docs/eval/speed/linear``).
+        linear_trust_m: see ``linear_trust_px``.
+        linear_step_m: the distance step of a distance slope (0: none, the distance changes only the
+            perspective inside a crop; the warp does the scale).
+        linear_trust_turn_deg: see ``linear_trust_px``.
         seed: random seed of the initial rotations (None: fresh every call).
         bf16: run G under bfloat16 autocast where the CPU computes bf16 natively (ours; the loss
             stays float32; :func:`~c2f_pose_ros.models.precision.use_bf16`).
@@ -174,6 +194,10 @@ class EstimatorConfig:
     track_levels: tuple[int, ...] = (3,)
     track_iters: int = 6
     target_blur_px: float = -1.0
+    linear_trust_px: float = 1.5
+    linear_trust_m: float = 0.03
+    linear_step_m: float = 0.0
+    linear_trust_turn_deg: float = 10.0
     seed: int | None = 0
     bf16: bool = True
     area: PickingArea = field(default_factory=PickingArea)
@@ -183,6 +207,8 @@ class EstimatorConfig:
             raise ValueError(f"preset must be 'ours' or 'paper', got {self.preset!r}")
         if self.num_starts < 1:
             raise ValueError(f"num_starts must be >= 1, got {self.num_starts}")
+        if self.linear_trust_px < 0 or self.linear_trust_m <= 0 or self.linear_step_m < 0 or self.linear_trust_turn_deg <= 0:
+            raise ValueError("linear_trust_px and linear_step_m must be >= 0, linear_trust_m and linear_trust_turn_deg > 0")
         if any(len(x) != 5 for x in (self.max_iters, self.lr_rot, self.lr_trans, self.beam)):
             raise ValueError("max_iters, beam, lr_rot and lr_trans need one entry per decoder level (5)")
 
@@ -342,6 +368,7 @@ class CoarseToFineEstimator:
         self.dcfg = decoder.cfg
         self.num_classes = decoder.cfg.num_classes
         self._last: np.ndarray | None = None
+        self._track_lin = None  # (level, CropLinearization) of the last tracking update: the next one starts from it
         # Mean projected area of the product at unit distance (Cauchy: surface area / 4 for a convex body).
         self._mean_area_m2 = decoder.product.mesh.area / 4.0
         self._centre_obj = decoder.product.center_of_mass_m
@@ -351,6 +378,11 @@ class CoarseToFineEstimator:
         self._target_blur_px: float | None = (
             config.target_blur_px if config.target_blur_px >= 0 else 0.0 if decoder.cfg.architecture == "exact" else None
         )
+        # The linearised network's step per level (radians): ``linear_trust_px`` at the product's radius, mid range.
+        self._linear = config.preset == "ours" and config.linear_trust_px > 0 and decoder.cfg.architecture == "crop"
+        mid_m = sum(decoder.cfg.distance_range_m) / 2
+        self._lin_step_rad = [config.linear_trust_px * mid_m / (self.dcfg.level_camera(i).fx * decoder.product.diameter_m / 2)
+                              for i in range(len(self.dcfg.levels_px))]
         use_codebook = config.preset == "ours" and config.codebook_size and decoder.cfg.architecture != "paper"
         self._codebook = self._build_codebook() if use_codebook else None
         # The first torch.optim.Adam of a process imports torch._dynamo (3 s on this CPU): here, not in
@@ -585,6 +617,7 @@ class CoarseToFineEstimator:
     def reset_tracking(self) -> None:
         """Forget the previous pose (the next ``track=True`` call estimates from scratch)."""
         self._last = None
+        self._track_lin = None
 
     # ------------------------------------------------------------------ ours
     def _estimate_ours(self, targets, target320, warm: np.ndarray | None = None, skip: int = 0,
@@ -620,8 +653,16 @@ class CoarseToFineEstimator:
                 q, s, loss = self._prune(q.detach(), s.detach(), loss.detach(), cfg.beam[lv])
             elif loss is None and q.shape[0] > cfg.beam[lv] and warm is None and starts is None:
                 q, s = q[: cfg.beam[lv]], s[: cfg.beam[lv]]  # the codebook's starts come best first (given ones all run)
+            lin = None
+            if self._linear and warm is not None and self._track_lin is not None and self._track_lin[0] == lv:
+                # A tracking update: the last one's linearisation, where the pose has not left its trust region.
+                lin = self._relinearize(self._track_lin[1], q.detach(), s.detach(), lv, torch.arange(len(q)))
+            elif self._linear:
+                lin = self._linearize(q.detach(), s.detach(), lv)
             if cfg.moment_match and lv != levels[0] and warm is None:
-                s = self._match_moments(q.detach(), s.detach(), lv, targets[lv])
+                s = self._match_moments(q.detach(), s.detach(), lv, targets[lv], lin)
+                if lin is not None:  # a depth moved past the trust region
+                    lin = self._relinearize(lin, q.detach(), s, lv, torch.arange(len(q)))
             q = q.detach().requires_grad_(True)
             s = s.detach().requires_grad_(True)
             opt = torch.optim.Adam([{"params": [q], "lr": cfg.lr_rot[lv]}, {"params": [s], "lr": cfg.lr_trans[lv]}])
@@ -639,8 +680,11 @@ class CoarseToFineEstimator:
                 z = torch.exp(s[idx, 2:3])
                 t = torch.cat([s[idx, :2] * z, z], dim=1)
                 window, tgt = self._window(t, lv, targets[lv])
-                with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
-                    pred = self.G(q[idx], t, lv, window)
+                if lin is not None:
+                    pred = self.G.forward_linearized(lin if len(idx) == len(q) else lin.select(idx), q[idx], t, lv, window)
+                else:
+                    with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
+                        pred = self.G(q[idx], t, lv, window)
                 run_loss = eq1_loss(pred.float(), tgt)
                 opt.zero_grad(set_to_none=True)
                 run_loss.sum().backward()
@@ -659,6 +703,8 @@ class CoarseToFineEstimator:
                     stall[idx] = torch.where(improved, torch.zeros_like(stall[idx]), stall[idx] + 1)
                     render = active.clone()
                     active &= stall < cfg.patience
+                    if lin is not None:
+                        lin = self._relinearize(lin, q.detach(), s.detach(), lv, torch.nonzero(render).squeeze(1))
                 b = int(torch.argmin(loss))
                 zb = float(np.exp(float(s_prev[b, 2])))
                 history.append((self.dcfg.levels_px[lv], it, float(loss[b])))
@@ -668,12 +714,37 @@ class CoarseToFineEstimator:
                 if not active.any():
                     break
             done_iters[self.dcfg.levels_px[lv]] = n_it
-        return self._finish(q.detach(), s.detach(), levels[-1], targets, history, poses, done_iters)
+        if warm is None:
+            return self._finish(q.detach(), s.detach(), levels[-1], targets, history, poses, done_iters)
+        # Tracking: the result is scored on the linearised image too (exact at its point, first order within
+        # its trust region), so an update whose pose stayed inside runs no network at all.
+        self._track_lin = (levels[-1], lin) if lin is not None else None
+        return self._finish(q.detach(), s.detach(), levels[-1], targets, history, poses, done_iters, lin)
 
     @torch.no_grad()
-    def _match_moments(self, q: torch.Tensor, s: torch.Tensor, lv: int, target: Target) -> torch.Tensor:
+    def _linearize(self, q: torch.Tensor, s: torch.Tensor, lv: int):
+        """G's crops for level ``lv`` linearised around hypotheses ``q`` (B, 4), ``s`` (B, 3) = (x/z, y/z, log z)."""
+        z = torch.exp(s[:, 2:3])
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
+            return self.G.linearize(q, torch.cat([s[:, :2] * z, z], dim=1), lv, self._lin_step_rad[lv], self.cfg.linear_step_m)
+
+    @torch.no_grad()
+    def _relinearize(self, lin, q: torch.Tensor, s: torch.Tensor, lv: int, idx: torch.Tensor):
+        """``lin`` with the hypotheses among ``idx`` that have left its trust region linearised again at their poses."""
+        if len(idx) == 0:
+            return lin
+        z = torch.exp(s[idx, 2:3])
+        t = torch.cat([s[idx, :2] * z, z], dim=1)
+        turn, off = lin.select(idx).offset(allocentric(quat_to_matrix(q[idx]), t), t.norm(dim=-1))
+        far = (off[:, :2].norm(dim=-1) > self._lin_step_rad[lv]) | (off[:, 2].abs() > self.cfg.linear_trust_m)
+        far = idx[far | (turn.abs() > max(np.radians(self.cfg.linear_trust_turn_deg), self._lin_step_rad[lv]))]
+        return lin.updated(far, self._linearize(q[far], s[far], lv)) if len(far) else lin
+
+    @torch.no_grad()
+    def _match_moments(self, q: torch.Tensor, s: torch.Tensor, lv: int, target: Target, lin=None) -> torch.Tensor:
         """``s`` (B, 3) = (x/z, y/z, log z) corrected so that G's silhouette area and centroid at level
-        ``lv`` match the target's; per hypothesis only where Eq. 1 drops."""
+        ``lv`` match the target's; per hypothesis only where Eq. 1 drops. ``lin``: G's linearisation
+        at ``(q, s)`` to render with (``linear_trust_px``)."""
         cam = self.dcfg.level_camera(lv)
 
         def render(s_):
@@ -681,8 +752,11 @@ class CoarseToFineEstimator:
             z = torch.exp(s_[:, 2:3])
             t = torch.cat([s_[:, :2] * z, z], dim=1)
             (x0, y0, x1, y1), tgt = self._window(t, lv, target)
-            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
-                pred = self.G(q, t, lv, (x0, y0, x1, y1)).float()
+            if lin is not None:
+                pred = self.G.forward_linearized(lin, q, t, lv, (x0, y0, x1, y1))
+            else:
+                with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
+                    pred = self.G(q, t, lv, (x0, y0, x1, y1)).float()
             return eq1_loss(pred, tgt), pred, tgt, (x0, y0)
 
         loss, pred, tgt, (x0, y0) = render(s)
@@ -714,17 +788,17 @@ class CoarseToFineEstimator:
         idx = torch.tensor(chosen)
         return q[idx], s[idx], loss[idx]
 
-    def _finish(self, q, s, lv, targets, history, poses, done_iters) -> EstimateResult:
+    def _finish(self, q, s, lv, targets, history, poses, done_iters, lin=None) -> EstimateResult:
         with torch.no_grad():
             z = torch.exp(s[:, 2:3])
             t = torch.cat([s[:, :2] * z, z], dim=1)
-        return self._result(q, t, lv, targets[lv], history, poses, done_iters)
+        return self._result(q, t, lv, targets[lv], history, poses, done_iters, lin)
 
     @torch.no_grad()
-    def _result(self, q, t, lv, target: Target, history, poses, done_iters) -> EstimateResult:
-        """The result of hypotheses ``(q, t)`` at level ``lv``: the lowest Eq. 1 wins."""
+    def _result(self, q, t, lv, target: Target, history, poses, done_iters, lin=None) -> EstimateResult:
+        """The result of hypotheses ``(q, t)`` at level ``lv``: the lowest Eq. 1 wins (G's image, or ``lin``'s)."""
         (x0, y0, x1, y1), tgt = self._window(t, lv, target)
-        pred = self.G(q, t, lv, (x0, y0, x1, y1))
+        pred = self.G(q, t, lv, (x0, y0, x1, y1)) if lin is None else self.G.forward_linearized(lin, q, t, lv, (x0, y0, x1, y1))
         loss = eq1_loss(pred, tgt)
         order = torch.argsort(loss).tolist()
         b = order[0]

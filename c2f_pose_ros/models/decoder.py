@@ -23,13 +23,15 @@ argmax is compared with the area-downsampled label image (:func:`downsample_labe
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
+from typing import NamedTuple
 
+import numpy as np
 import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
 from c2f_pose_ros.core.camera import PinholeCamera
-from c2f_pose_ros.core.geometry import matrix_to_quat, quat_to_matrix
+from c2f_pose_ros.core.geometry import matrix_to_quat, quat_to_matrix, rotvec_to_matrix
 from c2f_pose_ros.models.warp import allocentric, crop_camera, warp_crops
 
 LEVELS_PX = (20, 40, 80, 160, 320)
@@ -96,17 +98,33 @@ def downsample_labels(labels, num_classes: int, size: int):
 
     This is how a destination image (a segmenter's mask at 320 px) becomes level ``size``.
     """
-    import numpy as np
-
     from c2f_pose_ros.rendering.raycast import one_hot
 
     lab = np.asarray(labels)
     if lab.shape[-1] == size:
         return lab
+    k = lab.shape[-1] // size
+    if lab.ndim == 2 and lab.shape == (k * size, k * size) and k > 1:
+        # One image, an integer factor: only the blocks that hold the product are pooled (the rest stay
+        # background), the same result at a fraction of the cost (a 320 px mask is mostly background).
+        rows, cols = np.nonzero(lab.any(axis=1))[0], np.nonzero(lab.any(axis=0))[0]
+        out = np.zeros((size, size), dtype=lab.dtype)
+        if len(rows):
+            r0, r1, c0, c1 = rows[0] // k, rows[-1] // k + 1, cols[0] // k, cols[-1] // k + 1
+            out[r0:r1, c0:c1] = _pooled_argmax(lab[r0 * k : r1 * k, c0 * k : c1 * k], num_classes, k)
+        return out
     oh = torch.from_numpy(one_hot(lab, num_classes))
     lead = oh.shape[:-3]
     pooled = F.adaptive_avg_pool2d(oh.reshape(-1, *oh.shape[-3:]), size)
     return pooled.argmax(-3).reshape(*lead, size, size).numpy().astype(lab.dtype)
+
+
+def _pooled_argmax(lab, num_classes: int, k: int):
+    """(h / k, w / k) majority class of each k x k block of the (h, w) integer labels ``lab`` (ties: the lower id)."""
+    from c2f_pose_ros.rendering.raycast import one_hot
+
+    oh = torch.from_numpy(one_hot(lab, num_classes))
+    return F.avg_pool2d(oh[None], k)[0].argmax(0).numpy().astype(lab.dtype)
 
 
 def _he_init(module: nn.Module) -> None:
@@ -227,6 +245,56 @@ CROP_SUPERSAMPLE = 2  # the exact generator's crops (codebook) are rendered at 2
 FINER_CROP_BELOW_PX = 160
 
 
+class CropLinearization(NamedTuple):
+    """The crop decoder's logits of one source level, linearised around one pose per hypothesis.
+
+    A pose's allocentric rotation ``R`` is split, relative to the linearisation point's ``R_allo``, into
+    a turn about the viewing ray and the rest: ``R R_allo^T = Rz(turn) B``. The turn is exact (it
+    rotates the crop, :func:`~c2f_pose_ros.models.warp.warp_crops`); the rest is linear,
+    ``logits(B R_allo, d) ~ logits + b_x J_0 + b_y J_1 + (d - distance_m) J_2`` with ``(b_x, b_y) =
+    vee(skew(B))`` (radians, to first order the turn about the crop camera's x and y axes). The slopes
+    are secants over one step of each input (:meth:`PoseDecoder.linearize`). Between re-linearisations
+    only the softmax and the exact warp run, so an iteration costs the warp's share alone.
+
+    Attributes:
+        level: the crop level linearised (the source level of the image level it serves).
+        R_allo: (B, 3, 3) allocentric rotations of the linearisation points.
+        distance_m: (B,) their distances.
+        logits: (B, C, S, S) the crops' logits there (exact).
+        jacobian: (B, 3, C, S, S) d logits / d(b_x, b_y [rad], distance [m]).
+    """
+
+    level: int
+    R_allo: torch.Tensor
+    distance_m: torch.Tensor
+    logits: torch.Tensor
+    jacobian: torch.Tensor
+
+    def select(self, idx: torch.Tensor) -> CropLinearization:
+        """The hypotheses ``idx`` (a LongTensor) only."""
+        return CropLinearization(self.level, self.R_allo[idx], self.distance_m[idx], self.logits[idx], self.jacobian[idx])
+
+    def updated(self, idx: torch.Tensor, new: CropLinearization) -> CropLinearization:
+        """A copy with hypotheses ``idx`` replaced by ``new``'s (in that order)."""
+        out = [x.clone() for x in self[1:]]
+        for x, y in zip(out, new[1:]):
+            x[idx] = y
+        return CropLinearization(self.level, *out)
+
+    def offset(self, R_allo: torch.Tensor, distance_m: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """``(turn, delta)`` of poses ``R_allo`` (B, 3, 3), ``distance_m`` (B,): the (B,) turn about the
+        viewing ray (radians) and the (B, 3) ``(b_x, b_y, d - distance_m)`` of the linear part."""
+        A = R_allo @ self.R_allo.transpose(-1, -2).to(R_allo.dtype)
+        turn = torch.atan2(A[:, 1, 0] - A[:, 0, 1], A[:, 0, 0] + A[:, 1, 1])
+        c, s = torch.cos(turn), torch.sin(turn)
+        # B = Rz(-turn) A: rows 0 and 1 of A turned back, row 2 as it is.
+        B0 = c[:, None] * A[:, 0] + s[:, None] * A[:, 1]
+        B1 = c[:, None] * A[:, 1] - s[:, None] * A[:, 0]
+        B2 = A[:, 2]
+        delta = torch.stack([0.5 * (B2[:, 1] - B1[:, 2]), 0.5 * (B0[:, 2] - B2[:, 0]), distance_m - self.distance_m.to(distance_m.dtype)], dim=-1)
+        return turn, delta
+
+
 class PoseDecoder(nn.Module):
     """G(q, t): the paper's interface over either architecture.
 
@@ -296,13 +364,54 @@ class PoseDecoder(nn.Module):
             return F.avg_pool2d(img, k) if k > 1 else img
         if self.cfg.architecture == "paper":
             return torch.softmax(self.net(q, t, max_level=level)[level].float(), dim=1)[..., y0:y1, x0:x1]
-        R = quat_to_matrix(q)
-        R_allo = allocentric(R, t)
-        # Below FINER_CROP_BELOW_PX, warp the next finer crop at twice the size and area-pool: the
-        # output is then the area-downsampled label image, as the paper's targets are.
+        R_allo = allocentric(quat_to_matrix(q), t)
+        return self._place(self.crops(R_allo, t.norm(dim=-1), self.source_level(level)), t, level, window)
+
+    def _place(self, crops: torch.Tensor, t: torch.Tensor, level: int, window, turn_rad: torch.Tensor | None = None) -> torch.Tensor:
+        """The learned decoder's image of level ``level`` (window) from the source level's crops (B, C, S, S)
+        (class probabilities) of the centres ``t``, turned by ``turn_rad`` (:func:`warp_crops`). Below
+        FINER_CROP_BELOW_PX the next finer crop is warped at twice the size and area-pooled: the output is
+        then the area-downsampled label image, as the paper's targets are."""
         src, cam = self.source(level, window)
-        img = warp_crops(self.crops(R_allo, t.norm(dim=-1), src), t, cam, self.cfg.diameter_m, self.cfg.fill)
+        img = warp_crops(crops, t, cam, self.cfg.diameter_m, self.cfg.fill, turn_rad)
         return F.avg_pool2d(img, 2) if src != level else img
+
+    @torch.no_grad()
+    def linearize(self, q: torch.Tensor, t: torch.Tensor, level: int, step_rad: float, step_m: float = 0.0) -> CropLinearization:
+        """The crops that level ``level`` warps, linearised around poses ``q`` (B, 4), ``t`` (B, 3) metres
+        (crop architecture; :class:`CropLinearization`): one batched forward pass of 3B poses (4B with
+        a distance slope), each input stepped once (``step_rad`` about the crop camera's x and y axes,
+        ``step_m`` in distance), forward differences. ``step_m`` 0, the default: no distance slope
+        (the distance changes only the perspective inside the crop; the warp does the scale).
+
+        Raises:
+            ValueError: not the crop architecture (the others have no crops to linearise).
+        """
+        if self.cfg.architecture != "crop":
+            raise ValueError(f"only the crop architecture can be linearised, not {self.cfg.architecture!r}")
+        src = self.source_level(level)
+        R0 = allocentric(quat_to_matrix(q.float()), t.float())
+        d0 = t.float().norm(dim=-1)
+        turns = torch.tensor(rotvec_to_matrix(np.eye(3)[:2] * step_rad), dtype=torch.float32)  # (2, 3, 3)
+        n = 4 if step_m > 0 else 3
+        R = torch.cat([R0, turns[0] @ R0, turns[1] @ R0, R0][:n])
+        d = torch.cat([d0, d0, d0, d0 + step_m][:n])
+        L = self.net(R, d, max_level=src)[src].float().unflatten(0, (n, len(q)))  # (n, B, C, S, S)
+        J = (L[1:] - L[0]) / torch.tensor([step_rad, step_rad, step_m][: n - 1])[:, None, None, None, None]
+        if n == 3:  # no distance slope
+            J = torch.cat([J, torch.zeros_like(J[:1])])
+        return CropLinearization(src, R0, d0, L[0], J.transpose(0, 1).contiguous())
+
+    def forward_linearized(self, lin: CropLinearization, q: torch.Tensor, t: torch.Tensor, level: int,
+                           window: tuple[int, int, int, int] | None = None) -> torch.Tensor:
+        """:meth:`forward` with the crops from ``lin`` (:meth:`linearize` of the same level; one entry per
+        hypothesis) instead of the network: exact where ``(q, t)`` is a linearisation point, and
+        differentiable in ``q`` and ``t`` (through the exact turn, the linear model and the exact warp)."""
+        if lin.level != self.source_level(level):
+            raise ValueError(f"the linearisation is of crop level {lin.level}, level {level} warps {self.source_level(level)}")
+        turn, delta = lin.offset(allocentric(quat_to_matrix(q), t), t.norm(dim=-1))
+        logits = lin.logits + torch.einsum("bk,bkchw->bchw", delta.to(lin.jacobian.dtype), lin.jacobian)
+        return self._place(torch.softmax(logits, dim=1), t, level, window, turn)
 
     def source_level(self, level: int) -> int:
         """The level whose crop the learned decoder warps (at twice the size when it is the next finer

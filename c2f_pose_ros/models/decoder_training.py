@@ -221,7 +221,8 @@ def load_decoder(path: str | Path, device: str = "cpu", product: Product | None 
     model.eval()
     for p in model.parameters():
         p.requires_grad_(False)
-    return model.to(device)
+    # channels_last: oneDNN's convolutions run 10-25% faster on it here (fp32, 2 cores), results equal.
+    return model.to(device).to(memory_format=torch.channels_last)
 
 
 GENERATORS = ("auto", "learned", "exact")

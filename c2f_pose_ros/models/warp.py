@@ -61,7 +61,8 @@ def crop_camera(distance_m: float, crop_px: int, diameter_m: float, fill: float)
     return PinholeCamera(crop_px, crop_px, f, f, c, c)
 
 
-def warp_crops(crops: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, diameter_m: float, fill: float) -> torch.Tensor:
+def warp_crops(crops: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, diameter_m: float, fill: float,
+               turn_rad: torch.Tensor | None = None) -> torch.Tensor:
     """Place object-centred class-probability crops into full images of ``camera``.
 
     Every output pixel's ray is turned into the virtual camera (``R_ray^T``), projected
@@ -75,6 +76,9 @@ def warp_crops(crops: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, diam
         camera: the output camera (e.g. the 80x80 square view); N = camera.width = camera.height.
         diameter_m: product diameter used by the decoder's virtual camera.
         fill: the decoder's crop fill factor.
+        turn_rad: (B,) optional: place the crops of ``Rz(turn) R_allo`` instead of ``R_allo``'s, a
+            turn of the product about the viewing ray (radians; the crop camera's z axis). Exact:
+            that turn rotates the crop camera's image about its centre.
 
     Returns:
         (B, C, H, W) class probabilities in ``camera``.
@@ -95,6 +99,9 @@ def warp_crops(crops: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, diam
     c_v = (S - 1) / 2.0
     x = (f_v * d_v[..., 0] / z + c_v) / (S - 1) * 2 - 1
     y = (f_v * d_v[..., 1] / z + c_v) / (S - 1) * 2 - 1
+    if turn_rad is not None:  # sample the unturned crop at Rz(-turn) of each point (the crop centre is 0)
+        c, s = torch.cos(turn_rad)[:, None, None], torch.sin(turn_rad)[:, None, None]
+        x, y = c * x + s * y, c * y - s * x
     grid = torch.stack([x, y], dim=-1)  # (B, H, W, 2), align_corners=True convention
     fg = F.grid_sample(crops[:, 1:].float(), grid, mode="bilinear", padding_mode="zeros", align_corners=True)
     bg = (1.0 - fg.sum(dim=1, keepdim=True)).clamp_min(0.0)

@@ -86,6 +86,9 @@ ESTIMATOR_SPECS = {
     "target_blur_px": ParamSpec("Sigma in pixels of the Gaussian blur of the 320 px level's one-hot mask before Eq. 1 "
                                 "(a segmenter's outline is a few pixels noisy; 0: hard labels; negative: with a learned decoder "
                                 "1-2 px by the mask's outline roughness, 0 with the exact generator).", (-1.0, 10.0), read_only=True),
+    "linear_trust_px": ParamSpec("With a learned decoder, each level's network is linearised around each hypothesis and relinearised "
+                                 "once the pose has moved a point at the product's radius this many pixels (0: the network in every "
+                                 "iteration, 2-3x slower).", (0.0, 20.0), read_only=True),
     "min_mask_px": ParamSpec("Fewer mask pixels in the 320 px view: no estimate.", (1, 100000), read_only=True),
     "track_iters": ParamSpec("Iterations of a tracking update.", (1, 200), read_only=True),
     "bf16": ParamSpec("Run the decoder under bfloat16 autocast where the CPU has bf16 instructions.", read_only=True),
