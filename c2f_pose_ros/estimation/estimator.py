@@ -368,7 +368,7 @@ class CoarseToFineEstimator:
         self.dcfg = decoder.cfg
         self.num_classes = decoder.cfg.num_classes
         self._last: np.ndarray | None = None
-        self._track_lin = None  # (level, CropLinearization) of the last tracking update: the next one starts from it
+        self._track_lin = None  # the CropLinearization of the last tracking update: the next one starts from it
         # Mean projected area of the product at unit distance (Cauchy: surface area / 4 for a convex body).
         self._mean_area_m2 = decoder.product.mesh.area / 4.0
         self._centre_obj = decoder.product.center_of_mass_m
@@ -648,17 +648,21 @@ class CoarseToFineEstimator:
         s = torch.tensor(np.column_stack([t0[:, 0] / t0[:, 2], t0[:, 1] / t0[:, 2], np.log(t0[:, 2])]), dtype=torch.float32)
         history, poses, done_iters = [], [], {}
         loss = None
+        lin = None
         for lv in levels:
             if loss is not None and q.shape[0] > cfg.beam[lv]:
-                q, s, loss = self._prune(q.detach(), s.detach(), loss.detach(), cfg.beam[lv])
+                q, s, loss, kept = self._prune(q.detach(), s.detach(), loss.detach(), cfg.beam[lv])
+                lin = lin.select(kept) if lin is not None else None
             elif loss is None and q.shape[0] > cfg.beam[lv] and warm is None and starts is None:
                 q, s = q[: cfg.beam[lv]], s[: cfg.beam[lv]]  # the codebook's starts come best first (given ones all run)
-            lin = None
-            if self._linear and warm is not None and self._track_lin is not None and self._track_lin[0] == lv:
-                # A tracking update: the last one's linearisation, where the pose has not left its trust region.
-                lin = self._relinearize(self._track_lin[1], q.detach(), s.detach(), lv, torch.arange(len(q)))
-            elif self._linear:
-                lin = self._linearize(q.detach(), s.detach(), lv)
+            if self._linear:
+                # A linearisation of the same crops carried in (the previous level's: 80 and 160 px warp one
+                # crop; or the last tracking update's) is kept where the pose is inside this level's trust region.
+                carried = self._track_lin if warm is not None and self._track_lin is not None else lin
+                if carried is not None and carried.level == self.G.source_level(lv) and len(carried.logits) == len(q):
+                    lin = self._relinearize(carried, q.detach(), s.detach(), lv, torch.arange(len(q)))
+                else:
+                    lin = self._linearize(q.detach(), s.detach(), lv)
             if cfg.moment_match and lv != levels[0] and warm is None:
                 s = self._match_moments(q.detach(), s.detach(), lv, targets[lv], lin)
                 if lin is not None:  # a depth moved past the trust region
@@ -718,7 +722,7 @@ class CoarseToFineEstimator:
             return self._finish(q.detach(), s.detach(), levels[-1], targets, history, poses, done_iters)
         # Tracking: the result is scored on the linearised image too (exact at its point, first order within
         # its trust region), so an update whose pose stayed inside runs no network at all.
-        self._track_lin = (levels[-1], lin) if lin is not None else None
+        self._track_lin = lin
         return self._finish(q.detach(), s.detach(), levels[-1], targets, history, poses, done_iters, lin)
 
     @torch.no_grad()
@@ -776,7 +780,7 @@ class CoarseToFineEstimator:
         return torch.where(better[:, None], new, s)
 
     def _prune(self, q, s, loss, keep):
-        """The ``keep`` lowest-loss hypotheses that are > 20 deg apart (fewer if not enough distinct)."""
+        """The ``keep`` lowest-loss hypotheses that are > 20 deg apart (fewer if not enough distinct), and their indices."""
         order = torch.argsort(loss)
         R = quat_to_matrix(q.double()).numpy()
         chosen = []
@@ -786,7 +790,7 @@ class CoarseToFineEstimator:
             if len(chosen) == keep:
                 break
         idx = torch.tensor(chosen)
-        return q[idx], s[idx], loss[idx]
+        return q[idx], s[idx], loss[idx], idx
 
     def _finish(self, q, s, lv, targets, history, poses, done_iters, lin=None) -> EstimateResult:
         with torch.no_grad():
