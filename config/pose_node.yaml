@@ -23,4 +23,5 @@ pose_node:
     estimator.moment_match: true
     estimator.track_iters: 6
     estimator.target_blur_px: -1.0
+    estimator.linear_trust_px: 1.5
     estimator.bf16: true

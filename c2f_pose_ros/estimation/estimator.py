@@ -163,6 +163,13 @@ class EstimatorConfig:
         linear_step_m: the distance step of a distance slope (0: none, the distance changes only the
             perspective inside a crop; the warp does the scale).
         linear_trust_turn_deg: see ``linear_trust_px``.
+        exact_fallback: a result still flagged after the retries and the flip search, with the
+            linearised network, is searched again from the codebook's starts, the first search's and
+            each retry's until one is not doubted, with the network in every iteration; the lowest
+            loss is kept (ours). The linearised and the network's searches follow other paths, and
+            one can miss a basin the other finds (a rice ball frame of 25, ground truth: both first
+            searches end 120 deg off at confidence 0.48; the network's retry finds 0.7 deg, the
+            linearised one does not).
         seed: random seed of the initial rotations (None: fresh every call).
         bf16: run G under bfloat16 autocast where the CPU computes bf16 natively (ours; the loss
             stays float32; :func:`~c2f_pose_ros.models.precision.use_bf16`).
@@ -198,6 +205,7 @@ class EstimatorConfig:
     linear_trust_m: float = 0.03
     linear_step_m: float = 0.0
     linear_trust_turn_deg: float = 10.0
+    exact_fallback: bool = True
     seed: int | None = 0
     bf16: bool = True
     area: PickingArea = field(default_factory=PickingArea)
@@ -581,6 +589,12 @@ class CoarseToFineEstimator:
                 starts = _flipped(res.T_cam_obj, self._centre_obj) if self._doubtful(res) else self._close_flips(res.T_cam_obj, target320, targets)
                 if starts is not None:
                     res = self._better(res, self._estimate_ours(targets, target320, starts=starts))
+            if res.failed and self._linear and self.cfg.exact_fallback:
+                for attempt in range(self.cfg.retries + 1 if self._codebook is not None else 1):
+                    again = self._estimate_ours(targets, target320, skip=attempt * used, linear=False)
+                    res = self._better(res, again)
+                    if not self._doubtful(again):
+                        break
         res.time_s = time.perf_counter() - t0
         self._last = None if res.failed else res.T_cam_obj.copy()
         return res
@@ -621,10 +635,12 @@ class CoarseToFineEstimator:
 
     # ------------------------------------------------------------------ ours
     def _estimate_ours(self, targets, target320, warm: np.ndarray | None = None, skip: int = 0,
-                       starts: tuple[np.ndarray, np.ndarray] | None = None) -> EstimateResult:
+                       starts: tuple[np.ndarray, np.ndarray] | None = None, linear: bool = True) -> EstimateResult:
         """One search. ``warm``: track from that pose; ``starts``: (K, 4) quaternions and (K, 3) translations to
-        start from (levels from ``codebook_level`` up)."""
+        start from (levels from ``codebook_level`` up); ``linear`` False: the network in every iteration
+        even where the decoder can be linearised."""
         cfg = self.cfg
+        linear = linear and self._linear
         rng = np.random.default_rng(cfg.seed)
         if starts is not None:  # placed already: from the codebook's level up (20 px cannot tell the flips apart)
             q0, t0 = starts
@@ -655,7 +671,7 @@ class CoarseToFineEstimator:
                 lin = lin.select(kept) if lin is not None else None
             elif loss is None and q.shape[0] > cfg.beam[lv] and warm is None and starts is None:
                 q, s = q[: cfg.beam[lv]], s[: cfg.beam[lv]]  # the codebook's starts come best first (given ones all run)
-            if self._linear:
+            if linear:
                 # A linearisation of the same crops carried in (the previous level's: 80 and 160 px warp one
                 # crop; or the last tracking update's) is kept where the pose is inside this level's trust region.
                 carried = self._track_lin if warm is not None and self._track_lin is not None else lin

@@ -397,7 +397,7 @@ class PoseDecoder(nn.Module):
         R = torch.cat([R0, turns[0] @ R0, turns[1] @ R0, R0][:n])
         d = torch.cat([d0, d0, d0, d0 + step_m][:n])
         L = self.net(R, d, max_level=src)[src].float().unflatten(0, (n, len(q)))  # (n, B, C, S, S)
-        J = (L[1:] - L[0]) / torch.tensor([step_rad, step_rad, step_m][: n - 1])[:, None, None, None, None]
+        J = (L[1:] - L[0]) / torch.tensor([step_rad, step_rad, step_m][: n - 1], dtype=torch.float32)[:, None, None, None, None]
         if n == 3:  # no distance slope
             J = torch.cat([J, torch.zeros_like(J[:1])])
         return CropLinearization(src, R0, d0, L[0], J.transpose(0, 1).contiguous())
