@@ -163,13 +163,16 @@ class EstimatorConfig:
         linear_step_m: the distance step of a distance slope (0: none, the distance changes only the
             perspective inside a crop; the warp does the scale).
         linear_trust_turn_deg: see ``linear_trust_px``.
-        exact_fallback: a result still flagged after the retries and the flip search, with the
-            linearised network, is searched again from the codebook's starts, the first search's and
-            each retry's until one is not doubted, with the network in every iteration; the lowest
-            loss is kept (ours). The linearised and the network's searches follow other paths, and
-            one can miss a basin the other finds (a rice ball frame of 25, ground truth: both first
-            searches end 120 deg off at confidence 0.48; the network's retry finds 0.7 deg, the
-            linearised one does not).
+        exact_fallback_below: a result of the linearised search whose confidence is still below this
+            after the retries and the flip search is searched again from the codebook's starts, the
+            first search's and each retry's until one is not doubted, with the network in every
+            iteration; the lowest loss is kept (ours; 0: never). The linearised and the network's
+            searches follow other paths, and one can miss a basin the other finds (a rice ball frame
+            of 25, ground truth: both first searches end 120 deg off at confidence 0.48; the
+            network's retry finds 0.7 deg, the linearised one does not). Below the flag
+            (``confidence_min``, 0.6) it cost the corrupted sandwich masks its whole speed-up
+            (median 18.5 s with the network, 19.9 s linearised: a corrupted mask leaves many right
+            poses at 0.5-0.6), hence the lower bar.
         seed: random seed of the initial rotations (None: fresh every call).
         bf16: run G under bfloat16 autocast where the CPU computes bf16 natively (ours; the loss
             stays float32; :func:`~c2f_pose_ros.models.precision.use_bf16`).
@@ -205,7 +208,7 @@ class EstimatorConfig:
     linear_trust_m: float = 0.03
     linear_step_m: float = 0.0
     linear_trust_turn_deg: float = 10.0
-    exact_fallback: bool = True
+    exact_fallback_below: float = 0.5
     seed: int | None = 0
     bf16: bool = True
     area: PickingArea = field(default_factory=PickingArea)
@@ -215,6 +218,8 @@ class EstimatorConfig:
             raise ValueError(f"preset must be 'ours' or 'paper', got {self.preset!r}")
         if self.num_starts < 1:
             raise ValueError(f"num_starts must be >= 1, got {self.num_starts}")
+        if not 0.0 <= self.exact_fallback_below <= 1.0:
+            raise ValueError(f"exact_fallback_below must be in [0, 1], got {self.exact_fallback_below}")
         if self.linear_trust_px < 0 or self.linear_trust_m <= 0 or self.linear_step_m < 0 or self.linear_trust_turn_deg <= 0:
             raise ValueError("linear_trust_px and linear_step_m must be >= 0, linear_trust_m and linear_trust_turn_deg > 0")
         if any(len(x) != 5 for x in (self.max_iters, self.lr_rot, self.lr_trans, self.beam)):
@@ -589,7 +594,7 @@ class CoarseToFineEstimator:
                 starts = _flipped(res.T_cam_obj, self._centre_obj) if self._doubtful(res) else self._close_flips(res.T_cam_obj, target320, targets)
                 if starts is not None:
                     res = self._better(res, self._estimate_ours(targets, target320, starts=starts))
-            if res.failed and self._linear and self.cfg.exact_fallback:
+            if res.confidence < self.cfg.exact_fallback_below and self._linear:
                 for attempt in range(self.cfg.retries + 1 if self._codebook is not None else 1):
                     again = self._estimate_ours(targets, target320, skip=attempt * used, linear=False)
                     res = self._better(res, again)
