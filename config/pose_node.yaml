@@ -24,4 +24,5 @@ pose_node:
     estimator.track_iters: 6
     estimator.target_blur_px: -1.0
     estimator.linear_trust_px: 1.5
+    estimator.exact_fallback_below: 0.5
     estimator.bf16: true

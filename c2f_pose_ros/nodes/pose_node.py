@@ -89,6 +89,8 @@ ESTIMATOR_SPECS = {
     "linear_trust_px": ParamSpec("With a learned decoder, each level's network is linearised around each hypothesis and relinearised "
                                  "once the pose has moved a point at the product's radius this many pixels (0: the network in every "
                                  "iteration, 2-3x slower).", (0.0, 20.0), read_only=True),
+    "exact_fallback_below": ParamSpec("A linearised estimate whose confidence stays below this is searched again with the network in "
+                                      "every iteration (0: never; costs a corrupted or poor mask up to 2x the time).", (0.0, 1.0), read_only=True),
     "min_mask_px": ParamSpec("Fewer mask pixels in the 320 px view: no estimate.", (1, 100000), read_only=True),
     "track_iters": ParamSpec("Iterations of a tracking update.", (1, 200), read_only=True),
     "bf16": ParamSpec("Run the decoder under bfloat16 autocast where the CPU has bf16 instructions.", read_only=True),
