@@ -112,7 +112,7 @@ def test_the_linearised_decoder_is_exact_at_its_point_and_first_order_near_it(rn
     step = 0.03
     for level in (2, 4):
         lin = G.linearize(q, t, level, step)
-        assert lin.level == G.source_level(level) and lin.jacobian.shape[1] == 3
+        assert lin.level == G.source_level(level) and lin.jacobian.shape[1] == 2
         w = G.footprint(t, level)
         with torch.no_grad():
             torch.testing.assert_close(G.forward_linearized(lin, q, t, level, w), G(q, t, level, w), atol=1e-5, rtol=0)
@@ -124,8 +124,8 @@ def test_the_linearised_decoder_is_exact_at_its_point_and_first_order_near_it(rn
             A = rotation_about([0, 0, 1], turn) @ rotation_about([*b, 0.0], np.linalg.norm(b))
             q2 = torch.tensor(matrix_to_quat(Rr @ A @ Rr.T @ R)[None], dtype=torch.float32).requires_grad_(True)
             t2 = (t * 1.01).requires_grad_(True)
-            got_turn, delta = lin.offset(allocentric(torch.tensor(Rr @ A @ Rr.T @ R, dtype=torch.float32)[None], t), t.norm(dim=-1))
-            assert abs(float(got_turn[0]) - turn) < 1e-3 and np.allclose(delta[0, :2].numpy(), b, atol=2e-3)
+            got_turn, got_b = lin.offset(allocentric(torch.tensor(Rr @ A @ Rr.T @ R, dtype=torch.float32)[None], t))
+            assert abs(float(got_turn[0]) - turn) < 1e-3 and np.allclose(got_b[0].numpy(), b, atol=2e-3)
             out = G.forward_linearized(lin, q2, t2, level, w)
             with torch.no_grad():
                 truth, old = G(q2, t2, level, w), G(q, t2, level, w)

@@ -147,7 +147,8 @@ class EstimatorConfig:
         linear_trust_px: with a learned crop decoder, each level's network is replaced by its linearisation
             around each hypothesis (:meth:`~c2f_pose_ros.models.decoder.PoseDecoder.linearize`: one
             forward pass of three poses per hypothesis, the crops' logits and their slopes in the two
-            rotation axes across the viewing ray; a turn about the ray is exact, it turns the crop),
+            rotation axes across the viewing ray; a turn about the ray is exact, it turns the crop;
+            the distance only changes the perspective inside a crop and has no slope),
             and an iteration runs only the softmax, the exact warp and their backward pass. A
             hypothesis is linearised again once its rotation across the ray has moved a point at the
             product's radius this many pixels of the level (also the slopes' step), its turn about
@@ -160,8 +161,6 @@ class EstimatorConfig:
             (1.0 -> 32 deg: 2 px is too coarse a model at 20-40 px there; 1 and 1.5 px find it);
             tracking 2.2-2.8x faster (``docs/eval/speed/linear``).
         linear_trust_m: see ``linear_trust_px``.
-        linear_step_m: the distance step of a distance slope (0: none, the distance changes only the
-            perspective inside a crop; the warp does the scale).
         linear_trust_turn_deg: see ``linear_trust_px``.
         exact_fallback_below: a result of the linearised search whose confidence is still below this
             after the retries and the flip search is searched again from the codebook's starts, the
@@ -206,7 +205,6 @@ class EstimatorConfig:
     target_blur_px: float = -1.0
     linear_trust_px: float = 1.5
     linear_trust_m: float = 0.03
-    linear_step_m: float = 0.0
     linear_trust_turn_deg: float = 10.0
     exact_fallback_below: float = 0.5
     seed: int | None = 0
@@ -220,8 +218,8 @@ class EstimatorConfig:
             raise ValueError(f"num_starts must be >= 1, got {self.num_starts}")
         if not 0.0 <= self.exact_fallback_below <= 1.0:
             raise ValueError(f"exact_fallback_below must be in [0, 1], got {self.exact_fallback_below}")
-        if self.linear_trust_px < 0 or self.linear_trust_m <= 0 or self.linear_step_m < 0 or self.linear_trust_turn_deg <= 0:
-            raise ValueError("linear_trust_px and linear_step_m must be >= 0, linear_trust_m and linear_trust_turn_deg > 0")
+        if self.linear_trust_px < 0 or self.linear_trust_m <= 0 or self.linear_trust_turn_deg <= 0:
+            raise ValueError("linear_trust_px must be >= 0, linear_trust_m and linear_trust_turn_deg > 0")
         if any(len(x) != 5 for x in (self.max_iters, self.lr_rot, self.lr_trans, self.beam)):
             raise ValueError("max_iters, beam, lr_rot and lr_trans need one entry per decoder level (5)")
 
@@ -751,7 +749,7 @@ class CoarseToFineEstimator:
         """G's crops for level ``lv`` linearised around hypotheses ``q`` (B, 4), ``s`` (B, 3) = (x/z, y/z, log z)."""
         z = torch.exp(s[:, 2:3])
         with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
-            return self.G.linearize(q, torch.cat([s[:, :2] * z, z], dim=1), lv, self._lin_step_rad[lv], self.cfg.linear_step_m)
+            return self.G.linearize(q, torch.cat([s[:, :2] * z, z], dim=1), lv, self._lin_step_rad[lv])
 
     @torch.no_grad()
     def _relinearize(self, lin, q: torch.Tensor, s: torch.Tensor, lv: int, idx: torch.Tensor):
@@ -760,8 +758,9 @@ class CoarseToFineEstimator:
             return lin
         z = torch.exp(s[idx, 2:3])
         t = torch.cat([s[idx, :2] * z, z], dim=1)
-        turn, off = lin.select(idx).offset(allocentric(quat_to_matrix(q[idx]), t), t.norm(dim=-1))
-        far = (off[:, :2].norm(dim=-1) > self._lin_step_rad[lv]) | (off[:, 2].abs() > self.cfg.linear_trust_m)
+        sel = lin.select(idx)
+        turn, b = sel.offset(allocentric(quat_to_matrix(q[idx]), t))
+        far = (b.norm(dim=-1) > self._lin_step_rad[lv]) | ((t.norm(dim=-1) - sel.distance_m).abs() > self.cfg.linear_trust_m)
         far = idx[far | (turn.abs() > max(np.radians(self.cfg.linear_trust_turn_deg), self._lin_step_rad[lv]))]
         return lin.updated(far, self._linearize(q[far], s[far], lv)) if len(far) else lin
 

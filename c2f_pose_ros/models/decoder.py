@@ -251,17 +251,18 @@ class CropLinearization(NamedTuple):
     A pose's allocentric rotation ``R`` is split, relative to the linearisation point's ``R_allo``, into
     a turn about the viewing ray and the rest: ``R R_allo^T = Rz(turn) B``. The turn is exact (it
     rotates the crop, :func:`~c2f_pose_ros.models.warp.warp_crops`); the rest is linear,
-    ``logits(B R_allo, d) ~ logits + b_x J_0 + b_y J_1 + (d - distance_m) J_2`` with ``(b_x, b_y) =
-    vee(skew(B))`` (radians, to first order the turn about the crop camera's x and y axes). The slopes
-    are secants over one step of each input (:meth:`PoseDecoder.linearize`). Between re-linearisations
-    only the softmax and the exact warp run, so an iteration costs the warp's share alone.
+    ``logits(B R_allo) ~ logits + b_x J_0 + b_y J_1`` with ``(b_x, b_y) = vee(skew(B))`` (radians, to
+    first order the turn about the crop camera's x and y axes). The distance is left out: it changes
+    only the perspective inside the crop (the warp does the scale), so the caller linearises again
+    when it has moved far. The slopes are secants over one step (:meth:`PoseDecoder.linearize`).
+    Between re-linearisations only the softmax and the exact warp run.
 
     Attributes:
         level: the crop level linearised (the source level of the image level it serves).
         R_allo: (B, 3, 3) allocentric rotations of the linearisation points.
         distance_m: (B,) their distances.
         logits: (B, C, S, S) the crops' logits there (exact).
-        jacobian: (B, 3, C, S, S) d logits / d(b_x, b_y [rad], distance [m]).
+        jacobian: (B, 2, C, S, S) d logits / d(b_x, b_y), per radian.
     """
 
     level: int
@@ -281,9 +282,9 @@ class CropLinearization(NamedTuple):
             x[idx] = y
         return CropLinearization(self.level, *out)
 
-    def offset(self, R_allo: torch.Tensor, distance_m: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """``(turn, delta)`` of poses ``R_allo`` (B, 3, 3), ``distance_m`` (B,): the (B,) turn about the
-        viewing ray (radians) and the (B, 3) ``(b_x, b_y, d - distance_m)`` of the linear part."""
+    def offset(self, R_allo: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """``(turn, b)`` of the allocentric rotations ``R_allo`` (B, 3, 3): the (B,) turn about the viewing
+        ray and the (B, 2) ``(b_x, b_y)`` of the linear part, radians."""
         A = R_allo @ self.R_allo.transpose(-1, -2).to(R_allo.dtype)
         turn = torch.atan2(A[:, 1, 0] - A[:, 0, 1], A[:, 0, 0] + A[:, 1, 1])
         c, s = torch.cos(turn), torch.sin(turn)
@@ -291,8 +292,7 @@ class CropLinearization(NamedTuple):
         B0 = c[:, None] * A[:, 0] + s[:, None] * A[:, 1]
         B1 = c[:, None] * A[:, 1] - s[:, None] * A[:, 0]
         B2 = A[:, 2]
-        delta = torch.stack([0.5 * (B2[:, 1] - B1[:, 2]), 0.5 * (B0[:, 2] - B2[:, 0]), distance_m - self.distance_m.to(distance_m.dtype)], dim=-1)
-        return turn, delta
+        return turn, torch.stack([0.5 * (B2[:, 1] - B1[:, 2]), 0.5 * (B0[:, 2] - B2[:, 0])], dim=-1)
 
 
 class PoseDecoder(nn.Module):
@@ -377,12 +377,10 @@ class PoseDecoder(nn.Module):
         return F.avg_pool2d(img, 2) if src != level else img
 
     @torch.no_grad()
-    def linearize(self, q: torch.Tensor, t: torch.Tensor, level: int, step_rad: float, step_m: float = 0.0) -> CropLinearization:
+    def linearize(self, q: torch.Tensor, t: torch.Tensor, level: int, step_rad: float) -> CropLinearization:
         """The crops that level ``level`` warps, linearised around poses ``q`` (B, 4), ``t`` (B, 3) metres
-        (crop architecture; :class:`CropLinearization`): one batched forward pass of 3B poses (4B with
-        a distance slope), each input stepped once (``step_rad`` about the crop camera's x and y axes,
-        ``step_m`` in distance), forward differences. ``step_m`` 0, the default: no distance slope
-        (the distance changes only the perspective inside the crop; the warp does the scale).
+        (crop architecture; :class:`CropLinearization`): one batched forward pass of 3B poses, the
+        rotation stepped ``step_rad`` about the crop camera's x and y axes, forward differences.
 
         Raises:
             ValueError: not the crop architecture (the others have no crops to linearise).
@@ -393,13 +391,8 @@ class PoseDecoder(nn.Module):
         R0 = allocentric(quat_to_matrix(q.float()), t.float())
         d0 = t.float().norm(dim=-1)
         turns = torch.tensor(rotvec_to_matrix(np.eye(3)[:2] * step_rad), dtype=torch.float32)  # (2, 3, 3)
-        n = 4 if step_m > 0 else 3
-        R = torch.cat([R0, turns[0] @ R0, turns[1] @ R0, R0][:n])
-        d = torch.cat([d0, d0, d0, d0 + step_m][:n])
-        L = self.net(R, d, max_level=src)[src].float().unflatten(0, (n, len(q)))  # (n, B, C, S, S)
-        J = (L[1:] - L[0]) / torch.tensor([step_rad, step_rad, step_m][: n - 1], dtype=torch.float32)[:, None, None, None, None]
-        if n == 3:  # no distance slope
-            J = torch.cat([J, torch.zeros_like(J[:1])])
+        L = self.net(torch.cat([R0, turns[0] @ R0, turns[1] @ R0]), d0.repeat(3), max_level=src)[src].float().unflatten(0, (3, len(q)))
+        J = (L[1:] - L[0]) / float(step_rad)  # (2, B, C, S, S)
         return CropLinearization(src, R0, d0, L[0], J.transpose(0, 1).contiguous())
 
     def forward_linearized(self, lin: CropLinearization, q: torch.Tensor, t: torch.Tensor, level: int,
@@ -409,8 +402,8 @@ class PoseDecoder(nn.Module):
         differentiable in ``q`` and ``t`` (through the exact turn, the linear model and the exact warp)."""
         if lin.level != self.source_level(level):
             raise ValueError(f"the linearisation is of crop level {lin.level}, level {level} warps {self.source_level(level)}")
-        turn, delta = lin.offset(allocentric(quat_to_matrix(q), t), t.norm(dim=-1))
-        logits = lin.logits + torch.einsum("bk,bkchw->bchw", delta.to(lin.jacobian.dtype), lin.jacobian)
+        turn, b = lin.offset(allocentric(quat_to_matrix(q), t))
+        logits = lin.logits + torch.einsum("bk,bkchw->bchw", b.to(lin.jacobian.dtype), lin.jacobian)
         return self._place(torch.softmax(logits, dim=1), t, level, window, turn)
 
     def source_level(self, level: int) -> int:
