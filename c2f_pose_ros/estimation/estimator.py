@@ -155,11 +155,11 @@ class EstimatorConfig:
             the ray exceeds ``linear_trust_turn_deg`` (or that step, if larger), or its distance has
             changed by ``linear_trust_m``. A tracking update starts from the last one's linearisation
             while the pose is inside it, and scores its result on it (0: the network in every
-            iteration; ours). Paired on the same 16 frames per product (12 lunchbox), one thread,
-            ground-truth masks, 2 px against 0: median 2.6-2.7x faster for the sandwich and rice
-            ball, 2.2x lunchbox, 1.9x cup soup, at equal accuracy but for one cup soup frame
-            (1.0 -> 32 deg: 2 px is too coarse a model at 20-40 px there; 1 and 1.5 px find it);
-            tracking 2.2-2.8x faster (``docs/eval/speed/linear``).
+            iteration; ours). Paired on the same 25 frames per product, one thread, ground-truth
+            masks, 1.5 px against 0: median 2.2x faster (sandwich 6.15 -> 2.81 s, lunchbox 12.0 ->
+            5.6 s), rice ball 2.4x, at equal accuracy within single-frame noise; tracking 2-3x
+            faster (``docs/eval/speed/linear``). 2 px was faster still but sent a cup soup frame of
+            16 into another basin (1.0 -> 32 deg: too coarse a model at 20-40 px there).
         linear_trust_m: see ``linear_trust_px``.
         linear_trust_turn_deg: see ``linear_trust_px``.
         exact_fallback_below: a result of the linearised search whose confidence is still below this
