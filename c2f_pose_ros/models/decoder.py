@@ -98,8 +98,6 @@ def downsample_labels(labels, num_classes: int, size: int):
 
     This is how a destination image (a segmenter's mask at 320 px) becomes level ``size``.
     """
-    from c2f_pose_ros.rendering.raycast import one_hot
-
     lab = np.asarray(labels)
     if lab.shape[-1] == size:
         return lab
@@ -111,20 +109,19 @@ def downsample_labels(labels, num_classes: int, size: int):
         out = np.zeros((size, size), dtype=lab.dtype)
         if len(rows):
             r0, r1, c0, c1 = rows[0] // k, rows[-1] // k + 1, cols[0] // k, cols[-1] // k + 1
-            out[r0:r1, c0:c1] = _pooled_argmax(lab[r0 * k : r1 * k, c0 * k : c1 * k], num_classes, k)
+            out[r0:r1, c0:c1] = _majority(lab[r0 * k : r1 * k, c0 * k : c1 * k], num_classes, (r1 - r0, c1 - c0))
         return out
-    oh = torch.from_numpy(one_hot(lab, num_classes))
-    lead = oh.shape[:-3]
-    pooled = F.adaptive_avg_pool2d(oh.reshape(-1, *oh.shape[-3:]), size)
-    return pooled.argmax(-3).reshape(*lead, size, size).numpy().astype(lab.dtype)
+    return _majority(lab, num_classes, (size, size))
 
 
-def _pooled_argmax(lab, num_classes: int, k: int):
-    """(h / k, w / k) majority class of each k x k block of the (h, w) integer labels ``lab`` (ties: the lower id)."""
+def _majority(lab, num_classes: int, out_hw: tuple[int, int]):
+    """(..., h, w) = ``out_hw`` majority class of the (..., H, W) integer labels ``lab`` over the area each
+    output pixel covers (argmax of the pooled one-hot; ties: the lower id)."""
     from c2f_pose_ros.rendering.raycast import one_hot
 
     oh = torch.from_numpy(one_hot(lab, num_classes))
-    return F.avg_pool2d(oh[None], k)[0].argmax(0).numpy().astype(lab.dtype)
+    pooled = F.adaptive_avg_pool2d(oh.reshape(-1, *oh.shape[-3:]), out_hw)
+    return pooled.argmax(-3).reshape(*oh.shape[:-3], *out_hw).numpy().astype(lab.dtype)
 
 
 def _he_init(module: nn.Module) -> None:
@@ -282,10 +279,12 @@ class CropLinearization(NamedTuple):
             x[idx] = y
         return CropLinearization(self.level, *out)
 
-    def offset(self, R_allo: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """``(turn, b)`` of the allocentric rotations ``R_allo`` (B, 3, 3): the (B,) turn about the viewing
-        ray and the (B, 2) ``(b_x, b_y)`` of the linear part, radians."""
-        A = R_allo @ self.R_allo.transpose(-1, -2).to(R_allo.dtype)
+    def offset(self, R_allo: torch.Tensor, idx: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
+        """``(turn, b)`` of the allocentric rotations ``R_allo`` (B, 3, 3) from the linearisation points (those
+        of hypotheses ``idx`` only, if given): the (B,) turn about the viewing ray and the (B, 2)
+        ``(b_x, b_y)`` of the linear part, radians."""
+        R0 = self.R_allo if idx is None else self.R_allo[idx]
+        A = R_allo @ R0.transpose(-1, -2).to(R_allo.dtype)
         turn = torch.atan2(A[:, 1, 0] - A[:, 0, 1], A[:, 0, 0] + A[:, 1, 1])
         c, s = torch.cos(turn), torch.sin(turn)
         # B = Rz(-turn) A: rows 0 and 1 of A turned back, row 2 as it is.
