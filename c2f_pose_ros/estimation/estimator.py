@@ -170,8 +170,8 @@ class EstimatorConfig:
             of 25, ground truth: both first searches end 120 deg off at confidence 0.48; the
             network's retry finds 0.7 deg, the linearised one does not). Below the flag
             (``confidence_min``, 0.6) it cost the corrupted sandwich masks its whole speed-up
-            (median 18.5 s with the network, 19.9 s linearised: a corrupted mask leaves many right
-            poses at 0.5-0.6), hence the lower bar.
+            (median 18.5 s with the network, 19.9 s linearised: a corrupted mask leaves most poses
+            under 0.6, 16 of 25 sandwich frames at 0.33-0.55 while 0.7-6.8 deg off), hence the lower bar.
         seed: random seed of the initial rotations (None: fresh every call).
         bf16: run G under bfloat16 autocast where the CPU computes bf16 natively (ours; the loss
             stays float32; :func:`~c2f_pose_ros.models.precision.use_bf16`).
@@ -758,9 +758,8 @@ class CoarseToFineEstimator:
             return lin
         z = torch.exp(s[idx, 2:3])
         t = torch.cat([s[idx, :2] * z, z], dim=1)
-        sel = lin.select(idx)
-        turn, b = sel.offset(allocentric(quat_to_matrix(q[idx]), t))
-        far = (b.norm(dim=-1) > self._lin_step_rad[lv]) | ((t.norm(dim=-1) - sel.distance_m).abs() > self.cfg.linear_trust_m)
+        turn, b = lin.offset(allocentric(quat_to_matrix(q[idx]), t), idx)
+        far = (b.norm(dim=-1) > self._lin_step_rad[lv]) | ((t.norm(dim=-1) - lin.distance_m[idx]).abs() > self.cfg.linear_trust_m)
         far = idx[far | (turn.abs() > max(np.radians(self.cfg.linear_trust_turn_deg), self._lin_step_rad[lv]))]
         return lin.updated(far, self._linearize(q[far], s[far], lv)) if len(far) else lin
 
