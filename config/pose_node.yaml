@@ -16,6 +16,7 @@ pose_node:
     estimator.max_iters: [30, 20, 15, 30, 30]
     estimator.beam: [12, 6, 4, 2, 1]
     estimator.codebook_size: 1000
+    estimator.codebook_turns: 36
     estimator.min_mask_px: 150
     estimator.retries: 1
     estimator.flip_retry: true
@@ -23,6 +24,8 @@ pose_node:
     estimator.moment_match: true
     estimator.track_iters: 6
     estimator.target_blur_px: -1.0
-    estimator.linear_trust_px: 1.5
+    estimator.linear_trust_px: [1.5, 1.5, 1.5, 3.0, 3.0]
+    estimator.track_trust_px: 1.5
+    estimator.finer_crop_below_px: 40
     estimator.exact_fallback_below: 0.5
     estimator.bf16: true

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import torch
 
-from c2f_pose_ros.core.geometry import make_transform, rotation_about
+from c2f_pose_ros.core.geometry import make_transform, quat_to_matrix, rotation_about
 from c2f_pose_ros.models.decoder import DecoderConfig, PoseDecoder, downsample_labels
 from c2f_pose_ros.models.decoder_training import (
     DecoderData,
@@ -136,9 +136,39 @@ def test_the_linearised_decoder_is_exact_at_its_point_and_first_order_near_it(rn
         G.forward_linearized(G.linearize(q, t, 0, step), q, t, 4)
 
 
+def test_with_finer_crop_below_shares_the_network_and_only_changes_which_crop_a_level_warps():
+    """The estimator's cheaper view of a decoder: the same modules, the 40 and 80 px levels from their own
+    crops (warped directly, not the finer one pooled), the original untouched; both images of the
+    product agree where the crops do (silhouette IoU against the rendered labels within a few percent)."""
+    from c2f_pose_ros.core.geometry import matrix_to_quat
+    from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR
+
+    G = load_decoder(WEIGHTS_DIR / "riceball_crop.pt")
+    own = G.with_finer_crop_below(40)
+    assert own.net is G.net and [G.source_level(i) for i in range(5)] == [1, 2, 3, 3, 4]
+    assert [own.source_level(i) for i in range(5)] == [1, 1, 2, 3, 4]
+    p = load_product("riceball")
+    R = rotation_about([0.3, -1.0, 0.4], 2.0)
+    t = np.array([0.02, -0.01, 0.45])
+    q = torch.tensor(matrix_to_quat(R)[None], dtype=torch.float32)
+    for level in (1, 2):
+        with torch.no_grad():
+            fine, coarse = G(q, torch.tensor(t[None], dtype=torch.float32), level), own(q, torch.tensor(t[None], dtype=torch.float32), level)
+        direct = warp_crops(own.crops(allocentric(quat_to_matrix(q), torch.tensor(t[None], dtype=torch.float32)),
+                                      torch.tensor([np.linalg.norm(t)], dtype=torch.float32), level),
+                            torch.tensor(t[None], dtype=torch.float32), G.cfg.level_camera(level), G.cfg.diameter_m, G.cfg.fill)
+        torch.testing.assert_close(coarse, direct)
+        assert not torch.allclose(fine, coarse)
+        truth = downsample_labels(LabelRenderer(p).render_labels(make_transform(R, t), G.cfg.level_camera(4)), p.num_classes, G.cfg.levels_px[level])
+        for img in (fine, coarse):
+            sil, _ = iou_scores(img.argmax(1).numpy(), truth[None], p.num_classes)
+            assert sil > 0.9, (level, sil)
+
+
 def test_crop_view_is_what_the_crop_camera_sees():
     """crop_view of a rendered label image is the crop rendered by the virtual camera of its centre
-    (the inverse of the warp), off the optical axis too."""
+    (the inverse of the warp), off the optical axis too; turned by ``a``, the view of the product turned
+    by ``a`` about the viewing ray is the unturned product's crop (what the codebook's turns rely on)."""
     p = load_product("sandwich")
     cfg = decoder_config_for(p)
     r = LabelRenderer(p)
@@ -154,6 +184,15 @@ def test_crop_view_is_what_the_crop_camera_sees():
         crop = r.render_labels(make_transform(R_allo, [0, 0, d]), crop_camera(d, S, cfg.diameter_m, cfg.fill))
         sil, face = iou_scores(view.argmax(0).numpy()[None], crop[None], p.num_classes)
         assert sil > 0.95 and face > 0.9, (t, sil, face)
+        for a in (0.7, -2.4):
+            turned = r.render_labels(make_transform(egocentric(rotation_about([0, 0, 1], a) @ R_allo, t)[0], t), cfg.level_camera(4))
+            view = crop_view(torch.from_numpy(one_hot(turned, p.num_classes)), torch.tensor(t), cfg.level_camera(4), S, cfg.diameter_m,
+                             cfg.fill, turn_rad=a)
+            sil, face = iou_scores(view.argmax(0).numpy()[None], crop[None], p.num_classes)
+            assert sil > 0.95 and face > 0.9, (t, a, sil, face)
+            wrong = crop_view(torch.from_numpy(one_hot(turned, p.num_classes)), torch.tensor(t), cfg.level_camera(4), S, cfg.diameter_m,
+                              cfg.fill, turn_rad=-a)
+            assert iou_scores(wrong.argmax(0).numpy()[None], crop[None], p.num_classes)[1] < 0.8
 
 
 def test_downsample_labels_is_area_majority():

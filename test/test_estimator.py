@@ -223,14 +223,16 @@ def test_the_window_around_the_product_gives_the_full_images_loss_and_gradients(
                 torch.testing.assert_close(a, b, atol=1e-4, rtol=5e-3)
 
 
-def test_codebook_scores_are_eq1_of_each_crop(decoder, scene, native_camera):
+@pytest.mark.parametrize("turns", [1, 36])
+def test_codebook_scores_are_eq1_of_each_crop(decoder, scene, native_camera, turns):
     """The codebook's one matrix product gives each entry's Eq. 1 against the mask's crop view, and the
-    starts it picks for a rendered mask include one near the truth."""
+    starts it picks for a rendered mask include one near the truth, with random rotations scored as
+    they are and with viewing directions scored at 36 turns about the ray (the crop view turned)."""
     from c2f_pose_ros.estimation.estimator import eq1_loss
     from c2f_pose_ros.models.warp import crop_view
 
     p, T_gt = scene
-    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=300, codebook_depths=5))
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=300, codebook_depths=5, codebook_turns=turns))
     cb = est._codebook
     target = est.prepare_target(LabelRenderer(p).render_labels(T_gt, native_camera), native_camera)
     view = crop_view(torch.from_numpy(one_hot(target, p.num_classes)), torch.tensor(T_gt[:3, 3]), decoder.cfg.level_camera(4),
@@ -243,7 +245,7 @@ def test_codebook_scores_are_eq1_of_each_crop(decoder, scene, native_camera):
     q, t = est._codebook_starts(T_gt[:3, 3], target, 5)
     starts = quat_to_matrix(torch.tensor(q, dtype=torch.float64)).numpy()
     errs = [rotation_error_deg(make_transform(R, T_gt[:3, 3]), T_gt) for R in starts]
-    assert min(errs) < 25.0, errs
+    assert min(errs) < 15.0, errs
     # Every start lies on the mask's ray, and the one nearest the truth at about its distance.
     rays = t / np.linalg.norm(t, axis=1, keepdims=True)
     np.testing.assert_allclose(rays, np.broadcast_to(T_gt[:3, 3] / np.linalg.norm(T_gt[:3, 3]), rays.shape), atol=1e-9)

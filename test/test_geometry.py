@@ -85,6 +85,20 @@ def test_look_at_rotation_is_a_rotation_with_forward_z():
         np.testing.assert_allclose(R[:, 2], np.asarray(f) / np.linalg.norm(f), atol=1e-12)
 
 
+def test_viewing_rotations_look_from_evenly_spread_directions():
+    """Their optical axes in the object frame are the sphere's directions; every direction of the sphere
+    has one within the lattice's spacing (the codebook covers every view)."""
+    R = g.viewing_rotations(500)
+    np.testing.assert_allclose(R @ np.swapaxes(R, -1, -2), np.broadcast_to(np.eye(3), R.shape), atol=1e-12)
+    np.testing.assert_allclose(np.linalg.det(R), 1.0)
+    axes = np.swapaxes(R, -1, -2) @ np.array([0.0, 0.0, 1.0])
+    np.testing.assert_allclose(axes, g.sphere_directions(500), atol=1e-12)
+    probe = Rotation.random(2000, random_state=0).apply([0.0, 0.0, 1.0])
+    worst = np.degrees(np.arccos(np.clip((probe @ axes.T).max(axis=1), -1.0, 1.0))).max()
+    spacing = np.degrees(np.sqrt(4 * np.pi / 500))  # the side of a cell of equal area
+    assert worst < spacing, (worst, spacing)
+
+
 def test_bad_shapes_raise_clear_errors():
     with pytest.raises(ValueError, match=r"\(\.\.\., 4\)"):
         g.quat_to_matrix(np.zeros(3))

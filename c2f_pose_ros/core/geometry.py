@@ -294,6 +294,22 @@ def random_rotations(n: int, rng: np.random.Generator) -> np.ndarray:
     return quat_to_matrix(quat_normalize(q))
 
 
+def sphere_directions(n: int) -> np.ndarray:
+    """``n`` unit vectors (n, 3) spread evenly over the sphere (the Fibonacci lattice: each covers an equal area)."""
+    i = np.arange(n) + 0.5
+    z = 1.0 - 2.0 * i / n
+    r = np.sqrt(1.0 - z * z)
+    phi = np.pi * (1.0 + 5.0**0.5) * i
+    return np.stack([r * np.cos(phi), r * np.sin(phi), z], axis=-1)
+
+
+def viewing_rotations(n: int) -> np.ndarray:
+    """``n`` rotations ``R_cam_obj`` (n, 3, 3) whose cameras look at the object from ``sphere_directions(n)``:
+    ``R^T (0, 0, 1)`` (the optical axis in the object frame) spans the sphere evenly; the turn about
+    the axis is :func:`look_at_rotation`'s (every turn is ``Rz(a) R``)."""
+    return np.swapaxes(look_at_rotation(sphere_directions(n)), -1, -2)
+
+
 def geodesic_angle(R_a, R_b):
     """Angle in radians of ``R_a^T R_b`` for (..., 3, 3) rotations, in [0, pi]."""
     if _is_torch(R_a):

@@ -38,10 +38,11 @@ from c2f_pose_ros.core.geometry import (
     quat_to_matrix,
     random_rotations,
     rotation_about,
+    viewing_rotations,
 )
 from c2f_pose_ros.core.metrics import class_ious
 from c2f_pose_ros.core.sampling import PickingArea
-from c2f_pose_ros.models.decoder import PoseDecoder, downsample_labels
+from c2f_pose_ros.models.decoder import FINER_CROP_BELOW_PX, PoseDecoder, downsample_labels
 from c2f_pose_ros.models.precision import use_bf16
 from c2f_pose_ros.models.warp import allocentric
 from c2f_pose_ros.rendering.raycast import one_hot
@@ -66,18 +67,31 @@ class EstimatorConfig:
     Attributes:
         preset: ``"ours"`` or ``"paper"``.
         num_starts: random initial rotations (the paper: 20).
-        levels: decoder levels used, coarse to fine (indices into 20/40/80/160/320). Starting at 40 px
-            saved the sandwich a fifth of its time at equal accuracy (12 frames) but cost the cup soup
-            accuracy and no time (25 frames: mean rotation errors 2.12/1.10/0.98 -> 2.76/1.04/1.28
-            deg, tz 1.82 -> 2.73 mm; median 9.8 vs 9.3 s): all five are kept.
+        levels: decoder levels used, coarse to fine (indices into 20/40/80/160/320). From 40 px up:
+            with the turned codebook's starts (``codebook_turns``) the 20 px level adds nothing
+            (25 ground-truth frames each, session 13: rice ball median 1.44 -> 1.15 s at equal errors,
+            where with 20 px one frame ended 120 deg off; sandwich 2.76 -> 2.82 s, errors equal).
+            With the random codebook it had been needed (cup soup, 25 frames: mean rotation errors
+            2.12 / 1.10 / 0.98 -> 2.76 / 1.04 / 1.28 deg from 40 px). Ending at 160 px instead of 320
+            was 1.2x faster but sent a rice ball frame 120 deg off and lost the sandwich 0.4 deg.
         max_iters: most iterations per level (ours) / safety cap per level (paper). 30 at 160 and 320 px
             instead of 10 (25 frames each, learned decoders: rice ball mean rotation errors 1.33 / 1.26 /
             0.39 -> 1.03 / 0.90 / 0.32 deg and tz 3.15 -> 2.75 mm, sandwich 1.31 / 1.04 / 0.52 -> 1.13 /
             0.93 / 0.46 deg, median time +3-5%; the exact rice ball tz 3.23 -> 1.79 mm): 10 cut the
             fine levels off while the pose still moved.
         beam: hypotheses optimised together at each level, pruned to the best distinct ones (ours).
-        codebook_size: allocentric rotations whose crops are precomputed once; the starts are the
-            best of them by Eq. 1 against the mask (ours; 0: ``num_starts`` random rotations).
+        codebook_size: allocentric rotations (viewing directions, with ``codebook_turns`` > 1) whose
+            crops are precomputed once; the starts are the best of them by Eq. 1 against the mask
+            (ours; 0: ``num_starts`` random rotations).
+        codebook_turns: with more than 1, the codebook's entries are viewing directions spread
+            evenly over the sphere (:func:`~c2f_pose_ros.core.geometry.viewing_rotations`) and each
+            is scored at this many turns about the viewing ray, which cost no crops: the mask's crop
+            view is turned instead (:func:`~c2f_pose_ros.models.warp.crop_view`), so 1000 crops
+            score 36000 rotations (one matrix product, 40-55 ms per estimate). With 1, the entries
+            are random rotations scored as they are. Start quality on the same 25 ground-truth
+            frames, the nearest of the 12 best starts to the truth (median, worst): rice ball 15.2,
+            > 20 deg on 5 frames -> 6.9, all < 20; sandwich 14.7 -> 8.3; cup soup 16.3 -> 13.2 deg
+            (its turn about the axis shows only in its label).
         codebook_depths: distances along the mask's centroid ray, spaced evenly in log over the area's depth
             (``_init_translation``) divided and multiplied by ``1 + codebook_depth_range``, at which the
             codebook scores every entry, each start kept at its best (1, the default: the area's depth
@@ -144,7 +158,7 @@ class EstimatorConfig:
             (0.5 px) moved two of 50 searches into other basins. The exact generator's edges are
             sharp, and a blurred target cost it depth (sandwich tz 1.28 -> 1.98 mm, rice ball 1.30
             -> 3.60 mm).
-        linear_trust_px: with a learned crop decoder, each level's network is replaced by its linearisation
+        linear_trust_px: per level; with a learned crop decoder, each level's network is replaced by its linearisation
             around each hypothesis (:meth:`~c2f_pose_ros.models.decoder.PoseDecoder.linearize`: one
             forward pass of three poses per hypothesis, the crops' logits and their slopes in the two
             rotation axes across the viewing ray; a turn about the ray is exact, it turns the crop;
@@ -159,7 +173,29 @@ class EstimatorConfig:
             masks, 1.5 px against 0: median 2.2x faster (sandwich 6.15 -> 2.81 s, lunchbox 12.0 ->
             5.6 s), rice ball 2.4x, at equal accuracy within single-frame noise; tracking 2-3x
             faster (``docs/eval/speed/linear``). 2 px was faster still but sent a cup soup frame of
-            16 into another basin (1.0 -> 32 deg: too coarse a model at 20-40 px there).
+            16 into another basin (1.0 -> 32 deg: too coarse a model at 20-40 px there). At 160 and
+            320 px, where a pixel is a smaller angle (the lunchbox's 1.5 px at 160 px: 0.8 deg) and
+            a search's result is scored by the network, 3 px (session 13, 25 ground-truth frames,
+            with the turned codebook and the 40 px start: sandwich median 2.22 -> 1.86 s, cup soup
+            1.05 -> 1.02 s, errors equal within single-frame noise; 4.5 px at 320 px gained nothing
+            and sent a cup soup frame 10 -> 31 deg). A level at 0 runs the network in every
+            iteration there.
+        track_trust_px: ``linear_trust_px`` of a tracking update (and of an ``init=`` estimate), one for
+            its levels. Its result is scored on its linearisation (a search's by the network), so it
+            is kept tighter: at 3 px the scored loss was 30% above the network's at the same pose (the
+            pose as good; sandwich, 3 deg from the truth, 160 px); 0: the network in every iteration.
+        finer_crop_below_px: with a learned crop decoder, the levels below this size warp the next finer
+            crop at twice the size and area-pool it, the others their own crop
+            (:meth:`~c2f_pose_ros.models.decoder.PoseDecoder.with_finer_crop_below`; the decoder's
+            default, ``FINER_CROP_BELOW_PX`` = 160, is its most faithful image: at 40 / 80 px the own
+            crop's face IoU is 0.03 / 0.01 lower, sandwich). 40 (ours; the paper preset keeps 160):
+            the 40 and 80 px levels from their own crops, half the network per linearisation there;
+            session 13, 25 ground-truth frames each, against 160: sandwich median 2.08 -> 1.56 s,
+            rice ball 1.14 -> 0.89 s at equal errors within single-frame noise (sandwich 0.74 / 0.61
+            / 0.31 -> 0.82 / 0.68 / 0.40 deg, rice ball 0.95 / 0.70 / 0.39 -> 0.83 / 0.61 / 0.47
+            deg); the cup soup ends a frame or two more of 25 in 10-20 deg minima (1.74 / 1.49 /
+            0.58 -> 2.69 / 1.58 / 0.75 deg), and the own crop at 40 px alone (80 px finer) did the
+            same to it.
         linear_trust_m: see ``linear_trust_px``.
         linear_trust_turn_deg: see ``linear_trust_px``.
         exact_fallback_below: a result of the linearised search whose confidence is still below this
@@ -180,11 +216,12 @@ class EstimatorConfig:
 
     preset: str = "ours"
     num_starts: int = 20
-    levels: tuple[int, ...] = (0, 1, 2, 3, 4)
+    levels: tuple[int, ...] = (1, 2, 3, 4)
     max_iters: tuple[int, ...] = (30, 20, 15, 30, 30)
     beam: tuple[int, ...] = (12, 6, 4, 2, 1)
     codebook_size: int = 1000
     codebook_level: int = 1
+    codebook_turns: int = 36
     codebook_depths: int = 1
     codebook_depth_range: float = 0.2
     lr_rot: tuple[float, ...] = (0.06, 0.03, 0.015, 0.006, 0.003)
@@ -203,7 +240,9 @@ class EstimatorConfig:
     track_levels: tuple[int, ...] = (3,)
     track_iters: int = 6
     target_blur_px: float = -1.0
-    linear_trust_px: float = 1.5
+    linear_trust_px: tuple[float, ...] = (1.5, 1.5, 1.5, 3.0, 3.0)
+    track_trust_px: float = 1.5
+    finer_crop_below_px: int = 40
     linear_trust_m: float = 0.03
     linear_trust_turn_deg: float = 10.0
     exact_fallback_below: float = 0.5
@@ -218,15 +257,22 @@ class EstimatorConfig:
             raise ValueError(f"num_starts must be >= 1, got {self.num_starts}")
         if not 0.0 <= self.exact_fallback_below <= 1.0:
             raise ValueError(f"exact_fallback_below must be in [0, 1], got {self.exact_fallback_below}")
-        if self.linear_trust_px < 0 or self.linear_trust_m <= 0 or self.linear_trust_turn_deg <= 0:
+        if isinstance(self.linear_trust_px, (int, float)):  # one value for every level
+            object.__setattr__(self, "linear_trust_px", (float(self.linear_trust_px),) * 5)
+        if min(self.linear_trust_px) < 0 or self.track_trust_px < 0 or self.linear_trust_m <= 0 or self.linear_trust_turn_deg <= 0:
             raise ValueError("linear_trust_px must be >= 0, linear_trust_m and linear_trust_turn_deg > 0")
-        if any(len(x) != 5 for x in (self.max_iters, self.lr_rot, self.lr_trans, self.beam)):
-            raise ValueError("max_iters, beam, lr_rot and lr_trans need one entry per decoder level (5)")
+        if any(len(x) != 5 for x in (self.max_iters, self.lr_rot, self.lr_trans, self.beam, self.linear_trust_px)):
+            raise ValueError("max_iters, beam, lr_rot, lr_trans and linear_trust_px need one entry per decoder level (5)")
+        if self.finer_crop_below_px < 0:
+            raise ValueError(f"finer_crop_below_px must be >= 0, got {self.finer_crop_below_px}")
+        if self.codebook_turns < 1:
+            raise ValueError(f"codebook_turns must be >= 1, got {self.codebook_turns}")
 
     @classmethod
     def paper(cls, **overrides) -> EstimatorConfig:
         """The paper's preset (Tables I and II), with a 150-iteration safety cap per level."""
-        return cls(**{"preset": "paper", "max_iters": (150, 150, 150, 150, 150), "target_blur_px": 0.0, **overrides})
+        return cls(**{"preset": "paper", "max_iters": (150, 150, 150, 150, 150), "target_blur_px": 0.0,
+                      "finer_crop_below_px": FINER_CROP_BELOW_PX, **overrides})
 
 
 @dataclass
@@ -372,7 +418,7 @@ class CoarseToFineEstimator:
     """Estimates ``T_cam_obj`` from a surface-label mask with a frozen :class:`PoseDecoder`."""
 
     def __init__(self, decoder: PoseDecoder, config: EstimatorConfig = EstimatorConfig()) -> None:
-        self.G = decoder.eval()
+        self.G = decoder.eval().with_finer_crop_below(config.finer_crop_below_px)
         for p in self.G.parameters():
             p.requires_grad_(False)
         self.cfg = config
@@ -390,10 +436,12 @@ class CoarseToFineEstimator:
             config.target_blur_px if config.target_blur_px >= 0 else 0.0 if decoder.cfg.architecture == "exact" else None
         )
         # The linearised network's step per level (radians): ``linear_trust_px`` at the product's radius, mid range.
-        self._linear = config.preset == "ours" and config.linear_trust_px > 0 and decoder.cfg.architecture == "crop"
+        # 0 at a level: the network in every iteration there.
+        self._linear = config.preset == "ours" and max(config.linear_trust_px) > 0 and decoder.cfg.architecture == "crop"
         mid_m = sum(decoder.cfg.distance_range_m) / 2
-        self._lin_step_rad = [config.linear_trust_px * mid_m / (self.dcfg.level_camera(i).fx * decoder.product.diameter_m / 2)
-                              for i in range(len(self.dcfg.levels_px))]
+        rad_per_px = [mid_m / (self.dcfg.level_camera(i).fx * decoder.product.diameter_m / 2) for i in range(len(self.dcfg.levels_px))]
+        self._lin_step_rad = [px * k for px, k in zip(config.linear_trust_px, rad_per_px)]
+        self._track_step_rad = [config.track_trust_px * k for k in rad_per_px]
         use_codebook = config.preset == "ours" and config.codebook_size and decoder.cfg.architecture != "paper"
         self._codebook = self._build_codebook() if use_codebook else None
         # The first torch.optim.Adam of a process imports torch._dynamo (3 s on this CPU): here, not in
@@ -404,8 +452,10 @@ class CoarseToFineEstimator:
     def _build_codebook(self) -> _Codebook:
         """G's crops of ``codebook_level`` (its own crop size) for ``codebook_size`` allocentric rotations at
         mid range, kept as the tables that score all of them against a target in one matrix product."""
-        rng = np.random.default_rng(12345)
-        R = torch.tensor(random_rotations(self.cfg.codebook_size, rng), dtype=torch.float32)
+        if self.cfg.codebook_turns > 1:  # viewing directions; the starts' turns about the ray are scored per mask
+            R = torch.tensor(viewing_rotations(self.cfg.codebook_size), dtype=torch.float32)
+        else:
+            R = torch.tensor(random_rotations(self.cfg.codebook_size, np.random.default_rng(12345)), dtype=torch.float32)
         near, far = self.dcfg.distance_range_m
         d = torch.full((len(R),), (near + far) / 2)
         tables, fg = [], []
@@ -446,18 +496,30 @@ class CoarseToFineEstimator:
             centres = np.geomspace(1.0 / k, k, n_depths)[:, None] * t_init
         else:
             centres = t_init[None]
-        views = torch.stack([crop_view(image, torch.tensor(c), self.dcfg.level_camera(top), cb.crop_px, self.dcfg.diameter_m, self.dcfg.fill)
-                             for c in centres])
-        loss, depth = self._codebook_losses(views).min(dim=1)  # (K,): each entry at its best distance
-        R = (ray_rotation(torch.tensor(t_init[None], dtype=torch.float32)) @ cb.R_allo).double().numpy()
+        n_turns = self.cfg.codebook_turns
+        turns = np.arange(n_turns) * (2.0 * np.pi / n_turns)
+        views = torch.cat([crop_view(image, torch.tensor(c), self.dcfg.level_camera(top), cb.crop_px, self.dcfg.diameter_m, self.dcfg.fill,
+                                     turn_rad=turns) for c in centres])
+        loss, depth = self._codebook_losses(views).unflatten(1, (len(centres), n_turns)).min(dim=1)  # (K, turns): each at its best distance
+        loss, depth = loss.flatten(), depth.flatten()  # entry e at turn k: index e * n_turns + k
+        Rz = torch.tensor(np.stack([rotation_about([0.0, 0.0, 1.0], a) for a in turns]), dtype=torch.float64)
+        R_ray = ray_rotation(torch.tensor(t_init[None], dtype=torch.float64))
+        order = torch.argsort(loss)
         chosen: list[int] = []
-        for i in torch.argsort(loss).tolist():
-            if all(np.degrees(geodesic_angle(R[i], R[j])) > 15.0 for j in chosen):
-                chosen.append(i)
+        R_chosen = torch.empty(0, 3, 3, dtype=torch.float64)
+        for lo in range(0, len(order), 512):  # the camera-frame rotations of the best-scored first
+            idx = order[lo : lo + 512]
+            R = R_ray @ Rz[idx % n_turns] @ cb.R_allo.double()[idx // n_turns]
+            for j, i in enumerate(idx.tolist()):
+                if not chosen or bool((geodesic_angle(R_chosen, R[j].expand(len(chosen), 3, 3)) > np.radians(15.0)).all()):
+                    chosen.append(i)
+                    R_chosen = torch.cat([R_chosen, R[j : j + 1]])
+                if len(chosen) == n + skip:
+                    break
             if len(chosen) == n + skip:
                 break
-        picked = chosen[skip:] or chosen[-n:]
-        return matrix_to_quat(R[picked]), centres[depth[picked].numpy()]
+        picked = list(range(len(chosen)))[skip:] or list(range(len(chosen)))[-n:]
+        return matrix_to_quat(R_chosen[picked].numpy()), centres[depth[[chosen[i] for i in picked]].numpy()]
 
     def _codebook_losses(self, T: torch.Tensor) -> torch.Tensor:
         """(K,) Eq. 1 of every codebook crop against ``T`` (C, S, S), a target in the crop camera; (K, D) for
@@ -674,18 +736,22 @@ class CoarseToFineEstimator:
                 lin = lin.select(kept) if lin is not None else None
             elif loss is None and q.shape[0] > cfg.beam[lv] and warm is None and starts is None:
                 q, s = q[: cfg.beam[lv]], s[: cfg.beam[lv]]  # the codebook's starts come best first (given ones all run)
-            if linear:
+            # A tracking update is scored on its linearisation, so it keeps a tighter trust region than a search.
+            step = self._track_step_rad[lv] if warm is not None else self._lin_step_rad[lv]
+            if linear and step > 0:
                 # A linearisation of the same crops carried in (the previous level's: 80 and 160 px warp one
                 # crop; or the last tracking update's) is kept where the pose is inside this level's trust region.
                 carried = self._track_lin if warm is not None and self._track_lin is not None else lin
                 if carried is not None and carried.level == self.G.source_level(lv) and len(carried.logits) == len(q):
-                    lin = self._relinearize(carried, q.detach(), s.detach(), lv, torch.arange(len(q)))
+                    lin = self._relinearize(carried, q.detach(), s.detach(), lv, torch.arange(len(q)), step)
                 else:
-                    lin = self._linearize(q.detach(), s.detach(), lv)
+                    lin = self._linearize(q.detach(), s.detach(), lv, step)
+            else:
+                lin = None
             if cfg.moment_match and lv != levels[0] and warm is None:
                 s = self._match_moments(q.detach(), s.detach(), lv, targets[lv], lin)
                 if lin is not None:  # a depth moved past the trust region
-                    lin = self._relinearize(lin, q.detach(), s, lv, torch.arange(len(q)))
+                    lin = self._relinearize(lin, q.detach(), s, lv, torch.arange(len(q)), step)
             q = q.detach().requires_grad_(True)
             s = s.detach().requires_grad_(True)
             opt = torch.optim.Adam([{"params": [q], "lr": cfg.lr_rot[lv]}, {"params": [s], "lr": cfg.lr_trans[lv]}])
@@ -727,7 +793,7 @@ class CoarseToFineEstimator:
                     render = active.clone()
                     active &= stall < cfg.patience
                     if lin is not None:
-                        lin = self._relinearize(lin, q.detach(), s.detach(), lv, torch.nonzero(render).squeeze(1))
+                        lin = self._relinearize(lin, q.detach(), s.detach(), lv, torch.nonzero(render).squeeze(1), step)
                 b = int(torch.argmin(loss))
                 zb = float(np.exp(float(s_prev[b, 2])))
                 history.append((self.dcfg.levels_px[lv], it, float(loss[b])))
@@ -745,23 +811,23 @@ class CoarseToFineEstimator:
         return self._finish(q.detach(), s.detach(), levels[-1], targets, history, poses, done_iters, lin)
 
     @torch.no_grad()
-    def _linearize(self, q: torch.Tensor, s: torch.Tensor, lv: int):
+    def _linearize(self, q: torch.Tensor, s: torch.Tensor, lv: int, step: float | None = None):
         """G's crops for level ``lv`` linearised around hypotheses ``q`` (B, 4), ``s`` (B, 3) = (x/z, y/z, log z)."""
         z = torch.exp(s[:, 2:3])
         with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
-            return self.G.linearize(q, torch.cat([s[:, :2] * z, z], dim=1), lv, self._lin_step_rad[lv])
+            return self.G.linearize(q, torch.cat([s[:, :2] * z, z], dim=1), lv, self._lin_step_rad[lv] if step is None else step)
 
     @torch.no_grad()
-    def _relinearize(self, lin, q: torch.Tensor, s: torch.Tensor, lv: int, idx: torch.Tensor):
+    def _relinearize(self, lin, q: torch.Tensor, s: torch.Tensor, lv: int, idx: torch.Tensor, step: float):
         """``lin`` with the hypotheses among ``idx`` that have left its trust region linearised again at their poses."""
         if len(idx) == 0:
             return lin
         z = torch.exp(s[idx, 2:3])
         t = torch.cat([s[idx, :2] * z, z], dim=1)
         turn, b = lin.offset(allocentric(quat_to_matrix(q[idx]), t), idx)
-        far = (b.norm(dim=-1) > self._lin_step_rad[lv]) | ((t.norm(dim=-1) - lin.distance_m[idx]).abs() > self.cfg.linear_trust_m)
-        far = idx[far | (turn.abs() > max(np.radians(self.cfg.linear_trust_turn_deg), self._lin_step_rad[lv]))]
-        return lin.updated(far, self._linearize(q[far], s[far], lv)) if len(far) else lin
+        far = (b.norm(dim=-1) > step) | ((t.norm(dim=-1) - lin.distance_m[idx]).abs() > self.cfg.linear_trust_m)
+        far = idx[far | (turn.abs() > max(np.radians(self.cfg.linear_trust_turn_deg), step))]
+        return lin.updated(far, self._linearize(q[far], s[far], lv, step)) if len(far) else lin
 
     @torch.no_grad()
     def _match_moments(self, q: torch.Tensor, s: torch.Tensor, lv: int, target: Target, lin=None) -> torch.Tensor:

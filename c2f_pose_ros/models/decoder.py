@@ -22,6 +22,7 @@ argmax is compared with the area-downsampled label image (:func:`downsample_labe
 
 from __future__ import annotations
 
+import copy
 from dataclasses import asdict, dataclass
 from typing import NamedTuple
 
@@ -238,7 +239,8 @@ CROP_SUPERSAMPLE = 2  # the exact generator's crops (codebook) are rendered at 2
 # a level's own crop is warped directly. Held-out face IoU at 160 px (48 poses): sandwich 0.947 vs
 # 0.945 own crop, lunchbox 0.902 vs 0.902, at about half the cost (the 160 px level then runs the
 # network to the 96/64 px crop instead of the 192/128 px one); at 20/40/80 px the own crop loses
-# 0.07/0.03/0.01 (sandwich), so they keep the finer one.
+# 0.07/0.03/0.01 (sandwich), so they keep the finer one. The estimator trades that for speed
+# (:meth:`PoseDecoder.with_finer_crop_below`, ``EstimatorConfig.finer_crop_below_px``).
 FINER_CROP_BELOW_PX = 160
 
 
@@ -329,6 +331,7 @@ class PoseDecoder(nn.Module):
         # (sandwich, face IoU at 20/40/80 px: 0.37/0.67/0.86 point-sampled, 0.87/0.95/0.97 at 2x).
         if cfg.architecture == "exact":  # the exact footprint's sphere: every vertex of both meshes
             self._radius_m = float(max(net.vertices.norm(dim=-1).max() for net in (self.net, self.net_coarse)))
+        self.finer_crop_below_px = FINER_CROP_BELOW_PX
         top = cfg.levels_px[-1]
         self._supersample = [2 if 2 * n <= top else 1 for n in cfg.levels_px]
         self._fine_cams = [cfg.native_camera.square_view(n * k) for n, k in zip(cfg.levels_px, self._supersample)]
@@ -369,7 +372,7 @@ class PoseDecoder(nn.Module):
     def _place(self, crops: torch.Tensor, t: torch.Tensor, level: int, window, turn_rad: torch.Tensor | None = None) -> torch.Tensor:
         """The learned decoder's image of level ``level`` (window) from the source level's crops (B, C, S, S)
         (class probabilities) of the centres ``t``, turned by ``turn_rad`` (:func:`warp_crops`). Below
-        FINER_CROP_BELOW_PX the next finer crop is warped at twice the size and area-pooled: the output is
+        ``finer_crop_below_px`` the next finer crop is warped at twice the size and area-pooled: the output is
         then the area-downsampled label image, as the paper's targets are."""
         src, cam = self.source(level, window)
         img = warp_crops(crops, t, cam, self.cfg.diameter_m, self.cfg.fill, turn_rad)
@@ -405,10 +408,18 @@ class PoseDecoder(nn.Module):
         logits = lin.logits + torch.einsum("bk,bkchw->bchw", b.to(lin.jacobian.dtype), lin.jacobian)
         return self._place(torch.softmax(logits, dim=1), t, level, window, turn)
 
+    def with_finer_crop_below(self, px: int) -> PoseDecoder:
+        """This decoder (the same network and weights, shared) with the levels below ``px`` warping the next
+        finer crop and the others their own (``FINER_CROP_BELOW_PX`` by default): a cheaper, coarser
+        image where the own crop is smaller."""
+        out = copy.copy(self)
+        out.finer_crop_below_px = px
+        return out
+
     def source_level(self, level: int) -> int:
         """The level whose crop the learned decoder warps (at twice the size when it is the next finer
         one) to make level ``level``'s image."""
-        fine = self.cfg.levels_px[level] < FINER_CROP_BELOW_PX and level + 1 < len(self._cams)
+        fine = self.cfg.levels_px[level] < self.finer_crop_below_px and level + 1 < len(self._cams)
         return level + 1 if fine else level
 
     def source(self, level: int, window: tuple[int, int, int, int] | None = None) -> tuple[int, PinholeCamera]:

@@ -109,7 +109,7 @@ def warp_crops(crops: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, diam
 
 
 def crop_view(image: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, crop_px: int, diameter_m: float, fill: float,
-              supersample: int = 4) -> torch.Tensor:
+              supersample: int = 4, turn_rad=0.0) -> torch.Tensor:
     """The inverse of :func:`warp_crops`: ``image`` as the virtual crop camera of the centre ``t`` sees it.
 
     Every crop pixel is the mean of ``supersample``^2 nearest samples of ``image`` (an area
@@ -121,9 +121,13 @@ def crop_view(image: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, crop_
         image: (C, H, W) class probabilities or one-hot in ``camera``, channel 0 = background.
         t: (3,) object centre in the camera frame, metres (z > 0).
         crop_px: S, the crop side.
+        turn_rad: the view of a crop camera turned by this angle about its axis: a crop ``P`` of ``R_allo``
+            compared with it scores ``Rz(turn) R_allo`` (the crop of that rotation is ``P`` turned,
+            :func:`warp_crops`), so one crop scores every turn about the viewing ray. A float, or a
+            sequence of T angles: the T views at once.
 
     Returns:
-        (C, S, S) class probabilities.
+        (C, S, S) class probabilities; (T, C, S, S) for T turns.
     """
     S, k = crop_px, supersample
     tt = torch.as_tensor(t, dtype=torch.float32).reshape(1, 3)
@@ -131,13 +135,17 @@ def crop_view(image: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, crop_
     pos = torch.arange(S * k, dtype=torch.float32) / k + (0.5 / k - 0.5)  # sub-pixel centres in crop pixels
     yv, xv = torch.meshgrid(pos, pos, indexing="ij")
     c_v = (S - 1) / 2.0
-    rays_v = torch.stack([(xv - c_v) / f_v, (yv - c_v) / f_v, torch.ones_like(xv)], dim=-1)  # (Sk, Sk, 3)
+    turns = torch.as_tensor(turn_rad, dtype=torch.float32).reshape(-1, 1, 1)  # (T, 1, 1)
+    c, s = torch.cos(turns), torch.sin(turns)
+    xv, yv = c * (xv - c_v) - s * (yv - c_v), s * (xv - c_v) + c * (yv - c_v)  # (T, Sk, Sk) offsets from the centre, turned
+    rays_v = torch.stack([xv / f_v, yv / f_v, torch.ones_like(xv)], dim=-1)  # (T, Sk, Sk, 3)
     rays = rays_v @ ray_rotation(tt)[0].T  # R_ray applied to every virtual ray
     z = rays[..., 2].clamp_min(1e-6)
     u = camera.fx * rays[..., 0] / z + camera.cx
     v = camera.fy * rays[..., 1] / z + camera.cy
     H, W = image.shape[-2:]
-    grid = torch.stack([u / (W - 1) * 2 - 1, v / (H - 1) * 2 - 1], dim=-1)[None]
+    grid = torch.stack([u / (W - 1) * 2 - 1, v / (H - 1) * 2 - 1], dim=-1).reshape(1, -1, S * k, 2)  # the T views stacked in rows
     fg = F.grid_sample(image[None, 1:].float(), grid, mode="nearest", padding_mode="zeros", align_corners=True)
-    fg = F.avg_pool2d(fg, k)[0]
-    return torch.cat([(1.0 - fg.sum(dim=0, keepdim=True)).clamp_min(0.0), fg])
+    fg = F.avg_pool2d(fg, k)[0].unflatten(1, (len(turns), S)).transpose(0, 1)  # (T, C - 1, S, S)
+    out = torch.cat([(1.0 - fg.sum(dim=1, keepdim=True)).clamp_min(0.0), fg], dim=1)
+    return out[0] if np.ndim(turn_rad) == 0 else out

@@ -75,7 +75,10 @@ NODE_SPECS = {
 ESTIMATOR_SPECS = {
     "preset": ParamSpec("Estimator preset: ours (default) or the paper's.", read_only=True, choices=("ours", "paper")),
     "num_starts": ParamSpec("Initial rotations (codebook picks or random).", (1, 200), read_only=True),
-    "codebook_size": ParamSpec("Precomputed allocentric rotations for the starts (0: random starts).", (0, 20000), read_only=True),
+    "codebook_size": ParamSpec("Precomputed allocentric rotations for the starts (viewing directions when codebook_turns > 1; "
+                               "0: random starts).", (0, 20000), read_only=True),
+    "codebook_turns": ParamSpec("Turns about the viewing ray each codebook entry is scored at against the mask (1: the entries are "
+                                "random rotations scored as they are).", (1, 360), read_only=True),
     "max_iters": ParamSpec("Most iterations per level 20/40/80/160/320 px.", read_only=True),
     "beam": ParamSpec("Hypotheses per level 20/40/80/160/320 px.", read_only=True),
     "retries": ParamSpec("Re-runs of a full estimate that comes out flagged, from the codebook's next-best starts.", (0, 5), read_only=True),
@@ -86,9 +89,13 @@ ESTIMATOR_SPECS = {
     "target_blur_px": ParamSpec("Sigma in pixels of the Gaussian blur of the 320 px level's one-hot mask before Eq. 1 "
                                 "(a segmenter's outline is a few pixels noisy; 0: hard labels; negative: with a learned decoder "
                                 "1-2 px by the mask's outline roughness, 0 with the exact generator).", (-1.0, 10.0), read_only=True),
-    "linear_trust_px": ParamSpec("With a learned decoder, each level's network is linearised around each hypothesis and relinearised "
-                                 "once the pose has moved a point at the product's radius this many pixels (0: the network in every "
-                                 "iteration, 2-3x slower).", (0.0, 20.0), read_only=True),
+    "linear_trust_px": ParamSpec("Per level 20/40/80/160/320 px: with a learned decoder, the level's network is linearised around each "
+                                 "hypothesis and relinearised once the pose has moved a point at the product's radius this many pixels "
+                                 "(0: the network in every iteration there; all 0: 2-3x slower).", read_only=True),
+    "track_trust_px": ParamSpec("linear_trust_px of a tracking update, whose result is scored on its linearisation (kept tighter "
+                                "than a search's; 0: the network in every iteration).", (0.0, 20.0), read_only=True),
+    "finer_crop_below_px": ParamSpec("With a learned decoder, levels below this size warp the next finer crop (the decoder's most "
+                                     "faithful image: 160), the others their own (cheaper).", (0, 640), read_only=True),
     "exact_fallback_below": ParamSpec("A linearised estimate whose confidence stays below this is searched again with the network in "
                                       "every iteration (0: never; costs a corrupted or poor mask up to 2x the time).", (0.0, 1.0), read_only=True),
     "min_mask_px": ParamSpec("Fewer mask pixels in the 320 px view: no estimate.", (1, 100000), read_only=True),
