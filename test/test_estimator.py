@@ -182,6 +182,18 @@ def test_paper_preset_runs_and_records_its_levels(decoder, scene, native_camera)
     assert np.isfinite(res.loss) and res.T_cam_obj.shape == (4, 4)
 
 
+def test_the_paper_preset_named_alone_takes_the_papers_defaults(decoder):
+    """``preset="paper"`` (as the pose node sets it) is the paper's preset, not ours with its update rule:
+    all five levels, the caps, hard labels, the decoder's finest crops; a field set to something else stays."""
+    cfg = EstimatorConfig(preset="paper", num_starts=7)
+    assert cfg.resolved() == EstimatorConfig.paper(num_starts=7)
+    assert cfg.resolved().levels == (0, 1, 2, 3, 4) and cfg.resolved().target_blur_px == 0.0
+    assert EstimatorConfig().resolved() == EstimatorConfig()
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(preset="paper", codebook_size=0))
+    assert est.cfg.max_iters == (150,) * 5 and est.G.source_level(1) == 2 and est.G.net is decoder.net
+    assert CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0)).G.source_level(1) == 1
+
+
 @pytest.mark.parametrize("generator", ["learned", "exact"])
 def test_the_window_around_the_product_gives_the_full_images_loss_and_gradients(decoder, native_camera, generator):
     """Eq. 1 is computed in a window (G's footprint and the target's foreground): outside it G draws

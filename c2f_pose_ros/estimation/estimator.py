@@ -22,7 +22,7 @@ the segmenter's class-id image at the camera's native size (or already the 320 p
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from typing import NamedTuple
 
 import cv2
@@ -174,7 +174,7 @@ class EstimatorConfig:
             5.6 s), rice ball 2.4x, at equal accuracy within single-frame noise; tracking 2-3x
             faster (``docs/eval/speed/linear``). 2 px was faster still but sent a cup soup frame of
             16 into another basin (1.0 -> 32 deg: too coarse a model at 20-40 px there). At 160 and
-            320 px, where a pixel is a smaller angle (the lunchbox's 1.5 px at 160 px: 0.8 deg) and
+            320 px, where a pixel is a smaller angle (the lunchbox's 1.5 px at 320 px: 0.8 deg) and
             a search's result is scored by the network, 3 px (session 13, 25 ground-truth frames,
             with the turned codebook and the 40 px start: sandwich median 2.22 -> 1.86 s, cup soup
             1.05 -> 1.02 s, errors equal within single-frame noise; 4.5 px at 320 px gained nothing
@@ -271,8 +271,19 @@ class EstimatorConfig:
     @classmethod
     def paper(cls, **overrides) -> EstimatorConfig:
         """The paper's preset (Tables I and II), with a 150-iteration safety cap per level."""
-        return cls(**{"preset": "paper", "max_iters": (150, 150, 150, 150, 150), "target_blur_px": 0.0,
+        return cls(**{"preset": "paper", "levels": (0, 1, 2, 3, 4), "max_iters": (150, 150, 150, 150, 150), "target_blur_px": 0.0,
                       "finer_crop_below_px": FINER_CROP_BELOW_PX, **overrides})
+
+    def resolved(self) -> EstimatorConfig:
+        """This config with its preset's defaults: with ``preset="paper"``, every field left at our default
+        takes :meth:`paper`'s (all five levels, the iteration caps, hard labels, the decoder's most faithful
+        crops), so ``EstimatorConfig(preset="paper")`` (e.g. the pose node's ``estimator.preset``) is the
+        paper's preset; fields set to anything else are kept."""
+        if self.preset != "paper":
+            return self
+        ours = EstimatorConfig()
+        changed = {f.name: getattr(self, f.name) for f in fields(self) if getattr(self, f.name) != getattr(ours, f.name)}
+        return EstimatorConfig.paper(**changed)
 
 
 @dataclass
@@ -418,6 +429,7 @@ class CoarseToFineEstimator:
     """Estimates ``T_cam_obj`` from a surface-label mask with a frozen :class:`PoseDecoder`."""
 
     def __init__(self, decoder: PoseDecoder, config: EstimatorConfig = EstimatorConfig()) -> None:
+        config = config.resolved()
         self.G = decoder.eval().with_finer_crop_below(config.finer_crop_below_px)
         for p in self.G.parameters():
             p.requires_grad_(False)
@@ -470,9 +482,10 @@ class CoarseToFineEstimator:
 
     @torch.inference_mode()
     def _codebook_starts(self, t_init: np.ndarray, target320: np.ndarray, n: int, skip: int = 0) -> tuple[np.ndarray, np.ndarray]:
-        """(n, 4) quaternions and (n, 3) translations: the codebook rotations with the lowest Eq. 1 against
-        the mask on the ray of ``t_init``, each at the distance along it where it scores best (``t_init``'s
-        own with the default ``codebook_depths`` 1).
+        """(n, 4) quaternions and (n, 3) translations: the codebook rotations (each entry at each of
+        ``codebook_turns`` turns about the ray) with the lowest Eq. 1 against the mask on the ray of
+        ``t_init``, > 15 deg apart, each at the distance along it where it scores best (``t_init``'s own
+        with the default ``codebook_depths`` 1).
 
         Scored in the crop camera of a centre on that ray (:func:`~c2f_pose_ros.models.warp.crop_view`),
         where every codebook crop is compared with one view of the mask: for a one-hot target T, Eq. 1's
@@ -505,21 +518,18 @@ class CoarseToFineEstimator:
         Rz = torch.tensor(np.stack([rotation_about([0.0, 0.0, 1.0], a) for a in turns]), dtype=torch.float64)
         R_ray = ray_rotation(torch.tensor(t_init[None], dtype=torch.float64))
         order = torch.argsort(loss)
-        chosen: list[int] = []
-        R_chosen = torch.empty(0, 3, 3, dtype=torch.float64)
-        for lo in range(0, len(order), 512):  # the camera-frame rotations of the best-scored first
+        chosen, R_chosen = [], []  # indices into loss, and their camera-frame rotations, best first
+        for lo in range(0, len(order), 512):  # the rotations of the best-scored first
             idx = order[lo : lo + 512]
             R = R_ray @ Rz[idx % n_turns] @ cb.R_allo.double()[idx // n_turns]
             for j, i in enumerate(idx.tolist()):
-                if not chosen or bool((geodesic_angle(R_chosen, R[j].expand(len(chosen), 3, 3)) > np.radians(15.0)).all()):
-                    chosen.append(i)
-                    R_chosen = torch.cat([R_chosen, R[j : j + 1]])
                 if len(chosen) == n + skip:
                     break
-            if len(chosen) == n + skip:
-                break
-        picked = list(range(len(chosen)))[skip:] or list(range(len(chosen)))[-n:]
-        return matrix_to_quat(R_chosen[picked].numpy()), centres[depth[[chosen[i] for i in picked]].numpy()]
+                if not chosen or bool((geodesic_angle(torch.stack(R_chosen), R[j].expand(len(chosen), 3, 3)) > np.radians(15.0)).all()):
+                    chosen.append(i)
+                    R_chosen.append(R[j])
+        keep = slice(skip, None) if len(chosen) > skip else slice(-n, None)
+        return matrix_to_quat(torch.stack(R_chosen[keep]).numpy()), centres[depth[chosen[keep]].numpy()]
 
     def _codebook_losses(self, T: torch.Tensor) -> torch.Tensor:
         """(K,) Eq. 1 of every codebook crop against ``T`` (C, S, S), a target in the crop camera; (K, D) for

@@ -1,22 +1,24 @@
 """A/B configs on the same frames, interleaved: python ab.py PRODUCT FRAMES CASE 'dict(...)' 'dict(...)' ...
-A config key _finer sets models.decoder.FINER_CROP_BELOW_PX for that config."""
-import sys, time, numpy as np, torch
-import c2f_pose_ros.models.decoder as D
+Each dict is an EstimatorConfig override; GEN=exact in the environment picks the exact generator.
+Configs with the same codebook settings share one codebook (built once)."""
+import os, sys
+import torch
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.models.decoder_training import load_generator
+from c2f_pose_ros.estimation import estimator as E
 from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig
 from c2f_pose_ros.estimation.evaluation import make_test_set, evaluate, summarize
 torch.set_num_threads(1)
-name, n, case = sys.argv[1], int(sys.argv[2]), sys.argv[3]; import os; gen = os.environ.get("GEN", "learned")
+name, n, case = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+gen = os.environ.get("GEN", "learned")
 cfgs = [eval(a) for a in sys.argv[4:]]
 p = load_product(name); G = load_generator(p, gen)
 frames = make_test_set(p, G.cfg.native_camera, n=n, case=case)
-default_finer = D.FINER_CROP_BELOW_PX
-from c2f_pose_ros.estimation import estimator as E
+key = lambda c: (c.codebook_size, c.codebook_level, c.codebook_turns)
 ests = []
 for c in cfgs:
-    ec = EstimatorConfig(**{k: v for k, v in c.items() if not k.startswith("_")})
-    same = [e for e in ests if (e.cfg.codebook_size, e.cfg.codebook_level) == (ec.codebook_size, ec.codebook_level)]
+    ec = EstimatorConfig(**c)
+    same = [e for e in ests if key(e.cfg) == key(ec)]
     if same:
         orig = E.CoarseToFineEstimator._build_codebook
         E.CoarseToFineEstimator._build_codebook = lambda self: same[0]._codebook
@@ -25,8 +27,7 @@ for c in cfgs:
         ests.append(CoarseToFineEstimator(G, ec))
 rows = [[] for _ in cfgs]
 for f in frames:
-    for i, (c, e) in enumerate(zip(cfgs, ests)):
-        D.FINER_CROP_BELOW_PX = c.get("_finer", default_finer)
+    for i, e in enumerate(ests):
         rows[i] += evaluate(e, p, [f], G.cfg.native_camera)
 for c, r in zip(cfgs, rows):
     s = summarize(r, p.diameter_m)
