@@ -194,6 +194,30 @@ def test_the_paper_preset_named_alone_takes_the_papers_defaults(decoder):
     assert CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0)).G.source_level(1) == 1
 
 
+def test_single_level_configs_for_table_iv(decoder, scene, native_camera, tmp_path, monkeypatch):
+    """``single_level``: ours at one level with its first level's beam and all its levels' iterations, the paper's
+    preset at one level by its own rule; c2f_evaluate --table4 reports every level beside coarse to fine."""
+    import functools
+
+    from c2f_pose_ros.tools import evaluate
+
+    monkeypatch.setattr(evaluate, "EstimatorConfig", functools.partial(EstimatorConfig, codebook_size=200))  # a quicker build
+
+    ours = EstimatorConfig()
+    one = ours.single_level(4)
+    assert one.levels == (4,) and one.beam[4] == ours.beam[ours.levels[0]] and one.max_iters[4] == sum(ours.max_iters[lv] for lv in ours.levels)
+    assert EstimatorConfig(preset="paper").single_level(0) == EstimatorConfig.paper(levels=(0,))
+    p, T = scene
+    mask = LabelRenderer(p).render_labels(T, native_camera)
+    res = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=300).single_level(2)).estimate(mask, native_camera)
+    assert set(res.iterations) == {80} and rotation_error_deg(res.T_cam_obj, T) < 10.0
+    assert evaluate.main(["--products", "riceball", "--cases", "gt", "--frames", "1", "--table4", "--out", str(tmp_path)]) == 0
+    report = (tmp_path / "report.md").read_text()
+    section = report[report.index("(Table IV)"):]
+    assert "ours, c2f 40-320 px" in section and all(f"ours, {px} px only" in section for px in (20, 40, 80, 160, 320))
+    assert (tmp_path / "riceball_gt_ours_320px.csv").is_file()
+
+
 @pytest.mark.parametrize("generator", ["learned", "exact"])
 def test_the_window_around_the_product_gives_the_full_images_loss_and_gradients(decoder, native_camera, generator):
     """Eq. 1 is computed in a window (G's footprint and the target's foreground): outside it G draws

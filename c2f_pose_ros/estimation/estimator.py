@@ -22,7 +22,7 @@ the segmenter's class-id image at the camera's native size (or already the 320 p
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 from typing import NamedTuple
 
 import cv2
@@ -273,6 +273,18 @@ class EstimatorConfig:
         """The paper's preset (Tables I and II), with a 150-iteration safety cap per level."""
         return cls(**{"preset": "paper", "levels": (0, 1, 2, 3, 4), "max_iters": (150, 150, 150, 150, 150), "target_blur_px": 0.0,
                       "finer_crop_below_px": FINER_CROP_BELOW_PX, **overrides})
+
+    def single_level(self, level: int) -> EstimatorConfig:
+        """This config optimising at ``level`` only (the paper's Table IV: one level against coarse to fine).
+        The paper preset runs its own rule there (Table II's thresholds end it, 150 iterations at most);
+        ours starts there with its first level's beam and the iteration caps of all its levels summed."""
+        cfg = self.resolved()
+        if cfg.preset == "paper":
+            return replace(cfg, levels=(level,))
+        beam, iters = list(cfg.beam), list(cfg.max_iters)
+        beam[level] = cfg.beam[cfg.levels[0]]
+        iters[level] = sum(cfg.max_iters[lv] for lv in cfg.levels)
+        return replace(cfg, levels=(level,), beam=tuple(beam), max_iters=tuple(iters))
 
     def resolved(self) -> EstimatorConfig:
         """This config with its preset's defaults: with ``preset="paper"``, every field left at our default
@@ -719,7 +731,7 @@ class CoarseToFineEstimator:
         rng = np.random.default_rng(cfg.seed)
         if starts is not None:  # placed already: from the codebook's level up (20 px cannot tell the flips apart)
             q0, t0 = starts
-            levels = [lv for lv in cfg.levels if lv >= cfg.codebook_level]
+            levels = [lv for lv in cfg.levels if lv >= cfg.codebook_level] or list(cfg.levels)
             iters = {lv: cfg.max_iters[lv] for lv in levels}
         elif warm is not None:
             q0 = matrix_to_quat(warm[:3, :3])[None]

@@ -8,8 +8,11 @@ exact generator (the soft rasteriser, the reference), then per-axis errors (mean
 BOP recalls, failures, iterations and time, next to the paper's Table III row. Writes
 ``report.md``, one CSV per run and the convergence plots (Fig. 7 and Fig. 8 of the paper).
 
+With ``--table4`` each preset also runs at every single level beside its coarse-to-fine run.
+
 Example:
     c2f_evaluate --products sandwich --cases gt corrupted --presets ours paper --out docs/eval
+    c2f_evaluate --products sandwich --cases gt --presets ours --table4 --frames 25 --out docs/eval/table4
     c2f_evaluate --cases gt --generators learned exact --out docs/eval/exact
 """
 
@@ -101,6 +104,8 @@ def main(argv=None) -> int:
     ap.add_argument("--out", type=Path, default=Path("eval_report"))
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--tracking-frames", type=int, default=0, help="also time tracking mode on a drifting sequence of this many frames")
+    ap.add_argument("--table4", action="store_true",
+                    help="also run each preset at every single level, 20 to 320 px, beside its coarse-to-fine run (the paper's Table IV)")
     args = ap.parse_args(argv)
     if args.threads:
         torch.set_num_threads(args.threads)
@@ -108,6 +113,7 @@ def main(argv=None) -> int:
     cmd = " ".join(sys.argv[1:] if argv is None else argv)
     lines = ["# Estimator evaluation", "", f"Command: `c2f_evaluate {cmd}`", ""]
     lines += ["| product | case | method | Rx | Ry | Rz | tx | ty | tz | fail >30° | ADD-S@10% | MSSD | MSPD | iters | median s |", "|" + "---|" * 15]
+    table4 = []
     for arg in args.products:
         product = load_product(arg)  # a catalogue name or a product folder
         name = product.name
@@ -149,6 +155,20 @@ def main(argv=None) -> int:
                     method = preset if gen == "learned" else f"{preset}, exact G"
                     lines.append(_row(name, case, method, summarize(rows, product.diameter_m)))
                     print(lines[-1], flush=True)
+                    if args.table4:
+                        px = G.cfg.levels_px
+                        table4.append(_row(name, case, f"{method}, c2f {px[est.cfg.levels[0]]}-{px[est.cfg.levels[-1]]} px", summarize(rows, product.diameter_m)))
+                        for level in range(len(px)):
+                            single = evaluate(CoarseToFineEstimator(G, cfg.single_level(level)), product, frames, camera)
+                            write_csv(args.out / f"{stem}_{px[level]}px.csv", single)
+                            table4.append(_row(name, case, f"{method}, {px[level]} px only", summarize(single, product.diameter_m)))
+                            print(table4[-1], flush=True)
+    if table4:
+        lines += ["", "## One level against coarse to fine (Table IV)", "",
+                  "Ours at one level starts there with its first level's beam and the iteration caps of all its levels summed; "
+                  "the paper preset at one level runs its own rule there (Table II's thresholds, 150 iterations at most).", "",
+                  "| product | case | method | Rx | Ry | Rz | tx | ty | tz | fail >30° | ADD-S@10% | MSSD | MSPD | iters | median s |",
+                  "|" + "---|" * 15, *table4]
     if args.tracking_frames:
         lines += ["", "## Tracking mode (warm start from the previous pose; first frame estimated from scratch)", "",
                   "| product | frames | rot deg mean | tx mm | ty mm | tz mm | median s per frame |", "|---|---|---|---|---|---|---|"]

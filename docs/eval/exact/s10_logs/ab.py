@@ -18,7 +18,7 @@ key = lambda c: (c.codebook_size, c.codebook_level, c.codebook_turns)
 ests = []
 for c in cfgs:
     ec = EstimatorConfig(**c)
-    same = [e for e in ests if key(e.cfg) == key(ec)]
+    same = [e for e in ests if key(e.cfg) == key(ec) and e._codebook is not None]
     if same:
         orig = E.CoarseToFineEstimator._build_codebook
         E.CoarseToFineEstimator._build_codebook = lambda self: same[0]._codebook
