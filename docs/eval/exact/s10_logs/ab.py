@@ -1,28 +1,40 @@
 """A/B configs on the same frames, interleaved: python ab.py PRODUCT FRAMES CASE 'dict(...)' 'dict(...)' ...
 Each dict is an EstimatorConfig override; GEN=exact in the environment picks the exact generator.
 Configs with the same codebook settings share one codebook (built once)."""
-import os, sys
+
+import os
+import sys
+
 import torch
-from c2f_pose_ros.products import load_product
-from c2f_pose_ros.models.decoder_training import load_generator
+
 from c2f_pose_ros.estimation import estimator as E
 from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig
-from c2f_pose_ros.estimation.evaluation import make_test_set, evaluate, summarize
+from c2f_pose_ros.estimation.evaluation import evaluate, make_test_set, summarize
+from c2f_pose_ros.models.decoder_training import load_generator
+from c2f_pose_ros.products import load_product
+
 torch.set_num_threads(1)
 name, n, case = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 gen = os.environ.get("GEN", "learned")
 cfgs = [eval(a) for a in sys.argv[4:]]
-p = load_product(name); G = load_generator(p, gen)
+p = load_product(name)
+G = load_generator(p, gen)
 frames = make_test_set(p, G.cfg.native_camera, n=n, case=case)
-key = lambda c: (c.codebook_size, c.codebook_level, c.codebook_turns)
+
+
+def key(c):
+    return c.codebook_size, c.codebook_level, c.codebook_turns
+
+
 ests = []
 for c in cfgs:
     ec = EstimatorConfig(**c)
     same = [e for e in ests if key(e.cfg) == key(ec) and e._codebook is not None]
     if same:
         orig = E.CoarseToFineEstimator._build_codebook
-        E.CoarseToFineEstimator._build_codebook = lambda self: same[0]._codebook
-        ests.append(CoarseToFineEstimator(G, ec)); E.CoarseToFineEstimator._build_codebook = orig
+        E.CoarseToFineEstimator._build_codebook = lambda self, shared=same[0]._codebook: shared
+        ests.append(CoarseToFineEstimator(G, ec))
+        E.CoarseToFineEstimator._build_codebook = orig
     else:
         ests.append(CoarseToFineEstimator(G, ec))
 rows = [[] for _ in cfgs]
@@ -31,5 +43,8 @@ for f in frames:
         rows[i] += evaluate(e, p, [f], G.cfg.native_camera)
 for c, r in zip(cfgs, rows):
     s = summarize(r, p.diameter_m)
-    print(f"{name} {case} {c}: rot {s['rx_deg_mean']:.2f}/{s['ry_deg_mean']:.2f}/{s['rz_deg_mean']:.2f} t {s['tx_mm_mean']:.2f}/{s['ty_mm_mean']:.2f}/{s['tz_mm_mean']:.2f} fail {s['failure_rate_30deg']:.2f} it {s['iterations_mean']:.0f} median {s['time_s_median']:.2f} s mean {s['time_s_mean']:.2f} s", flush=True)
-    print("   per-frame rot", [round(x['rot_deg'], 1) for x in r], flush=True)
+    print(
+        f"{name} {case} {c}: rot {s['rx_deg_mean']:.2f}/{s['ry_deg_mean']:.2f}/{s['rz_deg_mean']:.2f} t {s['tx_mm_mean']:.2f}/{s['ty_mm_mean']:.2f}/{s['tz_mm_mean']:.2f} fail {s['failure_rate_30deg']:.2f} it {s['iterations_mean']:.0f} median {s['time_s_median']:.2f} s mean {s['time_s_mean']:.2f} s",
+        flush=True,
+    )
+    print("   per-frame rot", [round(x["rot_deg"], 1) for x in r], flush=True)
