@@ -530,18 +530,22 @@ class CoarseToFineEstimator:
         Rz = torch.tensor(np.stack([rotation_about([0.0, 0.0, 1.0], a) for a in turns]), dtype=torch.float64)
         R_ray = ray_rotation(torch.tensor(t_init[None], dtype=torch.float64))
         order = torch.argsort(loss)
-        chosen, R_chosen = [], []  # indices into loss, and their camera-frame rotations, best first
+        # Distinct: more than 15 deg from every one chosen, i.e. trace(R_a^T R_b) = 1 + 2 cos(angle) below the bound.
+        max_trace = 1.0 + 2.0 * np.cos(np.radians(15.0))
+        want = n + skip
+        chosen, R_chosen = [], np.empty((want, 3, 3))  # indices into loss, and their camera-frame rotations, best first
         for lo in range(0, len(order), 512):  # the rotations of the best-scored first
             idx = order[lo : lo + 512]
-            R = R_ray @ Rz[idx % n_turns] @ cb.R_allo.double()[idx // n_turns]
+            R = (R_ray @ Rz[idx % n_turns] @ cb.R_allo.double()[idx // n_turns]).numpy()
             for j, i in enumerate(idx.tolist()):
-                if len(chosen) == n + skip:
+                if len(chosen) == want:
                     break
-                if not chosen or bool((geodesic_angle(torch.stack(R_chosen), R[j].expand(len(chosen), 3, 3)) > np.radians(15.0)).all()):
+                k = len(chosen)
+                if (np.einsum("kab,ab->k", R_chosen[:k], R[j]) < max_trace).all():
+                    R_chosen[k] = R[j]
                     chosen.append(i)
-                    R_chosen.append(R[j])
-        keep = slice(skip, None) if len(chosen) > skip else slice(-n, None)
-        return matrix_to_quat(torch.stack(R_chosen[keep]).numpy()), centres[depth[chosen[keep]].numpy()]
+        keep = slice(skip, len(chosen)) if len(chosen) > skip else slice(max(len(chosen) - n, 0), len(chosen))
+        return matrix_to_quat(R_chosen[keep]), centres[depth[chosen[keep]].numpy()]
 
     def _codebook_losses(self, T: torch.Tensor) -> torch.Tensor:
         """(K,) Eq. 1 of every codebook crop against ``T`` (C, S, S), a target in the crop camera; (K, D) for
