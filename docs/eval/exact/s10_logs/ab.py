@@ -1,5 +1,5 @@
 """A/B configs on the same frames, interleaved: python ab.py PRODUCT FRAMES CASE 'dict(...)' 'dict(...)' ...
-Each dict is an EstimatorConfig override; GEN=exact in the environment picks the exact generator.
+Each dict is an EstimatorConfig override; GEN=exact in the environment picks the exact generator, TH=2 two threads.
 Configs with the same codebook settings share one codebook (built once)."""
 
 import os
@@ -13,7 +13,7 @@ from c2f_pose_ros.estimation.evaluation import evaluate, make_test_set, summariz
 from c2f_pose_ros.models.decoder_training import load_generator
 from c2f_pose_ros.products import load_product
 
-torch.set_num_threads(1)
+torch.set_num_threads(int(os.environ.get("TH", "1")))
 name, n, case = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 gen = os.environ.get("GEN", "learned")
 cfgs = [eval(a) for a in sys.argv[4:]]
