@@ -183,7 +183,8 @@ class EstimatorConfig:
         track_trust_px: ``linear_trust_px`` of a tracking update (and of an ``init=`` estimate), one for
             its levels. Its result is scored on its linearisation (a search's by the network), so it
             is kept tighter: at 3 px the scored loss was 30% above the network's at the same pose (the
-            pose as good; sandwich, 3 deg from the truth, 160 px); 0: the network in every iteration.
+            pose as good; sandwich, 3 deg from the truth, 160 px); 0: the network in every iteration
+            (as with every ``linear_trust_px`` at 0, which turns the linearisation off everywhere).
         finer_crop_below_px: with a learned crop decoder, the levels below this size warp the next finer
             crop at twice the size and area-pool it, the others their own crop
             (:meth:`~c2f_pose_ros.models.decoder.PoseDecoder.with_finer_crop_below`; the decoder's
