@@ -73,7 +73,7 @@ class EstimatorConfig:
             where with 20 px one frame ended 120 deg off; sandwich 2.76 -> 2.82 s, errors equal).
             With the random codebook it had been needed (cup soup, 25 frames: mean rotation errors
             2.12 / 1.10 / 0.98 -> 2.76 / 1.04 / 1.28 deg from 40 px). Ending at 160 px instead of 320
-            was 1.2x faster but sent a rice ball frame 120 deg off and lost the sandwich 0.4 deg.
+            was 1.2-1.3x faster but sent a rice ball frame 120 deg off and lost the sandwich 0.4 deg.
         max_iters: most iterations per level (ours) / safety cap per level (paper). 30 at 160 and 320 px
             instead of 10 (25 frames each, learned decoders: rice ball mean rotation errors 1.33 / 1.26 /
             0.39 -> 1.03 / 0.90 / 0.32 deg and tz 3.15 -> 2.75 mm, sandwich 1.31 / 1.04 / 0.52 -> 1.13 /
