@@ -87,7 +87,7 @@ class EstimatorConfig:
             evenly over the sphere (:func:`~c2f_pose_ros.core.geometry.viewing_rotations`) and each
             is scored at this many turns about the viewing ray, which cost no crops: the mask's crop
             view is turned instead (:func:`~c2f_pose_ros.models.warp.crop_view`), so 1000 crops
-            score 36000 rotations (one matrix product, 40-55 ms per estimate). With 1, the entries
+            score 36000 rotations (one matrix product, 32-68 ms per estimate at one thread). With 1, the entries
             are random rotations scored as they are. Start quality on the same 25 ground-truth
             frames, the nearest of the 12 best starts to the truth (median, worst): rice ball 15.2,
             > 20 deg on 5 frames -> 6.9, all < 20; sandwich 14.7 -> 8.3; cup soup 16.3 -> 13.2 deg
