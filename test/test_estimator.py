@@ -293,6 +293,42 @@ def test_codebook_scores_are_eq1_of_each_crop(decoder, scene, native_camera, tur
     torch.testing.assert_close(both[:, 1], est._codebook_losses(binary.flip(-1)))
 
 
+def test_the_codebook_level_looks_its_linearisations_up(decoder):
+    """Where a search level warps the codebook's crop, a linearisation is the codebook's at the entry with
+    the nearest viewing direction: at an entry it is G's own there (float16), whatever the turn about the
+    ray and the place in the image; a pose between entries takes the nearest one, counted at its own
+    distance; other levels (and no linearised search) run the network."""
+    from c2f_pose_ros.models.warp import ray_rotation
+
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=200))
+    cb = est._codebook
+    assert cb.lin is not None and cb.lin.level == est.G.source_level(1) == est.cfg.codebook_level
+    assert cb.lin_step_rad == est._lin_step_rad[1] and len(cb.lin.logits) == 200
+    near, far = decoder.cfg.distance_range_m
+    t = torch.tensor([[0.04, -0.03, 0.0]], dtype=torch.float64)
+    t[0, 2] = ((near + far) ** 2 / 4 - 0.04**2 - 0.03**2) ** 0.5  # mid range, off the optical axis
+    k = 17
+    R = ray_rotation(t)[0] @ torch.tensor(rotation_about([0.0, 0.0, 1.0], 0.7)) @ cb.R_allo[k].double()  # entry k turned about the ray
+    q = torch.tensor(matrix_to_quat(R.numpy()), dtype=torch.float32)[None]
+    s = torch.cat([t[:, :2] / t[:, 2:], t[:, 2:].log()], dim=1).float()
+    lin = est._linearize(q, s, 1)
+    ref = est.G.linearize_crops(cb.R_allo[k : k + 1], torch.tensor([(near + far) / 2]), cb.lin.level, cb.lin_step_rad)
+    torch.testing.assert_close(lin.R_allo, cb.R_allo[k : k + 1])
+    torch.testing.assert_close(lin.logits, ref.logits, atol=0.02, rtol=0.01)
+    torch.testing.assert_close(lin.jacobian, ref.jacobian, atol=0.05 / cb.lin_step_rad, rtol=0.01)
+    # 2 deg away across the ray and nearer: entry k still, at the pose's distance.
+    R2 = R @ torch.tensor(rotation_about([1.0, 0.0, 0.0], np.radians(2.0)))
+    q2 = torch.tensor(matrix_to_quat(R2.numpy()), dtype=torch.float32)[None]
+    s2 = s.clone()
+    s2[0, 2] -= 0.05
+    lin2 = est._linearize(q2, s2, 1)
+    torch.testing.assert_close(lin2.logits, lin.logits)
+    torch.testing.assert_close(lin2.distance_m, torch.exp(s2[:, 2]) * torch.linalg.norm(torch.tensor([s2[0, 0], s2[0, 1], 1.0])))
+    # 160 px warps its own 64 px crop: the network, at the pose itself.
+    assert torch.equal(est._linearize(q, s, 3).R_allo, est.G.linearize(q, torch.cat([s[:, :2] * s[:, 2:].exp(), s[:, 2:].exp()], 1), 3, est._lin_step_rad[3]).R_allo)
+    assert CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=50, linear_trust_px=0.0))._codebook.lin is None
+
+
 def test_the_blurred_target_keeps_the_labels_and_gives_eq1_a_minimum_over_a_noisy_outline(decoder, native_camera):
     """``target_blur_px`` (by default with a learned decoder only): each level's target stays a partition
     of unity whose argmax is the labels away from class borders, inside its box; the paper's preset keeps

@@ -104,3 +104,22 @@ def test_bad_shapes_raise_clear_errors():
         g.quat_to_matrix(np.zeros(3))
     with pytest.raises(ValueError, match="3, 3"):
         g.matrix_to_quat(np.zeros((2, 3)))
+
+
+def test_quat_to_matrix_first_called_under_inference_mode_still_back_propagates():
+    """The constant matrix it keeps per dtype is made as a normal tensor even under inference mode (the
+    estimator's codebook runs there first), so autograd can save it later."""
+    g._QUAT_OUTER_TO_MATRIX_T.clear()
+    with torch.inference_mode():
+        g.quat_to_matrix(torch.randn(3, 4))
+    q = torch.randn(3, 4, requires_grad=True)
+    g.quat_to_matrix(q).sum().backward()
+    assert torch.isfinite(q.grad).all()
+
+
+def test_geodesic_angle_is_exact_near_zero_and_pi():
+    R = Rotation.random(20, random_state=3).as_matrix()
+    for angle in (1e-9, 1e-4, 0.5, np.pi - 1e-6):
+        turn = Rotation.from_rotvec(np.array([0.3, -0.5, 0.8]) / np.linalg.norm([0.3, -0.5, 0.8]) * angle).as_matrix()
+        np.testing.assert_allclose(g.geodesic_angle(R, R @ turn), angle, rtol=1e-6, atol=1e-12)
+        torch.testing.assert_close(g.geodesic_angle(torch.tensor(R), torch.tensor(R @ turn)), torch.full((20,), angle, dtype=torch.float64), rtol=1e-6, atol=1e-12)

@@ -63,26 +63,55 @@ def quat_canonical(q):
     return np.where(q[..., 3:4] < 0, -q, q)
 
 
-def quat_to_matrix(q):
+def _quat_outer_to_matrix() -> np.ndarray:
+    """(16, 9): the rotation matrix of an XYZW quaternion ``q`` is ``vec(q q^T) @ M / |q|^2`` (the homogeneous form)."""
+    M = np.zeros((4, 4, 3, 3))
+    x, y, z, w = range(4)
+    for (a, b), r, c, v in [
+        ((w, w), 0, 0, 1), ((x, x), 0, 0, 1), ((y, y), 0, 0, -1), ((z, z), 0, 0, -1),
+        ((w, w), 1, 1, 1), ((x, x), 1, 1, -1), ((y, y), 1, 1, 1), ((z, z), 1, 1, -1),
+        ((w, w), 2, 2, 1), ((x, x), 2, 2, -1), ((y, y), 2, 2, -1), ((z, z), 2, 2, 1),
+        ((x, y), 0, 1, 2), ((z, w), 0, 1, -2), ((x, z), 0, 2, 2), ((y, w), 0, 2, 2),
+        ((x, y), 1, 0, 2), ((z, w), 1, 0, 2), ((y, z), 1, 2, 2), ((x, w), 1, 2, -2),
+        ((x, z), 2, 0, 2), ((y, w), 2, 0, -2), ((y, z), 2, 1, 2), ((x, w), 2, 1, 2),
+    ]:
+        M[a, b, r, c] += v
+    return M.reshape(16, 9)
+
+
+_QUAT_OUTER_TO_MATRIX = _quat_outer_to_matrix()
+_QUAT_OUTER_TO_MATRIX_T: dict = {}  # the same as torch tensors, per (dtype, device)
+
+
+def quat_to_matrix(q, eps: float = 1e-24):
     """Convert quaternions to rotation matrices.
 
-    The quaternion is normalised first, so any non-zero ``q`` is accepted; this is what
-    lets the estimator update ``q`` freely and renormalise.
+    Any non-zero ``q`` is accepted (the homogeneous form divides by ``|q|^2``, the same as
+    normalising first); this is what lets the estimator update ``q`` freely and renormalise.
+    One product of ``q q^T`` with a constant matrix: a handful of array operations, where the
+    estimator converts and back-propagates through this every iteration.
 
     Args:
         q: (..., 4) quaternion, XYZW.
+        eps: floor of ``|q|^2`` (a zero ``q`` gives the zero matrix, not a division by zero).
 
     Returns:
         (..., 3, 3) rotation matrix, same array type and dtype as ``q``.
     """
-    q = quat_normalize(q)
-    x, y, z, w = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
-    rows = [
-        _stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1, q),
-        _stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1, q),
-        _stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1, q),
-    ]
-    return _stack(rows, -2, q)
+    _check_last(q, 4, "q")
+    lead = q.shape[:-1]
+    outer = (q[..., :, None] * q[..., None, :]).reshape(*lead, 16)
+    if _is_torch(q):
+        key = (q.dtype, q.device)
+        M = _QUAT_OUTER_TO_MATRIX_T.get(key)
+        if M is None:
+            with torch.inference_mode(False):  # a normal tensor, which autograd may save, even if made under inference mode
+                M = _QUAT_OUTER_TO_MATRIX_T[key] = torch.tensor(_QUAT_OUTER_TO_MATRIX, dtype=q.dtype, device=q.device)
+        n2 = (q * q).sum(dim=-1, keepdim=True).clamp_min(eps)
+    else:
+        M = _QUAT_OUTER_TO_MATRIX.astype(np.result_type(q.dtype, np.float32), copy=False)
+        n2 = np.maximum((q * q).sum(axis=-1, keepdims=True), eps)
+    return ((outer @ M) / n2).reshape(*lead, 3, 3)
 
 
 def matrix_to_quat(R):
@@ -311,9 +340,15 @@ def viewing_rotations(n: int) -> np.ndarray:
 
 
 def geodesic_angle(R_a, R_b):
-    """Angle in radians of ``R_a^T R_b`` for (..., 3, 3) rotations, in [0, pi]."""
+    """Angle in radians of ``R_a^T R_b`` for (..., 3, 3) rotations, in [0, pi].
+
+    ``atan2(sin, cos)`` from the skew and the trace of ``R_a^T R_b``: exact to rounding at every
+    angle, where ``arccos`` of the trace alone turns a rounding error of 1e-16 near 0 into 1e-8 rad.
+    """
     if _is_torch(R_a):
-        tr = (R_a.transpose(-1, -2) @ R_b).diagonal(dim1=-2, dim2=-1).sum(-1)
-        return torch.arccos(((tr - 1) / 2).clamp(-1.0, 1.0))
-    tr = np.trace(np.swapaxes(R_a, -1, -2) @ R_b, axis1=-2, axis2=-1)
-    return np.arccos(np.clip((tr - 1.0) / 2.0, -1.0, 1.0))
+        A = R_a.transpose(-1, -2) @ R_b
+        w = torch.stack([A[..., 2, 1] - A[..., 1, 2], A[..., 0, 2] - A[..., 2, 0], A[..., 1, 0] - A[..., 0, 1]], dim=-1)
+        return torch.atan2(w.norm(dim=-1) / 2, (A.diagonal(dim1=-2, dim2=-1).sum(-1) - 1) / 2)
+    A = np.swapaxes(R_a, -1, -2) @ R_b
+    w = np.stack([A[..., 2, 1] - A[..., 1, 2], A[..., 0, 2] - A[..., 2, 0], A[..., 1, 0] - A[..., 0, 1]], axis=-1)
+    return np.arctan2(np.linalg.norm(w, axis=-1) / 2, (np.trace(A, axis1=-2, axis2=-1) - 1.0) / 2)

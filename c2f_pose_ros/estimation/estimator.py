@@ -42,7 +42,7 @@ from c2f_pose_ros.core.geometry import (
 )
 from c2f_pose_ros.core.metrics import class_ious
 from c2f_pose_ros.core.sampling import PickingArea
-from c2f_pose_ros.models.decoder import FINER_CROP_BELOW_PX, PoseDecoder, downsample_labels
+from c2f_pose_ros.models.decoder import FINER_CROP_BELOW_PX, CropLinearization, PoseDecoder, downsample_labels
 from c2f_pose_ros.models.precision import use_bf16
 from c2f_pose_ros.models.warp import allocentric
 from c2f_pose_ros.rendering.raycast import one_hot
@@ -429,13 +429,18 @@ class _Codebook(NamedTuple):
 
     R_allo: (K, 3, 3) allocentric rotations. tables: (K, (C + 3) S^2) float16, per entry the crop
     maps ``|P|^2 + 1``, ``A (|P|^2 + 1)``, ``A P_0`` and ``P_1..P_C-1`` (P: G's (C, S, S) crop, A: its
-    argmax is a product class). fg: (K, S^2) float16, A. crop_px: S.
+    argmax is a product class). fg: (K, S^2) float16, A. crop_px: S. lin: G's linearisation at every entry
+    (:class:`~c2f_pose_ros.models.decoder.CropLinearization`, float16 logits and slopes), which the levels
+    that warp this crop look up instead of running the network (:meth:`CoarseToFineEstimator._linearize`),
+    or None; lin_step_rad: its slopes' step.
     """
 
     R_allo: torch.Tensor
     tables: torch.Tensor
     fg: torch.Tensor
     crop_px: int
+    lin: CropLinearization | None = None
+    lin_step_rad: float = 0.0
 
 
 class CoarseToFineEstimator:
@@ -476,22 +481,32 @@ class CoarseToFineEstimator:
     @torch.inference_mode()
     def _build_codebook(self) -> _Codebook:
         """G's crops of ``codebook_level`` (its own crop size) for ``codebook_size`` allocentric rotations at
-        mid range, kept as the tables that score all of them against a target in one matrix product."""
+        mid range, kept as the tables that score all of them against a target in one matrix product; with
+        the linearised search, G's linearisation at every entry too, where a search level warps that crop."""
         if self.cfg.codebook_turns > 1:  # viewing directions; the starts' turns about the ray are scored per mask
             R = torch.tensor(viewing_rotations(self.cfg.codebook_size), dtype=torch.float32)
         else:
             R = torch.tensor(random_rotations(self.cfg.codebook_size, np.random.default_rng(12345)), dtype=torch.float32)
         near, far = self.dcfg.distance_range_m
         d = torch.full((len(R),), (near + far) / 2)
-        tables, fg = [], []
+        cb_level = self.cfg.codebook_level
+        # The step of the first search level that warps the codebook's crop (0: none does, or not linearised there).
+        lin_step = next((self._lin_step_rad[lv] for lv in self.cfg.levels if self._linear and self.G.source_level(lv) == cb_level), 0.0)
+        tables, fg, lins = [], [], []
         for i in range(0, len(R), 250):
             with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
-                P = self.G.crops(R[i : i + 250], d[i : i + 250], self.cfg.codebook_level).float()  # (k, C, S, S)
+                if lin_step > 0:
+                    lin = self.G.linearize_crops(R[i : i + 250], d[i : i + 250], cb_level, lin_step)
+                    lins.append(CropLinearization(cb_level, lin.R_allo, lin.distance_m, lin.logits.half(), lin.jacobian.half()))
+                    P = torch.softmax(lin.logits, dim=1)
+                else:
+                    P = self.G.crops(R[i : i + 250], d[i : i + 250], cb_level).float()  # (k, C, S, S)
             A = (P[:, 1:].amax(dim=1) > P[:, 0]).float()  # argmax is a product class: a valid pixel (Eq. 1)
             n = (P**2).sum(dim=1) + 1.0
             tables.append(torch.cat([m.flatten(1) for m in (n, A * n, A * P[:, 0], P[:, 1:])], dim=1).half())
             fg.append(A.flatten(1).half())
-        return _Codebook(R, torch.cat(tables), torch.cat(fg), self.dcfg.crop_px[self.cfg.codebook_level])
+        table = CropLinearization(cb_level, *(torch.cat(x) for x in zip(*(lin[1:] for lin in lins)))) if lins else None
+        return _Codebook(R, torch.cat(tables), torch.cat(fg), self.dcfg.crop_px[cb_level], table, lin_step)
 
     @torch.inference_mode()
     def _codebook_starts(self, t_init: np.ndarray, target320: np.ndarray, n: int, skip: int = 0) -> tuple[np.ndarray, np.ndarray]:
@@ -839,10 +854,24 @@ class CoarseToFineEstimator:
 
     @torch.no_grad()
     def _linearize(self, q: torch.Tensor, s: torch.Tensor, lv: int, step: float | None = None):
-        """G's crops for level ``lv`` linearised around hypotheses ``q`` (B, 4), ``s`` (B, 3) = (x/z, y/z, log z)."""
+        """G's crops for level ``lv`` linearised around hypotheses ``q`` (B, 4), ``s`` (B, 3) = (x/z, y/z, log z).
+
+        Where level ``lv`` warps the codebook's crop, with the codebook's step: the codebook's linearisation
+        at the entry whose viewing direction is nearest each hypothesis's (no network; the Fibonacci
+        lattice of 1000 directions puts every direction within 4.9 deg of one, inside every product's
+        step there, 6.4-15 deg), counted as made at the hypothesis's distance: the codebook's crops are
+        at mid range, and the distance changes only the perspective inside a crop (the warp does the
+        scale)."""
+        step = self._lin_step_rad[lv] if step is None else step
         z = torch.exp(s[:, 2:3])
+        t = torch.cat([s[:, :2] * z, z], dim=1)
+        cb = self._codebook
+        if cb is not None and cb.lin is not None and step == cb.lin_step_rad and self.G.source_level(lv) == cb.lin.level:
+            view = allocentric(quat_to_matrix(q.float()), t.float())[:, 2]  # the viewing ray in the object frame
+            k = torch.argmax(view @ cb.lin.R_allo[:, 2].T, dim=1)
+            return CropLinearization(cb.lin.level, cb.lin.R_allo[k], t.float().norm(dim=-1), cb.lin.logits[k].float(), cb.lin.jacobian[k].float())
         with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
-            return self.G.linearize(q, torch.cat([s[:, :2] * z, z], dim=1), lv, self._lin_step_rad[lv] if step is None else step)
+            return self.G.linearize(q, t, lv, step)
 
     @torch.no_grad()
     def _relinearize(self, lin, q: torch.Tensor, s: torch.Tensor, lv: int, idx: torch.Tensor, step: float):

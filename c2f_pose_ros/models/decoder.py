@@ -288,12 +288,12 @@ class CropLinearization(NamedTuple):
         R0 = self.R_allo if idx is None else self.R_allo[idx]
         A = R_allo @ R0.transpose(-1, -2).to(R_allo.dtype)
         turn = torch.atan2(A[:, 1, 0] - A[:, 0, 1], A[:, 0, 0] + A[:, 1, 1])
-        c, s = torch.cos(turn), torch.sin(turn)
-        # B = Rz(-turn) A: rows 0 and 1 of A turned back, row 2 as it is.
-        B0 = c[:, None] * A[:, 0] + s[:, None] * A[:, 1]
-        B1 = c[:, None] * A[:, 1] - s[:, None] * A[:, 0]
-        B2 = A[:, 2]
-        return turn, torch.stack([0.5 * (B2[:, 1] - B1[:, 2]), 0.5 * (B0[:, 2] - B2[:, 0])], dim=-1)
+        c, s = torch.cos(turn)[:, None], torch.sin(turn)[:, None]
+        # B = Rz(-turn) A: rows 0 and 1 of A turned back, row 2 as it is; b = vee of B's skew part.
+        col2 = A[:, :2, 2]  # (A_02, A_12)
+        B_02 = c[:, 0] * col2[:, 0] + s[:, 0] * col2[:, 1]
+        B_12 = c[:, 0] * col2[:, 1] - s[:, 0] * col2[:, 0]
+        return turn, 0.5 * torch.stack([A[:, 2, 1] - B_12, B_02 - A[:, 2, 0]], dim=-1)
 
 
 class PoseDecoder(nn.Module):
@@ -387,15 +387,23 @@ class PoseDecoder(nn.Module):
         Raises:
             ValueError: not the crop architecture (the others have no crops to linearise).
         """
+        return self.linearize_crops(allocentric(quat_to_matrix(q.float()), t.float()), t.float().norm(dim=-1), self.source_level(level), step_rad)
+
+    @torch.no_grad()
+    def linearize_crops(self, R_allo: torch.Tensor, distance_m: torch.Tensor, crop_level: int, step_rad: float) -> CropLinearization:
+        """The crops of ``crop_level`` linearised around allocentric rotations ``R_allo`` (B, 3, 3) at distances
+        ``distance_m`` (B,) (:meth:`linearize`, given the crop camera's pose instead of the camera's).
+
+        Raises:
+            ValueError: not the crop architecture (the others have no crops to linearise).
+        """
         if self.cfg.architecture != "crop":
             raise ValueError(f"only the crop architecture can be linearised, not {self.cfg.architecture!r}")
-        src = self.source_level(level)
-        R0 = allocentric(quat_to_matrix(q.float()), t.float())
-        d0 = t.float().norm(dim=-1)
+        R0, d0 = R_allo.float(), distance_m.float()
         turns = torch.tensor(rotvec_to_matrix(np.eye(3)[:2] * step_rad), dtype=torch.float32)  # (2, 3, 3)
-        L = self.net(torch.cat([R0, turns[0] @ R0, turns[1] @ R0]), d0.repeat(3), max_level=src)[src].float().unflatten(0, (3, len(q)))
+        L = self.net(torch.cat([R0, turns[0] @ R0, turns[1] @ R0]), d0.repeat(3), max_level=crop_level)[crop_level].float().unflatten(0, (3, len(R0)))
         J = (L[1:] - L[0]) / float(step_rad)  # (2, B, C, S, S)
-        return CropLinearization(src, R0, d0, L[0], J.transpose(0, 1).contiguous())
+        return CropLinearization(crop_level, R0, d0, L[0], J.transpose(0, 1).contiguous())
 
     def forward_linearized(self, lin: CropLinearization, q: torch.Tensor, t: torch.Tensor, level: int,
                            window: tuple[int, int, int, int] | None = None) -> torch.Tensor:
@@ -450,26 +458,27 @@ class PoseDecoder(nn.Module):
         n = self.cfg.levels_px[level]
         if self.cfg.architecture == "paper":
             return 0, 0, n, n
-        t = t.detach().double().reshape(-1, 3)
-        dist = t.norm(dim=-1).clamp_min(1e-6)
+        # NumPy on the few centres: the estimator asks for this in every iteration.
+        t = t.detach().cpu().double().numpy().reshape(-1, 3)
+        dist = np.maximum(np.linalg.norm(t, axis=-1), 1e-6)
         if self.cfg.architecture == "crop":
             S = self.cfg.crop_px[self.source_level(level)]
             tan_a = 2**0.5 * (S + 1) * self.cfg.diameter_m / (2 * self.cfg.fill * S * dist)  # the crop square's corner
-            radius = dist * torch.sin(torch.atan(tan_a))
+            radius = dist * np.sin(np.arctan(tan_a))
             margin = 1
         else:
-            radius = torch.full_like(dist, self._radius_m)
+            radius = np.full_like(dist, self._radius_m)
             margin = 1 + self.net.config.margin_px
         cam = self._cams[level]
         box = []
         for axis, f, c in ((0, cam.fx, cam.cx), (1, cam.fy, cam.cy)):
             lateral, z = t[:, axis], t[:, 2]
-            reach = torch.hypot(lateral, z)
-            half = torch.asin((radius / reach).clamp_max(1.0))
-            lo_a, hi_a = torch.atan2(lateral, z) - half, torch.atan2(lateral, z) + half
-            if bool((radius >= reach).any() or (lo_a <= -torch.pi / 2).any() or (hi_a >= torch.pi / 2).any()):
+            reach = np.hypot(lateral, z)
+            half = np.arcsin(np.minimum(radius / reach, 1.0))
+            lo_a, hi_a = np.arctan2(lateral, z) - half, np.arctan2(lateral, z) + half
+            if (radius >= reach).any() or (lo_a <= -np.pi / 2).any() or (hi_a >= np.pi / 2).any():
                 return 0, 0, n, n  # a centre at or behind the camera plane: no bound
-            box.append((int(torch.floor(f * torch.tan(lo_a).min() + c)) - margin, int(torch.ceil(f * torch.tan(hi_a).max() + c)) + margin + 1))
+            box.append((int(np.floor(f * np.tan(lo_a).min() + c)) - margin, int(np.ceil(f * np.tan(hi_a).max() + c)) + margin + 1))
         (u0, u1), (v0, v1) = box
         x0, y0, x1, y1 = max(u0, 0), max(v0, 0), min(u1, n), min(v1, n)
         return (x0, y0, x1, y1) if x0 < x1 and y0 < y1 else (0, 0, 1, 1)  # off the image: one (background) pixel

@@ -30,12 +30,12 @@ def ray_rotation(t: torch.Tensor, eps: float = 1e-9) -> torch.Tensor:
         t: (B, 3) object centres in the camera frame, metres (z > 0).
     """
     r = t / t.norm(dim=-1, keepdim=True).clamp_min(eps)
-    rx, ry, rz = r[..., 0], r[..., 1], r[..., 2]
-    a = 1.0 / (1.0 + rz).clamp_min(eps)
-    row0 = torch.stack([1 - rx * rx * a, -rx * ry * a, rx], dim=-1)
-    row1 = torch.stack([-rx * ry * a, 1 - ry * ry * a, ry], dim=-1)
-    row2 = torch.stack([-rx, -ry, rz], dim=-1)
-    return torch.stack([row0, row1, row2], dim=-2)
+    a = (1.0 + r[..., 2:3]).clamp_min(eps).reciprocal()[..., None]  # (B, 1, 1)
+    e = r * r.new_tensor([1.0, 1.0, 0.0])  # (r_x, r_y, 0)
+    ez = r.new_tensor([0.0, 0.0, 1.0])
+    # I + [k]x + [k]x^2 a = diag(1, 1, 0) - a e e^T + r z^T - z e^T: few tensor operations (this runs, and is
+    # back-propagated through, several times in every estimator iteration).
+    return r.new_tensor([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 0.0]]) - a * (e[..., :, None] * e[..., None, :]) + r[..., :, None] * ez - ez[:, None] * e[..., None, :]
 
 
 def allocentric(R: torch.Tensor, t: torch.Tensor) -> torch.Tensor:
@@ -84,28 +84,41 @@ def warp_crops(crops: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, diam
         (B, C, H, W) class probabilities in ``camera``.
     """
     B, C, S, _ = crops.shape
-    dtype, dev = crops.dtype, crops.device
     tt = t.to(torch.float32)
-    Rr = ray_rotation(tt)  # (B, 3, 3)
-    v, u = torch.meshgrid(
-        torch.arange(camera.height, dtype=torch.float32, device=dev),
-        torch.arange(camera.width, dtype=torch.float32, device=dev),
-        indexing="ij",
-    )
-    rays = torch.stack([(u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, torch.ones_like(u)], dim=-1)  # (H, W, 3)
-    d_v = torch.einsum("bji,hwj->bhwi", Rr, rays)  # R_ray^T applied to every ray
-    f_v = crop_focal_px(tt.norm(dim=-1), S, diameter_m, fill)[:, None, None]  # (B, 1, 1)
-    z = d_v[..., 2].clamp_min(1e-6)
-    c_v = (S - 1) / 2.0
-    x = (f_v * d_v[..., 0] / z + c_v) / (S - 1) * 2 - 1
-    y = (f_v * d_v[..., 1] / z + c_v) / (S - 1) * 2 - 1
-    if turn_rad is not None:  # sample the unturned crop at Rz(-turn) of each point (the crop centre is 0)
-        c, s = torch.cos(turn_rad)[:, None, None], torch.sin(turn_rad)[:, None, None]
-        x, y = c * x + s * y, c * y - s * x
-    grid = torch.stack([x, y], dim=-1)  # (B, H, W, 2), align_corners=True convention
+    # One 3x3 map per crop from a pixel's ray to the crop's grid_sample coordinates (align_corners=True, the
+    # crop centre at 0): turned into the virtual camera (R_ray^T), turned back by the turn about its axis,
+    # scaled by its focal length over the crop's half side; then divided by its z. The whole warp is a few
+    # tensor operations (it runs, and is back-propagated through, in every estimator iteration).
+    H = ray_rotation(tt).transpose(-1, -2)  # (B, 3, 3)
+    if turn_rad is not None:  # sample the unturned crop at Rz(-turn) of each point
+        c, s = torch.cos(turn_rad).to(H.dtype), torch.sin(turn_rad).to(H.dtype)
+        top = torch.stack([c[:, None] * H[:, 0] + s[:, None] * H[:, 1], c[:, None] * H[:, 1] - s[:, None] * H[:, 0]], dim=1)
+        H = torch.cat([top, H[:, 2:]], dim=1)
+    g = 2.0 * crop_focal_px(tt.norm(dim=-1), S, diameter_m, fill) / (S - 1)  # (B,)
+    H = H * torch.stack([g, g, torch.ones_like(g)], dim=-1)[:, :, None]
+    p = torch.einsum("bij,hwj->bhwi", H, _pixel_rays(camera, crops.device))  # (B, H, W, 3)
+    grid = p[..., :2] / p[..., 2:].clamp_min(1e-6)
     fg = F.grid_sample(crops[:, 1:].float(), grid, mode="bilinear", padding_mode="zeros", align_corners=True)
     bg = (1.0 - fg.sum(dim=1, keepdim=True)).clamp_min(0.0)
-    return torch.cat([bg, fg], dim=1).to(dtype)
+    return torch.cat([bg, fg], dim=1).to(crops.dtype)
+
+
+_PIXEL_RAYS: dict = {}
+
+
+def _pixel_rays(camera: PinholeCamera, device) -> torch.Tensor:
+    """(H, W, 3) float32 rays ``K^-1 (u, v, 1)`` of every pixel of ``camera``, kept per camera (a level's
+    windows are a few dozen distinct boxes)."""
+    key = (camera.width, camera.height, camera.fx, camera.fy, camera.cx, camera.cy, str(device))
+    rays = _PIXEL_RAYS.get(key)
+    if rays is None:
+        if len(_PIXEL_RAYS) > 4096:
+            _PIXEL_RAYS.clear()
+        with torch.inference_mode(False):  # a normal tensor, which autograd may save, even if made under inference mode
+            v, u = torch.meshgrid(torch.arange(camera.height, dtype=torch.float32, device=device),
+                                  torch.arange(camera.width, dtype=torch.float32, device=device), indexing="ij")
+            rays = _PIXEL_RAYS[key] = torch.stack([(u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, torch.ones_like(u)], dim=-1)
+    return rays
 
 
 def crop_view(image: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, crop_px: int, diameter_m: float, fill: float,
