@@ -165,6 +165,37 @@ def test_with_finer_crop_below_shares_the_network_and_only_changes_which_crop_a_
             assert sil > 0.9, (level, sil)
 
 
+def test_a_level_can_warp_the_next_coarser_crop_and_share_its_linearisation():
+    """``with_finer_crop_below(40, 320)``: the 320 px image is the 160 px level's crop warped by the exact warp
+    into the 320 px camera (no pooling), near the own crop's image (silhouette IoU against the rendered
+    labels), and a linearisation for 160 px serves 320 px too, exact at its point."""
+    from c2f_pose_ros.core.geometry import matrix_to_quat
+    from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR
+
+    G = load_decoder(WEIGHTS_DIR / "riceball_crop.pt")
+    view = G.with_finer_crop_below(40, 320)
+    assert view.net is G.net and [view.source_level(i) for i in range(5)] == [1, 1, 2, 3, 3] and G.coarser_crop_from_px is None
+    p = load_product("riceball")
+    R = rotation_about([0.3, -1.0, 0.4], 2.0)
+    t = torch.tensor([[0.02, -0.01, 0.45]], dtype=torch.float32)
+    q = torch.tensor(matrix_to_quat(R)[None], dtype=torch.float32)
+    window = view.footprint(t, 4)
+    with torch.no_grad():
+        img = view(q, t, 4, window)
+        direct = warp_crops(view.crops(allocentric(quat_to_matrix(q), t), t.norm(dim=-1), 3), t, G.cfg.level_camera(4).cropped(window[0], window[1], window[2] - window[0], window[3] - window[1]),
+                            G.cfg.diameter_m, G.cfg.fill)
+        lin = view.linearize(q, t, 3, 0.02)
+        torch.testing.assert_close(view.forward_linearized(lin, q, t, 4, window), img, atol=1e-4, rtol=1e-4)
+    torch.testing.assert_close(img, direct)
+    full = torch.zeros(1, p.num_classes, 320, 320)
+    full[:, 0] = 1.0
+    full[..., window[1] : window[3], window[0] : window[2]] = img
+    truth = LabelRenderer(p).render_labels(make_transform(R, t[0].double().numpy()), G.cfg.level_camera(4))
+    for image in (full, G(q, t, 4).detach()):
+        sil, _ = iou_scores(image.argmax(1).numpy(), truth[None], p.num_classes)
+        assert sil > 0.93, sil
+
+
 def test_crop_view_is_what_the_crop_camera_sees():
     """crop_view of a rendered label image is the crop rendered by the virtual camera of its centre
     (the inverse of the warp), off the optical axis too; turned by ``a``, the view of the product turned

@@ -197,6 +197,16 @@ class EstimatorConfig:
             deg); the cup soup ends a frame or two more of 25 in 10-20 deg minima (1.74 / 1.49 /
             0.58 -> 2.69 / 1.58 / 0.75 deg), and the own crop at 40 px alone (80 px finer) did the
             same to it.
+        coarser_crop_from_px: with a learned crop decoder, the levels of this size and up warp the next
+            coarser crop, sampled at twice its pixel size by the exact warp (0: off; the paper preset
+            keeps its own crops). 320 (ours): the 320 px image from the 160 px level's crop (96 px for the
+            sandwich instead of 192), so the last level starts from the 160 px level's linearisation
+            and each of its network passes runs half the network (session 14, 12 ground-truth frames
+            each, paired, both cores: sandwich median 0.69 -> 0.62 s and mean 0.86 -> 0.64 s, lunchbox
+            1.59 -> 1.33 s, mean rotation errors 0.40 / 0.39 / 0.40 -> 0.28 / 0.51 / 0.33 deg, tz 2.46 ->
+            2.68 mm (sandwich), lunchbox 0.33 / 0.52 / 0.32 -> 0.50 / 0.55 / 0.33 deg). 160 as well
+            was faster still for the lunchbox (1.19 s) but cost tracking, which ends at 160 px, its
+            depth (sandwich tz 1.66 -> 3.81 mm).
         linear_trust_m: see ``linear_trust_px``.
         linear_trust_turn_deg: see ``linear_trust_px``.
         exact_fallback_below: a result of the linearised search whose confidence is still below this
@@ -244,6 +254,7 @@ class EstimatorConfig:
     linear_trust_px: tuple[float, ...] = (1.5, 1.5, 1.5, 3.0, 3.0)
     track_trust_px: float = 1.5
     finer_crop_below_px: int = 40
+    coarser_crop_from_px: int = 320
     linear_trust_m: float = 0.03
     linear_trust_turn_deg: float = 10.0
     exact_fallback_below: float = 0.5
@@ -264,8 +275,8 @@ class EstimatorConfig:
             raise ValueError("linear_trust_px must be >= 0, linear_trust_m and linear_trust_turn_deg > 0")
         if any(len(x) != 5 for x in (self.max_iters, self.lr_rot, self.lr_trans, self.beam, self.linear_trust_px)):
             raise ValueError("max_iters, beam, lr_rot, lr_trans and linear_trust_px need one entry per decoder level (5)")
-        if self.finer_crop_below_px < 0:
-            raise ValueError(f"finer_crop_below_px must be >= 0, got {self.finer_crop_below_px}")
+        if self.finer_crop_below_px < 0 or self.coarser_crop_from_px < 0:
+            raise ValueError(f"finer_crop_below_px and coarser_crop_from_px must be >= 0, got {self.finer_crop_below_px}, {self.coarser_crop_from_px}")
         if self.codebook_turns < 1:
             raise ValueError(f"codebook_turns must be >= 1, got {self.codebook_turns}")
 
@@ -273,7 +284,7 @@ class EstimatorConfig:
     def paper(cls, **overrides) -> EstimatorConfig:
         """The paper's preset (Tables I and II), with a 150-iteration safety cap per level."""
         return cls(**{"preset": "paper", "levels": (0, 1, 2, 3, 4), "max_iters": (150, 150, 150, 150, 150), "target_blur_px": 0.0,
-                      "finer_crop_below_px": FINER_CROP_BELOW_PX, **overrides})
+                      "finer_crop_below_px": FINER_CROP_BELOW_PX, "coarser_crop_from_px": 0, **overrides})
 
     def single_level(self, level: int) -> EstimatorConfig:
         """This config optimising at ``level`` only (the paper's Table IV: one level against coarse to fine).
@@ -448,7 +459,7 @@ class CoarseToFineEstimator:
 
     def __init__(self, decoder: PoseDecoder, config: EstimatorConfig = EstimatorConfig()) -> None:
         config = config.resolved()
-        self.G = decoder.eval().with_finer_crop_below(config.finer_crop_below_px)
+        self.G = decoder.eval().with_finer_crop_below(config.finer_crop_below_px, config.coarser_crop_from_px or None)
         for p in self.G.parameters():
             p.requires_grad_(False)
         self.cfg = config

@@ -332,6 +332,7 @@ class PoseDecoder(nn.Module):
         if cfg.architecture == "exact":  # the exact footprint's sphere: every vertex of both meshes
             self._radius_m = float(max(net.vertices.norm(dim=-1).max() for net in (self.net, self.net_coarse)))
         self.finer_crop_below_px = FINER_CROP_BELOW_PX
+        self.coarser_crop_from_px: int | None = None  # with_finer_crop_below
         top = cfg.levels_px[-1]
         self._supersample = [2 if 2 * n <= top else 1 for n in cfg.levels_px]
         self._fine_cams = [cfg.native_camera.square_view(n * k) for n, k in zip(cfg.levels_px, self._supersample)]
@@ -376,7 +377,7 @@ class PoseDecoder(nn.Module):
         then the area-downsampled label image, as the paper's targets are."""
         src, cam = self.source(level, window)
         img = warp_crops(crops, t, cam, self.cfg.diameter_m, self.cfg.fill, turn_rad)
-        return F.avg_pool2d(img, 2) if src != level else img
+        return F.avg_pool2d(img, 2) if src > level else img
 
     @torch.no_grad()
     def linearize(self, q: torch.Tensor, t: torch.Tensor, level: int, step_rad: float) -> CropLinearization:
@@ -416,29 +417,34 @@ class PoseDecoder(nn.Module):
         logits = lin.logits + torch.einsum("bk,bkchw->bchw", b.to(lin.jacobian.dtype), lin.jacobian)
         return self._place(torch.softmax(logits, dim=1), t, level, window, turn)
 
-    def with_finer_crop_below(self, px: int) -> PoseDecoder:
+    def with_finer_crop_below(self, px: int, coarser_from_px: int | None = None) -> PoseDecoder:
         """This decoder (the same network and weights, shared) with the levels below ``px`` warping the next
         finer crop and the others their own (``FINER_CROP_BELOW_PX`` by default): a cheaper, coarser
-        image where the own crop is smaller."""
+        image where the own crop is smaller. ``coarser_from_px``: the levels of that size and up warp the
+        next coarser crop instead (sampled at twice its pixel size by the exact warp: a blurrier image from
+        half the network), so such a level shares the crops, and a linearisation, with the one below."""
         out = copy.copy(self)
         out.finer_crop_below_px = px
+        out.coarser_crop_from_px = coarser_from_px
         return out
 
     def source_level(self, level: int) -> int:
-        """The level whose crop the learned decoder warps (at twice the size when it is the next finer
-        one) to make level ``level``'s image."""
+        """The level whose crop the learned decoder warps to make level ``level``'s image: its own, the next
+        finer one (at twice the size, then area-pooled) or the next coarser one (``with_finer_crop_below``)."""
+        if self.coarser_crop_from_px is not None and self.cfg.levels_px[level] >= self.coarser_crop_from_px and level > 0:
+            return level - 1
         fine = self.cfg.levels_px[level] < self.finer_crop_below_px and level + 1 < len(self._cams)
         return level + 1 if fine else level
 
     def source(self, level: int, window: tuple[int, int, int, int] | None = None) -> tuple[int, PinholeCamera]:
         """``(source level, camera)``: the crop level warped for level ``level`` and the camera it is warped
-        into (the source level's square view; with ``window``, that window of level ``level`` at the
-        source's scale). Area-pooling by 2 when the source is finer gives the level's image."""
+        into (a finer source's square view, where area-pooling by 2 gives the level's image; else the level's
+        own; with ``window``, that window of level ``level`` at that camera's scale)."""
         src = self.source_level(level)
-        cam = self._cams[src]
+        k = 2 if src > level else 1
+        cam = self._cams[src if src > level else level]
         if window is None:
             return src, cam
-        k = 2 if src != level else 1
         x0, y0, x1, y1 = window
         return src, cam.cropped(k * x0, k * y0, k * (x1 - x0), k * (y1 - y0))
 
