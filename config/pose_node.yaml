@@ -27,6 +27,6 @@ pose_node:
     estimator.linear_trust_px: [1.5, 1.5, 1.5, 3.0, 3.0]
     estimator.track_trust_px: 1.5
     estimator.finer_crop_below_px: 40
-    estimator.coarser_crop_from_px: 320
+    estimator.coarser_crop_from_px: 0
     estimator.exact_fallback_below: 0.5
     estimator.bf16: true

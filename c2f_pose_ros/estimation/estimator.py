@@ -198,15 +198,16 @@ class EstimatorConfig:
             0.58 -> 2.69 / 1.58 / 0.75 deg), and the own crop at 40 px alone (80 px finer) did the
             same to it.
         coarser_crop_from_px: with a learned crop decoder, the levels of this size and up warp the next
-            coarser crop, sampled at twice its pixel size by the exact warp (0: off; the paper preset
-            keeps its own crops). 320 (ours): the 320 px image from the 160 px level's crop (96 px for the
-            sandwich instead of 192), so the last level starts from the 160 px level's linearisation
-            and each of its network passes runs half the network (session 14, 12 ground-truth frames
-            each, paired, both cores: sandwich median 0.69 -> 0.62 s and mean 0.86 -> 0.64 s, lunchbox
-            1.59 -> 1.33 s, mean rotation errors 0.40 / 0.39 / 0.40 -> 0.28 / 0.51 / 0.33 deg, tz 2.46 ->
-            2.68 mm (sandwich), lunchbox 0.33 / 0.52 / 0.32 -> 0.50 / 0.55 / 0.33 deg). 160 as well
-            was faster still for the lunchbox (1.19 s) but cost tracking, which ends at 160 px, its
-            depth (sandwich tz 1.66 -> 3.81 mm).
+            coarser crop, sampled at twice its pixel size by the exact warp (0, the default: their own
+            crops; the paper preset keeps its own crops too). At 320 the last level warps the 160 px
+            level's crop (96 px for the sandwich instead of 192), starts from the 160 px level's
+            linearisation and runs half the network per pass: session 14, 12 ground-truth frames each,
+            paired, both cores: sandwich median 0.69 -> 0.62 s (mean 0.86 -> 0.64 s), lunchbox 1.59 ->
+            1.33 s, errors within single-frame noise; but on the report's 25 sandwich frames one ended
+            180 deg flipped at confidence 0.97 (frame 12, 5.3 deg without it; the flip's loss is above
+            the truth's, so the searches' paths, not the image, decided), hence off. At 160 as well the
+            lunchbox took 1.19 s, and tracking, which ends at 160 px, lost depth (sandwich tz 1.66 ->
+            3.81 mm).
         linear_trust_m: see ``linear_trust_px``.
         linear_trust_turn_deg: see ``linear_trust_px``.
         exact_fallback_below: a result of the linearised search whose confidence is still below this
@@ -254,7 +255,7 @@ class EstimatorConfig:
     linear_trust_px: tuple[float, ...] = (1.5, 1.5, 1.5, 3.0, 3.0)
     track_trust_px: float = 1.5
     finer_crop_below_px: int = 40
-    coarser_crop_from_px: int = 320
+    coarser_crop_from_px: int = 0
     linear_trust_m: float = 0.03
     linear_trust_turn_deg: float = 10.0
     exact_fallback_below: float = 0.5
