@@ -169,7 +169,11 @@ class EstimatorConfig:
             the ray exceeds ``linear_trust_turn_deg`` (or that step, if larger), or its distance has
             changed by ``linear_trust_m``. A tracking update starts from the last one's linearisation
             while the pose is inside it, and scores its result on it (0: the network in every
-            iteration; ours). Paired on the same 25 frames per product, one thread, ground-truth
+            iteration; ours). The level that warps the codebook's crop (40 px) looks its linearisations
+            up in the codebook instead (:meth:`CoarseToFineEstimator._linearize`; session 14, paired
+            on 25 ground-truth frames per product against the network's, with the leaner iteration
+            code, both cores: median 1.17-1.32x faster, errors within single-frame noise). Paired on
+            the same 25 frames per product, one thread, ground-truth
             masks, 1.5 px against 0: median 2.2x faster (sandwich 6.15 -> 2.81 s, lunchbox 12.0 ->
             5.6 s), rice ball 2.4x, at equal accuracy within single-frame noise; tracking 2-3x
             faster (``docs/eval/speed/linear``). 2 px was faster still but sent a cup soup frame of
