@@ -313,16 +313,3 @@ def test_bf16_only_where_the_cpu_has_it():
     assert use_bf16(True) == native_bf16_cpu() and not use_bf16(False)
     assert use_bf16(True, "cuda") and not use_bf16(False, "cuda")
 
-
-def test_warp_crops_first_called_under_inference_mode_still_back_propagates():
-    """The pixel rays it keeps per camera are made as normal tensors even under inference mode."""
-    from c2f_pose_ros.models import warp
-
-    warp._PIXEL_RAYS.clear()
-    cam = DecoderConfig("sandwich", 7).level_camera(1)
-    crops = torch.softmax(torch.randn(2, 7, 16, 16), dim=1)
-    with torch.inference_mode():
-        warp_crops(crops, torch.tensor([[0.0, 0.0, 0.45]] * 2), cam, 0.2, 0.95)
-    t = torch.tensor([[0.01, 0.0, 0.45]] * 2, requires_grad=True)
-    warp_crops(crops, t, cam, 0.2, 0.95).square().sum().backward()
-    assert torch.isfinite(t.grad).all() and t.grad.abs().sum() > 0

@@ -288,11 +288,10 @@ class CropLinearization(NamedTuple):
         R0 = self.R_allo if idx is None else self.R_allo[idx]
         A = R_allo @ R0.transpose(-1, -2).to(R_allo.dtype)
         turn = torch.atan2(A[:, 1, 0] - A[:, 0, 1], A[:, 0, 0] + A[:, 1, 1])
-        c, s = torch.cos(turn)[:, None], torch.sin(turn)[:, None]
+        c, s = torch.cos(turn), torch.sin(turn)
         # B = Rz(-turn) A: rows 0 and 1 of A turned back, row 2 as it is; b = vee of B's skew part.
-        col2 = A[:, :2, 2]  # (A_02, A_12)
-        B_02 = c[:, 0] * col2[:, 0] + s[:, 0] * col2[:, 1]
-        B_12 = c[:, 0] * col2[:, 1] - s[:, 0] * col2[:, 0]
+        B_02 = c * A[:, 0, 2] + s * A[:, 1, 2]
+        B_12 = c * A[:, 1, 2] - s * A[:, 0, 2]
         return turn, 0.5 * torch.stack([A[:, 2, 1] - B_12, B_02 - A[:, 2, 0]], dim=-1)
 
 

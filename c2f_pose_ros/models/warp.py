@@ -103,22 +103,11 @@ def warp_crops(crops: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, diam
     return torch.cat([bg, fg], dim=1).to(crops.dtype)
 
 
-_PIXEL_RAYS: dict = {}
-
-
 def _pixel_rays(camera: PinholeCamera, device) -> torch.Tensor:
-    """(H, W, 3) float32 rays ``K^-1 (u, v, 1)`` of every pixel of ``camera``, kept per camera (a level's
-    windows are a few dozen distinct boxes)."""
-    key = (camera.width, camera.height, camera.fx, camera.fy, camera.cx, camera.cy, str(device))
-    rays = _PIXEL_RAYS.get(key)
-    if rays is None:
-        if len(_PIXEL_RAYS) > 4096:
-            _PIXEL_RAYS.clear()
-        with torch.inference_mode(False):  # a normal tensor, which autograd may save, even if made under inference mode
-            v, u = torch.meshgrid(torch.arange(camera.height, dtype=torch.float32, device=device),
-                                  torch.arange(camera.width, dtype=torch.float32, device=device), indexing="ij")
-            rays = _PIXEL_RAYS[key] = torch.stack([(u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, torch.ones_like(u)], dim=-1)
-    return rays
+    """(H, W, 3) float32 rays ``K^-1 (u, v, 1)`` of every pixel of ``camera``."""
+    v, u = torch.meshgrid(torch.arange(camera.height, dtype=torch.float32, device=device),
+                          torch.arange(camera.width, dtype=torch.float32, device=device), indexing="ij")
+    return torch.stack([(u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, torch.ones_like(u)], dim=-1)
 
 
 def crop_view(image: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, crop_px: int, diameter_m: float, fill: float,
