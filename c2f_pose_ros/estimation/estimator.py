@@ -127,8 +127,8 @@ class EstimatorConfig:
             kept (ours).
         flip_check_ratio: a result that is not doubted is still turned by 180 deg about each object axis
             and the three turns scored, unoptimised, at ``flip_check_level``; those whose Eq. 1 is below
-            this multiple of the result's own are optimised as the flip retry's starts (0 or ``flip_retry``
-            False: off; ours).
+            this multiple of the result's own are optimised as the flip retry's starts, from that level up
+            (0 or ``flip_retry`` False: off; ours).
             A near-symmetric product's 180 deg flip can match the mask at 0.96-0.99 and end with a
             low loss that no doubt catches (sandwich, exact generator, 1 of 25 frames); measured at
             160 px on 16 sandwich frames, the turns of right poses score 8-47x the result's loss but
@@ -709,9 +709,13 @@ class CoarseToFineEstimator:
                     break
                 res = self._better(res, self._estimate_ours(targets, target320, skip=attempt * used))
             if res.has_pose and self.cfg.flip_retry:
-                starts = _flipped(res.T_cam_obj, self._centre_obj) if self._doubtful(res) else self._close_flips(res.T_cam_obj, target320, targets)
+                # A doubted result's turns are searched from the codebook's level, the close turns of a trusted
+                # one from the level that judged them close (the coarser levels cannot tell them apart).
+                doubted = self._doubtful(res)
+                starts = _flipped(res.T_cam_obj, self._centre_obj) if doubted else self._close_flips(res.T_cam_obj, target320, targets)
                 if starts is not None:
-                    res = self._better(res, self._estimate_ours(targets, target320, starts=starts))
+                    first = self.cfg.codebook_level if doubted else self.cfg.flip_check_level
+                    res = self._better(res, self._estimate_ours(targets, target320, starts=starts, first_level=first))
             if res.confidence < self.cfg.exact_fallback_below and self._linear:
                 for attempt in range(self.cfg.retries + 1 if self._codebook is not None else 1):
                     again = self._estimate_ours(targets, target320, skip=attempt * used, linear=False)
@@ -758,16 +762,18 @@ class CoarseToFineEstimator:
 
     # ------------------------------------------------------------------ ours
     def _estimate_ours(self, targets, target320, warm: np.ndarray | None = None, skip: int = 0,
-                       starts: tuple[np.ndarray, np.ndarray] | None = None, linear: bool = True) -> EstimateResult:
+                       starts: tuple[np.ndarray, np.ndarray] | None = None, linear: bool = True,
+                       first_level: int | None = None) -> EstimateResult:
         """One search. ``warm``: track from that pose; ``starts``: (K, 4) quaternions and (K, 3) translations to
-        start from (levels from ``codebook_level`` up); ``linear`` False: the network in every iteration
-        even where the decoder can be linearised."""
+        start from (levels from ``first_level`` up, by default ``codebook_level``); ``linear`` False: the
+        network in every iteration even where the decoder can be linearised."""
         cfg = self.cfg
         linear = linear and self._linear
         rng = np.random.default_rng(cfg.seed)
         if starts is not None:  # placed already: from the codebook's level up (20 px cannot tell the flips apart)
             q0, t0 = starts
-            levels = [lv for lv in cfg.levels if lv >= cfg.codebook_level] or list(cfg.levels)
+            first = cfg.codebook_level if first_level is None else first_level
+            levels = [lv for lv in cfg.levels if lv >= first] or list(cfg.levels)
             iters = {lv: cfg.max_iters[lv] for lv in levels}
         elif warm is not None:
             q0 = matrix_to_quat(warm[:3, :3])[None]

@@ -5,7 +5,7 @@
     grep -rl c2f_pose_ros /tmp/oldpkg/c2f_old | xargs sed -i 's/c2f_pose_ros/c2f_old/g'
     TH=2 OLDPKG=/tmp/oldpkg PYTHONPATH=. python docs/eval/speed/s14/ab_code.py PRODUCT N CASE ['dict(new cfg)' ['dict(old cfg)']]
 
-Both load the same shipped weights; TH: torch threads (default 2).
+Both load the same shipped weights (GEN=exact: the exact generator); TH: torch threads (default 2).
 """
 import importlib
 import os
@@ -29,13 +29,13 @@ name, n, case = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 new_cfg = eval(sys.argv[4]) if len(sys.argv) > 4 else {}
 old_cfg = eval(sys.argv[5]) if len(sys.argv) > 5 else {}
 p = load_product(name)
-G = load_generator(p, "learned")
+G = load_generator(p, os.environ.get("GEN", "learned"))
 frames = make_test_set(p, G.cfg.native_camera, n=n, case=case)
 t0 = time.perf_counter()
 new = CoarseToFineEstimator(G, EstimatorConfig(**new_cfg))
 print("new build", round(time.perf_counter() - t0, 2), "s")
 t0 = time.perf_counter()
-old = OE.CoarseToFineEstimator(ODT.load_generator(OP.load_product(name), "learned"), OE.EstimatorConfig(**old_cfg))
+old = OE.CoarseToFineEstimator(ODT.load_generator(OP.load_product(name), os.environ.get("GEN", "learned")), OE.EstimatorConfig(**old_cfg))
 print("old build", round(time.perf_counter() - t0, 2), "s")
 rows = {"old": [], "new": []}
 for f in frames:
