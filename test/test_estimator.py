@@ -293,6 +293,21 @@ def test_codebook_scores_are_eq1_of_each_crop(decoder, scene, native_camera, tur
     torch.testing.assert_close(both[:, 1], est._codebook_losses(binary.flip(-1)))
 
 
+def test_the_flip_searches_skip_the_turns_that_are_symmetries():
+    """The lunchbox is symmetric under 180 deg about +y (through its centre of mass): that turn shows the same
+    image, so neither the flip check's three 180 deg turns nor the flip search's 15 turns include it."""
+    p = load_product("lunchbox")
+    sym = p.symmetry_transforms()[1:, :3, :3]
+    T = make_transform(rotation_about([0.3, 1.0, 0.2], 0.9), [0.015, -0.01, 0.45])
+    q, t = _flipped(T, p.center_of_mass_m, angles_deg=(180.0,), symmetries=sym)
+    q_all, _ = _flipped(T, p.center_of_mass_m, angles_deg=(180.0,))
+    assert len(q) == 2 and len(q_all) == 3 and len(_flipped(T, p.center_of_mass_m, symmetries=sym)[0]) == 14
+    turn_y = T[:3, :3] @ rotation_about([0.0, 1.0, 0.0], np.pi)
+    kept = [quat_to_matrix(qi) for qi in q]
+    assert all(rotation_error_deg(make_transform(R, [0, 0, 0]), make_transform(turn_y, [0, 0, 0])) > 90.0 for R in kept)
+    assert any(rotation_error_deg(make_transform(quat_to_matrix(qi), [0, 0, 0]), make_transform(turn_y, [0, 0, 0])) < 1e-6 for qi in q_all)
+
+
 def test_the_codebook_level_looks_its_linearisations_up(decoder):
     """Where a search level warps the codebook's crop, a linearisation is the codebook's at the entry with
     the nearest viewing direction: at an entry it is G's own there (float16), whatever the turn about the

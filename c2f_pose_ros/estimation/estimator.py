@@ -430,11 +430,19 @@ def pose_confidence(pred_labels: np.ndarray, target_labels: np.ndarray, num_clas
     return float(ious[counted].mean()) if counted.any() else 0.0
 
 
-def _flipped(T_cam_obj: np.ndarray, centre_obj: np.ndarray, angles_deg=(180.0, 120.0, -120.0, 90.0, -90.0)) -> tuple[np.ndarray, np.ndarray]:
+def _flipped(T_cam_obj: np.ndarray, centre_obj: np.ndarray, angles_deg=(180.0, 120.0, -120.0, 90.0, -90.0),
+             symmetries: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """(3K, 4) quaternions and (3K, 3) translations: the pose turned by each of the K ``angles_deg`` about
-    each object axis through ``centre_obj`` (the centre of mass stays where the silhouette put it)."""
+    each object axis through ``centre_obj`` (the centre of mass stays where the silhouette put it), less
+    the turns that are one of the product's ``symmetries`` ((S, 3, 3) object-frame rotations): those show
+    the same image, so a search from them only refines the same pose again (the lunchbox, 180 deg about
+    +y, which every one of its results had as a close turn: session 14, 25 ground-truth frames, both
+    cores, median 1.31 -> 0.89 s; rotation errors 0.74 / 1.11 / 0.24 -> 0.85 / 1.16 / 0.23 deg, three
+    frames 0.6-2.3 deg worse and one 1.7 deg better, the second refinement's luck)."""
     R, t = T_cam_obj[:3, :3], T_cam_obj[:3, 3]
     flips = [rotation_about(axis, np.radians(a)) for a in angles_deg for axis in np.eye(3)]
+    if symmetries is not None and len(symmetries):
+        flips = [Rf for Rf in flips if np.degrees(geodesic_angle(np.asarray(symmetries), np.broadcast_to(Rf, np.shape(symmetries)))).min() > 1.0]
     q = np.array([matrix_to_quat(R @ Rf) for Rf in flips])
     t_new = np.array([t + R @ centre_obj - R @ Rf @ centre_obj for Rf in flips])
     return q, t_new
@@ -475,6 +483,7 @@ class CoarseToFineEstimator:
         # Mean projected area of the product at unit distance (Cauchy: surface area / 4 for a convex body).
         self._mean_area_m2 = decoder.product.mesh.area / 4.0
         self._centre_obj = decoder.product.center_of_mass_m
+        self._symmetries = decoder.product.symmetry_transforms()[1:, :3, :3]  # the turns the flip searches skip
         self._bf16 = use_bf16(config.bf16)  # resolved once: only where the CPU has bf16 instructions
         # The 320 px target's blur: fixed, or (None) from each mask's outline. By default a learned decoder's
         # soft edges gain from it and the exact generator's sharp ones lose.
@@ -712,7 +721,7 @@ class CoarseToFineEstimator:
                 # A doubted result's turns are searched from the codebook's level, the close turns of a trusted
                 # one from the level that judged them close (the coarser levels cannot tell them apart).
                 doubted = self._doubtful(res)
-                starts = _flipped(res.T_cam_obj, self._centre_obj) if doubted else self._close_flips(res.T_cam_obj, target320, targets)
+                starts = _flipped(res.T_cam_obj, self._centre_obj, symmetries=self._symmetries) if doubted else self._close_flips(res.T_cam_obj, target320, targets)
                 if starts is not None:
                     first = self.cfg.codebook_level if doubted else self.cfg.flip_check_level
                     res = self._better(res, self._estimate_ours(targets, target320, starts=starts, first_level=first))
@@ -734,7 +743,9 @@ class CoarseToFineEstimator:
             return None
         lv = self.cfg.flip_check_level
         target = targets[lv] if lv in targets else self._targets(target320, [lv])[lv]
-        q_flip, t_flip = _flipped(T_cam_obj, self._centre_obj, angles_deg=(180.0,))
+        q_flip, t_flip = _flipped(T_cam_obj, self._centre_obj, angles_deg=(180.0,), symmetries=self._symmetries)
+        if len(q_flip) == 0:
+            return None
         q = torch.tensor(np.vstack([matrix_to_quat(T_cam_obj[:3, :3])[None], q_flip]), dtype=torch.float32)
         t = torch.tensor(np.vstack([T_cam_obj[:3, 3][None], t_flip]), dtype=torch.float32)
         window, tgt = self._window(t, lv, target)
