@@ -38,6 +38,7 @@ from c2f_pose_ros.core.geometry import (
     quat_to_matrix,
     random_rotations,
     rotation_about,
+    rotvec_to_matrix,
     viewing_rotations,
 )
 from c2f_pose_ros.core.metrics import class_ious
@@ -260,6 +261,8 @@ class EstimatorConfig:
     track_trust_px: float = 1.5
     finer_crop_below_px: int = 40
     coarser_crop_from_px: int = 0
+    lm_levels: tuple[int, ...] = ()
+    lm_patience: int = 2
     linear_trust_m: float = 0.03
     linear_trust_turn_deg: float = 10.0
     exact_fallback_below: float = 0.5
@@ -495,6 +498,7 @@ class CoarseToFineEstimator:
         self._linear = config.preset == "ours" and max(config.linear_trust_px) > 0 and decoder.cfg.architecture == "crop"
         mid_m = sum(decoder.cfg.distance_range_m) / 2
         rad_per_px = [mid_m / (self.dcfg.level_camera(i).fx * decoder.product.diameter_m / 2) for i in range(len(self.dcfg.levels_px))]
+        self._rad_per_px = rad_per_px
         self._lin_step_rad = [px * k for px, k in zip(config.linear_trust_px, rad_per_px)]
         self._track_step_rad = [config.track_trust_px * k for k in rad_per_px]
         use_codebook = config.preset == "ours" and config.codebook_size and decoder.cfg.architecture != "paper"
@@ -827,6 +831,10 @@ class CoarseToFineEstimator:
                 s = self._match_moments(q.detach(), s.detach(), lv, targets[lv], lin)
                 if lin is not None:  # a depth moved past the trust region
                     lin = self._relinearize(lin, q.detach(), s, lv, torch.arange(len(q)), step)
+            if lin is not None and lv in cfg.lm_levels:
+                q, s, loss, lin, n_it = self._levenberg_marquardt(q.detach(), s.detach(), lv, targets[lv], lin, step, iters[lv], history, poses)
+                done_iters[self.dcfg.levels_px[lv]] = n_it
+                continue
             q = q.detach().requires_grad_(True)
             s = s.detach().requires_grad_(True)
             opt = torch.optim.Adam([{"params": [q], "lr": cfg.lr_rot[lv]}, {"params": [s], "lr": cfg.lr_trans[lv]}])
@@ -884,6 +892,116 @@ class CoarseToFineEstimator:
         # its trust region), so an update whose pose stayed inside runs no network at all.
         self._track_lin = lin
         return self._finish(q.detach(), s.detach(), levels[-1], targets, history, poses, done_iters, lin)
+
+    @torch.no_grad()
+    def _levenberg_marquardt(self, q: torch.Tensor, s: torch.Tensor, lv: int, target: Target, lin: CropLinearization, step: float,
+                             iters: int, history: list, poses: list) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, CropLinearization, int]:
+        """Levenberg-Marquardt on Eq. 1 through G's linearisation ``lin`` at level ``lv``, for hypotheses ``q`` (B, 4),
+        ``s`` (B, 3) = (x/z, y/z, log z); returns ``(q, s, loss (B,), lin, iterations)``.
+
+        The parameters of a hypothesis are its allocentric rotation, turned by small rotations about the crop
+        camera's axes, and ``s``: the turns across the ray change the crop (its linear model), the turn about
+        the ray and ``s`` only move it (the exact warp). Eq. 1 is a sum of squares, ``|r|^2`` with ``r = (G - T)
+        sqrt(valid / n_valid)``, so with the valid pixels held at the current pose its Gauss-Newton model is
+        ``J^T J``, ``J`` by forward differences of half a pixel (seven images per hypothesis in one batch: three
+        crops through the softmax, one warp each). A step solves ``(J^T J + lambda diag(J^T J)) d = -J^T r``,
+        scaled into the trust region (``step`` radians at the product's radius, as many pixels of image
+        shift); it is kept where Eq. 1 drops (then lambda / 3), else lambda x 4 and the step again from the
+        same model. A hypothesis stops after ``lm_patience`` steps in a row that improve Eq. 1 by less than
+        ``rel_tol``, or leaves the trust region of ``lin`` and is linearised again (:meth:`_relinearize`).
+        """
+        from c2f_pose_ros.models.warp import crop_grid, ray_rotation, sample_crops
+
+        cfg = self.cfg
+        px = self.dcfg.levels_px[lv]
+        S = lin.logits.shape[-1]
+        cam = self.dcfg.level_camera(lv)
+        k = self._rad_per_px[lv]  # radians of rotation (and of log z) that move the product's radius one pixel
+        trust_px = step / k
+        h = torch.tensor([0.5 * k, 0.5 * k, 0.5 * k, 0.5 / cam.fx, 0.5 / cam.fy, 0.5 * k])  # forward-difference steps
+        turns = torch.tensor(np.stack([rotvec_to_matrix(np.eye(3)[i] * float(h[i])) for i in range(2)]), dtype=torch.float32)
+        B = len(q)
+
+        def centre(s_):
+            z = torch.exp(s_[:, 2:3])
+            return torch.cat([s_[:, :2] * z, z], dim=1)
+
+        def model(R_allo, s_, idx):
+            """Eq. 1 (b,), g = J^T r (b, 6) and J^T J (b, 6, 6) at hypotheses ``idx``'s poses ``(R_allo, s_)``."""
+            n = len(idx)
+            sub = lin.select(idx)
+            R3 = torch.cat([R_allo, turns[0] @ R_allo, turns[1] @ R_allo])  # the two turns across the ray
+            turn, b = sub.offset(R3, torch.arange(n).repeat(3))
+            P = torch.softmax(sub.logits[None] + torch.einsum("nbk,bkchw->nbchw", b.view(3, n, 2), sub.jacobian), dim=2)  # (3, n, C, S, S)
+            t0 = centre(s_)
+            s3 = s_.repeat(3, 1)
+            for j in range(3):
+                s3[j * n : (j + 1) * n, j] += h[3 + j]
+            t3 = centre(s3)
+            window, tgt = self._window(torch.cat([t0, t3]), lv, target)
+            _, cam_w = self.G.source(lv, window)
+            # Where each pixel samples the crop: at the pose, turned about the ray, and moved by each of s's steps.
+            grid = crop_grid(torch.cat([t0, t0, t3]), cam_w, S, self.dcfg.diameter_m, self.dcfg.fill,
+                             torch.cat([turn[:n], turn[:n] + h[2], turn[:n].repeat(3)])).unflatten(0, (5, n))
+            p0 = sample_crops(P[0], grid[0]).float()  # (n, C, h, w): G at the pose
+            valid = (tgt[None, 0] < 0.5) | (p0[:, 1:].amax(dim=1) > p0[:, 0])
+            n_valid = valid.sum(dim=(1, 2)).clamp_min(1)
+            loss = (((p0 - tgt[None]) ** 2).sum(dim=1) * valid).sum(dim=(1, 2)) / n_valid
+            # The six nearby images at the valid pixels only (those of any hypothesis): the turned crops where the
+            # pose samples, the pose's crop where the moved poses sample.
+            pix = torch.nonzero(valid.any(dim=0).flatten()).squeeze(1)
+            g_pix = grid.flatten(2, 3)[:, :, pix]  # (5, n, V, 2)
+            across = sample_crops(P[1:].flatten(0, 1), g_pix[0].repeat(2, 1, 1)[:, None])[:, :, 0].unflatten(0, (2, n))  # (2, n, C, V)
+            moved = sample_crops(P[0], g_pix[1:].transpose(0, 1)).permute(2, 0, 1, 3)  # (4, n, C, V)
+            w = valid.flatten(1)[:, pix] / n_valid.sqrt()[:, None]  # (n, V)
+            base = p0.flatten(2)[:, :, pix]
+            r = ((base - tgt.flatten(1)[None, :, pix]) * w[:, None]).flatten(1)  # (n, C V)
+            J = ((torch.cat([across, moved]).float() - base[None]) * w[None, :, None]).flatten(2) / h[:, None, None]  # (6, n, C V)
+            return loss, torch.einsum("knp,np->nk", J, r), torch.einsum("knp,lnp->nkl", J, J)
+
+        t = centre(s)
+        R = allocentric(quat_to_matrix(q.float()), t.float())
+        everyone = torch.arange(B)
+        loss, g, H = model(R, s, everyone)
+        lam = torch.full((B,), 1e-3)
+        stall = torch.zeros(B, dtype=torch.long)
+        active = torch.ones(B, dtype=torch.bool)
+        n_it = 0
+        for it in range(iters):
+            idx = torch.nonzero(active).squeeze(1)
+            Hd = H[idx].double()
+            A = Hd + (lam[idx, None, None].double() * torch.diag_embed(torch.diagonal(Hd, dim1=-2, dim2=-1))) + 1e-12 * torch.eye(6, dtype=torch.float64)
+            d = -torch.linalg.solve(A, g[idx].double()[..., None])[..., 0].float()
+            # Into the trust region: the rotation and the scale at the product's radius, the centre's image shift.
+            reach = torch.stack([d[:, :3].norm(dim=1) / step, d[:, 3:5].mul(torch.tensor([cam.fx, cam.fy])).norm(dim=1) / trust_px,
+                                 d[:, 5].abs() / step], dim=1).amax(dim=1)
+            d = d / reach.clamp_min(1.0)[:, None]
+            dq = torch.cat([0.5 * d[:, :3], torch.ones(len(idx), 1)], dim=1)
+            R_try = quat_to_matrix(quat_normalize(dq)) @ R[idx]
+            s_try = s[idx] + d[:, 3:]
+            loss_try, g_try, H_try = model(R_try, s_try, idx)
+            better = loss_try < loss[idx]
+            improved = loss_try < loss[idx] * (1.0 - cfg.rel_tol)
+            keep = idx[better]
+            R[keep], s[keep], loss[keep], g[keep], H[keep] = R_try[better], s_try[better], loss_try[better], g_try[better], H_try[better]
+            lam[idx] = torch.where(better, (lam[idx] / 3.0).clamp_min(1e-6), lam[idx] * 4.0)
+            stall[idx] = torch.where(improved, torch.zeros_like(stall[idx]), stall[idx] + 1)
+            active &= stall < cfg.lm_patience
+            n_it += 1
+            if len(keep):  # those that left the trust region: linearised again, their model rebuilt
+                old = lin
+                lin = self._relinearize(lin, matrix_to_quat(ray_rotation(centre(s)) @ R).float(), s, lv, keep, step)
+                moved = keep[(lin.R_allo[keep] != old.R_allo[keep]).flatten(1).any(dim=1)]
+                if len(moved):
+                    loss[moved], g[moved], H[moved] = model(R[moved], s[moved], moved)
+            bi = int(torch.argmin(loss))
+            t_b = centre(s[bi : bi + 1])[0]
+            history.append((px, it, float(loss[bi])))
+            poses.append((px, it, matrix_to_quat(ray_rotation(t_b[None]) @ R[bi : bi + 1])[0].numpy().copy(), t_b.numpy().astype(np.float32)))
+            if not active.any():
+                break
+        q = matrix_to_quat(ray_rotation(centre(s)) @ R).float()
+        return q, s, loss, lin, n_it
 
     @torch.no_grad()
     def _linearize(self, q: torch.Tensor, s: torch.Tensor, lv: int, step: float | None = None):

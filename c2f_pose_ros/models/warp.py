@@ -83,7 +83,13 @@ def warp_crops(crops: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, diam
     Returns:
         (B, C, H, W) class probabilities in ``camera``.
     """
-    B, C, S, _ = crops.shape
+    return sample_crops(crops, crop_grid(t, camera, crops.shape[-1], diameter_m, fill, turn_rad))
+
+
+def crop_grid(t: torch.Tensor, camera: PinholeCamera, crop_px: int, diameter_m: float, fill: float,
+              turn_rad: torch.Tensor | None = None) -> torch.Tensor:
+    """(B, H, W, 2) where each pixel of ``camera`` samples the crops of centres ``t`` (B, 3) metres
+    (``grid_sample`` coordinates, ``align_corners=True``; :func:`warp_crops`, which samples them)."""
     tt = t.to(torch.float32)
     # One 3x3 map per crop from a pixel's ray to the crop's grid_sample coordinates (align_corners=True, the
     # crop centre at 0): turned into the virtual camera (R_ray^T), turned back by the turn about its axis,
@@ -94,10 +100,15 @@ def warp_crops(crops: torch.Tensor, t: torch.Tensor, camera: PinholeCamera, diam
         c, s = torch.cos(turn_rad).to(H.dtype), torch.sin(turn_rad).to(H.dtype)
         top = torch.stack([c[:, None] * H[:, 0] + s[:, None] * H[:, 1], c[:, None] * H[:, 1] - s[:, None] * H[:, 0]], dim=1)
         H = torch.cat([top, H[:, 2:]], dim=1)
-    g = 2.0 * crop_focal_px(tt.norm(dim=-1), S, diameter_m, fill) / (S - 1)  # (B,)
+    g = 2.0 * crop_focal_px(tt.norm(dim=-1), crop_px, diameter_m, fill) / (crop_px - 1)  # (B,)
     H = H * torch.stack([g, g, torch.ones_like(g)], dim=-1)[:, :, None]
-    p = torch.einsum("bij,hwj->bhwi", H, _pixel_rays(camera, crops.device))  # (B, H, W, 3)
-    grid = p[..., :2] / p[..., 2:].clamp_min(1e-6)
+    p = torch.einsum("bij,hwj->bhwi", H, _pixel_rays(camera, t.device))  # (B, H, W, 3)
+    return p[..., :2] / p[..., 2:].clamp_min(1e-6)
+
+
+def sample_crops(crops: torch.Tensor, grid: torch.Tensor) -> torch.Tensor:
+    """(B, C, H, W) class probabilities of the crops (B, C, S, S) sampled bilinearly at ``grid`` (B, H, W, 2):
+    outside the crop the foreground classes are 0 and the background takes the rest."""
     fg = F.grid_sample(crops[:, 1:].float(), grid, mode="bilinear", padding_mode="zeros", align_corners=True)
     bg = (1.0 - fg.sum(dim=1, keepdim=True)).clamp_min(0.0)
     return torch.cat([bg, fg], dim=1).to(crops.dtype)
