@@ -28,5 +28,6 @@ pose_node:
     estimator.track_trust_px: 1.5
     estimator.finer_crop_below_px: 40
     estimator.coarser_crop_from_px: 0
+    estimator.lm_levels: [1, 2, 3, 4]
     estimator.exact_fallback_below: 0.5
     estimator.bf16: true

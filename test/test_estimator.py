@@ -98,6 +98,41 @@ def test_moment_matching_corrects_a_depth_and_position_left_off(decoder, scene, 
     assert abs(new[0] - x / z) * z < 0.3 * 0.006 and abs(new[1] - y / z) * z < 0.002
 
 
+def test_levenberg_marquardt_converges_from_a_nearby_pose_in_fewer_iterations_than_adam(decoder, scene, native_camera):
+    """4 deg and a few mm off at 160 and 320 px: Levenberg-Marquardt on the linearised decoder lands as near the truth
+    as Adam's steps, at a loss no higher, in fewer iterations; the loss it reports is Eq. 1 of the linearised G
+    at the pose it returns."""
+    from c2f_pose_ros.estimation.estimator import eq1_loss
+
+    p, T = scene
+    mask = LabelRenderer(p).render_labels(T, native_camera)
+    start = make_transform(rotation_about([1.0, -0.5, 0.5], np.radians(4.0)) @ T[:3, :3], T[:3, 3] + [0.003, -0.002, 0.008])
+    out = {}
+    for name, lm in (("adam", ()), ("lm", (3, 4))):
+        cfg = EstimatorConfig(codebook_size=0, track_levels=(3, 4), track_iters=30, track_trust_px=3.0, lm_levels=lm)
+        res = CoarseToFineEstimator(decoder, cfg).estimate(mask, native_camera, init=start)
+        out[name] = (rotation_error_deg(res.T_cam_obj, T), per_axis_errors(res.T_cam_obj, T), res.loss, sum(res.iterations.values()))
+    (rot_a, _, loss_a, it_a), (rot_l, e_l, loss_l, it_l) = out["adam"], out["lm"]
+    assert rot_l < 0.5 * rotation_error_deg(start, T) and rot_l < rot_a + 0.5, out
+    assert e_l["tz_mm"] < 4 and e_l["tx_mm"] < 1.5 and e_l["ty_mm"] < 1.5, out
+    assert loss_l < 1.05 * loss_a and it_l < it_a, out
+
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0))
+    targets = est._targets(est.prepare_target(mask, native_camera))
+    q0 = torch.tensor(matrix_to_quat(start[:3, :3])[None], dtype=torch.float32)
+    x, y, z = start[:3, 3]
+    s0 = torch.tensor([[x / z, y / z, np.log(z)]], dtype=torch.float32)
+    lin = est._linearize(q0, s0, 4, est._lin_step_rad[4])
+    q, s, loss, lin, n_it = est._levenberg_marquardt(q0, s0, 4, targets[4], lin, est._lin_step_rad[4], 10, [], [])
+    assert 1 <= n_it <= 10 and float(loss[0]) < 0.9 * float(est._levenberg_marquardt(q0, s0, 4, targets[4], lin, est._lin_step_rad[4], 0, [], [])[2][0])
+    z = torch.exp(s[:, 2:3])
+    t = torch.cat([s[:, :2] * z, z], dim=1)
+    window, tgt = est._window(t, 4, targets[4])
+    with torch.no_grad():
+        direct = eq1_loss(decoder.forward_linearized(lin, q, t, 4, window), tgt)
+    torch.testing.assert_close(loss, direct, rtol=1e-4, atol=1e-6)
+
+
 def test_tracking_on_the_linearised_decoder_runs_no_network_while_the_pose_stays_in_its_trust_region(decoder, scene, native_camera, monkeypatch):
     """A tracking update starts from the last one's linearisation: at an unchanged view the second update
     runs no network pass, and its loss is the exact G's at its pose (first order). The linearised update
@@ -108,8 +143,11 @@ def test_tracking_on_the_linearised_decoder_runs_no_network_while_the_pose_stays
     est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0))
     first = est.estimate(mask, native_camera, init=start)
     exact = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0, linear_trust_px=0.0)).estimate(mask, native_camera, init=start)
-    assert rotation_error_deg(first.T_cam_obj, T) < rotation_error_deg(start, T) and first.loss < 1.1 * exact.loss
-    assert rotation_error_deg(first.T_cam_obj, exact.T_cam_obj) < 1.0
+    adam = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0, lm_levels=())).estimate(mask, native_camera, init=start)
+    assert rotation_error_deg(adam.T_cam_obj, exact.T_cam_obj) < 1.0  # Adam's steps on the linearisation and on G land together
+    # Levenberg-Marquardt's (the default) lands nearer the truth than either, at a lower loss.
+    assert rotation_error_deg(first.T_cam_obj, T) < min([rotation_error_deg(start, T)] + [rotation_error_deg(x.T_cam_obj, T) for x in (exact, adam)])
+    assert first.loss < exact.loss
     calls = []
     forward = decoder.net.forward
     monkeypatch.setattr(decoder.net, "forward", lambda *a, **k: calls.append(1) or forward(*a, **k))

@@ -213,6 +213,22 @@ class EstimatorConfig:
             the truth's, so the searches' paths, not the image, decided), hence off. At 160 as well the
             lunchbox took 1.19 s, and tracking, which ends at 160 px, lost depth (sandwich tz 1.66 ->
             3.81 mm).
+        lm_levels: levels (indices) where, with the linearised decoder, the hypotheses are optimised by
+            Levenberg-Marquardt (:meth:`CoarseToFineEstimator._levenberg_marquardt`: Gauss-Newton steps on Eq. 1's
+            squares, damped, boosted while they stay well inside the trust region) instead of Adam's steps; a
+            tracking update at those levels too (ours; the others, and every level without a linearisation,
+            run Adam). Session 15, 16 ground-truth frames per product, paired against Adam at every level,
+            one thread each of two runs sharing the cores: median rice ball 0.59 -> 0.41 s, cup soup 0.69
+            -> 0.45, sandwich 1.04 -> 0.78, lunchbox 1.39 -> 0.96 (mean 1.96 -> 1.16), iterations per
+            estimate about halved, mean rotation errors rice ball 0.28 / 0.94 / 0.40 -> 0.37 / 1.15 / 0.37
+            deg, cup soup 1.91 / 1.52 / 0.94 -> 2.16 / 1.05 / 0.80, sandwich 0.45 / 1.46 / 0.31 -> 0.59 /
+            1.60 / 0.24, lunchbox 0.40 / 0.84 / 0.61 -> 0.51 / 0.47 / 0.38, no failures. Without the boost
+            (``lm_boost_max`` 1) the cup soup lost accuracy (1.91 / 1.52 / 0.94 -> 2.30 / 2.25 / 1.49 deg
+            at 80-320 px) and time, settling short of minima Adam reached.
+        lm_patience: a hypothesis stops after this many Levenberg-Marquardt steps in a row that improve Eq. 1
+            by less than ``rel_tol`` (or are rejected).
+        lm_boost_max: the most a Levenberg-Marquardt step is lengthened (doubling after each kept step in the
+            inner half of the trust region; 1: plain Gauss-Newton steps).
         linear_trust_m: see ``linear_trust_px``.
         linear_trust_turn_deg: see ``linear_trust_px``.
         exact_fallback_below: a result of the linearised search whose confidence is still below this
@@ -261,8 +277,9 @@ class EstimatorConfig:
     track_trust_px: float = 1.5
     finer_crop_below_px: int = 40
     coarser_crop_from_px: int = 0
-    lm_levels: tuple[int, ...] = ()
+    lm_levels: tuple[int, ...] = (1, 2, 3, 4)
     lm_patience: int = 2
+    lm_boost_max: float = 8.0
     linear_trust_m: float = 0.03
     linear_trust_turn_deg: float = 10.0
     exact_fallback_below: float = 0.5
@@ -287,6 +304,9 @@ class EstimatorConfig:
             raise ValueError(f"finer_crop_below_px and coarser_crop_from_px must be >= 0, got {self.finer_crop_below_px}, {self.coarser_crop_from_px}")
         if self.codebook_turns < 1:
             raise ValueError(f"codebook_turns must be >= 1, got {self.codebook_turns}")
+        if self.lm_patience < 1 or self.lm_boost_max < 1.0 or any(not 0 <= lv < 5 for lv in self.lm_levels):
+            raise ValueError(f"lm_patience must be >= 1, lm_boost_max >= 1 and lm_levels indices 0..4, got "
+                             f"{self.lm_patience}, {self.lm_boost_max}, {self.lm_levels}")
 
     @classmethod
     def paper(cls, **overrides) -> EstimatorConfig:
@@ -831,7 +851,7 @@ class CoarseToFineEstimator:
                 s = self._match_moments(q.detach(), s.detach(), lv, targets[lv], lin)
                 if lin is not None:  # a depth moved past the trust region
                     lin = self._relinearize(lin, q.detach(), s, lv, torch.arange(len(q)), step)
-            if lin is not None and lv in cfg.lm_levels:
+            if lin is not None and lv in cfg.lm_levels and self.G.source_level(lv) <= lv:  # (a finer crop is area-pooled: Adam)
                 q, s, loss, lin, n_it = self._levenberg_marquardt(q.detach(), s.detach(), lv, targets[lv], lin, step, iters[lv], history, poses)
                 done_iters[self.dcfg.levels_px[lv]] = n_it
                 continue
@@ -903,12 +923,18 @@ class CoarseToFineEstimator:
         camera's axes, and ``s``: the turns across the ray change the crop (its linear model), the turn about
         the ray and ``s`` only move it (the exact warp). Eq. 1 is a sum of squares, ``|r|^2`` with ``r = (G - T)
         sqrt(valid / n_valid)``, so with the valid pixels held at the current pose its Gauss-Newton model is
-        ``J^T J``, ``J`` by forward differences of half a pixel (seven images per hypothesis in one batch: three
-        crops through the softmax, one warp each). A step solves ``(J^T J + lambda diag(J^T J)) d = -J^T r``,
-        scaled into the trust region (``step`` radians at the product's radius, as many pixels of image
-        shift); it is kept where Eq. 1 drops (then lambda / 3), else lambda x 4 and the step again from the
-        same model. A hypothesis stops after ``lm_patience`` steps in a row that improve Eq. 1 by less than
-        ``rel_tol``, or leaves the trust region of ``lin`` and is linearised again (:meth:`_relinearize`).
+        ``J^T J``, ``J`` by forward differences of a twentieth of a pixel (G is bilinear in the crop, so that
+        is its one-sided derivative; half a pixel biased the gradient by up to a third, measured against
+        autograd), at the valid pixels only: G at the pose, the two crops turned across the ray sampled
+        there, the pose's crop sampled where the four moved poses sample. A step solves ``(J^T J + lambda
+        diag(J^T J)) d = -J^T r``, times a boost, scaled into the trust region (``step`` radians at the
+        product's radius, as many pixels of image shift); it is kept where Eq. 1 drops (then lambda / 3, and
+        the boost doubles up to ``lm_boost_max`` while the steps stay in the inner half of the region), else
+        lambda x 4, the boost back to 1, and the step again from the same model. The boost is the momentum
+        Gauss-Newton lacks: with the label images' large residuals its steps fall short and it settled in
+        shallow minima Adam's momentum crosses (cup soup, 16 ground-truth frames, session 15). A hypothesis
+        stops after ``lm_patience`` steps in a row that improve Eq. 1 by less than ``rel_tol``; one that
+        leaves the trust region of ``lin`` is linearised again (:meth:`_relinearize`) and its model rebuilt.
         """
         from c2f_pose_ros.models.warp import crop_grid, ray_rotation, sample_crops
 
@@ -918,7 +944,7 @@ class CoarseToFineEstimator:
         cam = self.dcfg.level_camera(lv)
         k = self._rad_per_px[lv]  # radians of rotation (and of log z) that move the product's radius one pixel
         trust_px = step / k
-        h = torch.tensor([0.5 * k, 0.5 * k, 0.5 * k, 0.5 / cam.fx, 0.5 / cam.fy, 0.5 * k])  # forward-difference steps
+        h = 0.05 * torch.tensor([k, k, k, 1.0 / cam.fx, 1.0 / cam.fy, k])  # forward-difference steps: a twentieth of a pixel
         turns = torch.tensor(np.stack([rotvec_to_matrix(np.eye(3)[i] * float(h[i])) for i in range(2)]), dtype=torch.float32)
         B = len(q)
 
@@ -964,6 +990,7 @@ class CoarseToFineEstimator:
         everyone = torch.arange(B)
         loss, g, H = model(R, s, everyone)
         lam = torch.full((B,), 1e-3)
+        boost = torch.ones(B)
         stall = torch.zeros(B, dtype=torch.long)
         active = torch.ones(B, dtype=torch.bool)
         n_it = 0
@@ -971,7 +998,7 @@ class CoarseToFineEstimator:
             idx = torch.nonzero(active).squeeze(1)
             Hd = H[idx].double()
             A = Hd + (lam[idx, None, None].double() * torch.diag_embed(torch.diagonal(Hd, dim1=-2, dim2=-1))) + 1e-12 * torch.eye(6, dtype=torch.float64)
-            d = -torch.linalg.solve(A, g[idx].double()[..., None])[..., 0].float()
+            d = -torch.linalg.solve(A, g[idx].double()[..., None])[..., 0].float() * boost[idx, None]
             # Into the trust region: the rotation and the scale at the product's radius, the centre's image shift.
             reach = torch.stack([d[:, :3].norm(dim=1) / step, d[:, 3:5].mul(torch.tensor([cam.fx, cam.fy])).norm(dim=1) / trust_px,
                                  d[:, 5].abs() / step], dim=1).amax(dim=1)
@@ -985,6 +1012,7 @@ class CoarseToFineEstimator:
             keep = idx[better]
             R[keep], s[keep], loss[keep], g[keep], H[keep] = R_try[better], s_try[better], loss_try[better], g_try[better], H_try[better]
             lam[idx] = torch.where(better, (lam[idx] / 3.0).clamp_min(1e-6), lam[idx] * 4.0)
+            boost[idx] = torch.where(better & (reach < 0.5), (boost[idx] * 2.0).clamp_max(cfg.lm_boost_max), torch.where(better, boost[idx], torch.ones_like(boost[idx])))
             stall[idx] = torch.where(improved, torch.zeros_like(stall[idx]), stall[idx] + 1)
             active &= stall < cfg.lm_patience
             n_it += 1

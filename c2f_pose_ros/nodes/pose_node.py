@@ -92,6 +92,8 @@ ESTIMATOR_SPECS = {
     "linear_trust_px": ParamSpec("Per level 20/40/80/160/320 px: with a learned decoder, the level's network is linearised around each "
                                  "hypothesis and relinearised once the pose has moved a point at the product's radius this many pixels "
                                  "(0: the network in every iteration there; all 0: 2-3x slower).", read_only=True),
+    "lm_levels": ParamSpec("Levels (indices, 0..4 = 20..320 px) whose linearised hypotheses are optimised by Levenberg-Marquardt "
+                           "(Gauss-Newton steps on Eq. 1, about half the iterations) instead of Adam.", read_only=True),
     "track_trust_px": ParamSpec("linear_trust_px of a tracking update, whose result is scored on its linearisation (kept tighter "
                                 "than a search's; 0: the network in every iteration).", (0.0, 20.0), read_only=True),
     "finer_crop_below_px": ParamSpec("With a learned decoder, levels below this size warp the next finer crop (the decoder's most "
