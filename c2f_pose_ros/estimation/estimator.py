@@ -251,7 +251,7 @@ class EstimatorConfig:
     num_starts: int = 20
     levels: tuple[int, ...] = (1, 2, 3, 4)
     max_iters: tuple[int, ...] = (30, 20, 15, 30, 30)
-    beam: tuple[int, ...] = (12, 6, 4, 2, 1)
+    beam: tuple[int, ...] = (12, 6, 4, 1, 1)
     codebook_size: int = 1000
     codebook_level: int = 1
     codebook_turns: int = 36
@@ -936,7 +936,7 @@ class CoarseToFineEstimator:
         stops after ``lm_patience`` steps in a row that improve Eq. 1 by less than ``rel_tol``; one that
         leaves the trust region of ``lin`` is linearised again (:meth:`_relinearize`) and its model rebuilt.
         """
-        from c2f_pose_ros.models.warp import crop_grid, ray_rotation, sample_crops
+        from c2f_pose_ros.models.warp import _pixel_rays, crop_maps, grid_at_rays, ray_rotation, sample_crops
 
         cfg = self.cfg
         px = self.dcfg.levels_px[lv]
@@ -955,7 +955,7 @@ class CoarseToFineEstimator:
         def model(R_allo, s_, idx):
             """Eq. 1 (b,), g = J^T r (b, 6) and J^T J (b, 6, 6) at hypotheses ``idx``'s poses ``(R_allo, s_)``."""
             n = len(idx)
-            sub = lin.select(idx)
+            sub = lin if n == len(lin.logits) else lin.select(idx)
             R3 = torch.cat([R_allo, turns[0] @ R_allo, turns[1] @ R_allo])  # the two turns across the ray
             turn, b = sub.offset(R3, torch.arange(n).repeat(3))
             P = torch.softmax(sub.logits[None] + torch.einsum("nbk,bkchw->nbchw", b.view(3, n, 2), sub.jacobian), dim=2)  # (3, n, C, S, S)
@@ -967,16 +967,17 @@ class CoarseToFineEstimator:
             window, tgt = self._window(torch.cat([t0, t3]), lv, target)
             _, cam_w = self.G.source(lv, window)
             # Where each pixel samples the crop: at the pose, turned about the ray, and moved by each of s's steps.
-            grid = crop_grid(torch.cat([t0, t0, t3]), cam_w, S, self.dcfg.diameter_m, self.dcfg.fill,
-                             torch.cat([turn[:n], turn[:n] + h[2], turn[:n].repeat(3)])).unflatten(0, (5, n))
-            p0 = sample_crops(P[0], grid[0]).float()  # (n, C, h, w): G at the pose
+            maps = crop_maps(torch.cat([t0, t0, t3]), S, self.dcfg.diameter_m, self.dcfg.fill,
+                             torch.cat([turn[:n], turn[:n] + h[2], turn[:n].repeat(3)]))
+            rays = _pixel_rays(cam_w, t0.device)
+            p0 = sample_crops(P[0], grid_at_rays(maps[:n], rays)).float()  # (n, C, h, w): G at the pose
             valid = (tgt[None, 0] < 0.5) | (p0[:, 1:].amax(dim=1) > p0[:, 0])
             n_valid = valid.sum(dim=(1, 2)).clamp_min(1)
             loss = (((p0 - tgt[None]) ** 2).sum(dim=1) * valid).sum(dim=(1, 2)) / n_valid
             # The six nearby images at the valid pixels only (those of any hypothesis): the turned crops where the
             # pose samples, the pose's crop where the moved poses sample.
             pix = torch.nonzero(valid.any(dim=0).flatten()).squeeze(1)
-            g_pix = grid.flatten(2, 3)[:, :, pix]  # (5, n, V, 2)
+            g_pix = grid_at_rays(maps, rays.flatten(0, 1)[pix]).unflatten(0, (5, n))  # (5, n, V, 2)
             across = sample_crops(P[1:].flatten(0, 1), g_pix[0].repeat(2, 1, 1)[:, None])[:, :, 0].unflatten(0, (2, n))  # (2, n, C, V)
             moved = sample_crops(P[0], g_pix[1:].transpose(0, 1)).permute(2, 0, 1, 3)  # (4, n, C, V)
             w = valid.flatten(1)[:, pix] / n_valid.sqrt()[:, None]  # (n, V)
@@ -1127,7 +1128,7 @@ class CoarseToFineEstimator:
         order = torch.argsort(loss).tolist()
         b = order[0]
         T = make_transform(quat_to_matrix(q[b].double()).numpy(), t[b].double().numpy())
-        labels = pred[b].argmax(0).numpy()
+        labels = pred[b].max(0).indices.numpy()  # (argmax over a leading dim is 8x slower here)
         sil, face = _ious(labels, target.labels[y0:y1, x0:x1], self.num_classes)
         confidence = pose_confidence(labels, target.labels[y0:y1, x0:x1], self.num_classes)
         runner, runner_loss = None, None

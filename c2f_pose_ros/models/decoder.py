@@ -122,7 +122,7 @@ def _majority(lab, num_classes: int, out_hw: tuple[int, int]):
 
     oh = torch.from_numpy(one_hot(lab, num_classes))
     pooled = F.adaptive_avg_pool2d(oh.reshape(-1, *oh.shape[-3:]), out_hw)
-    return pooled.argmax(-3).reshape(*oh.shape[:-3], *out_hw).numpy().astype(lab.dtype)
+    return pooled.max(-3).indices.reshape(*oh.shape[:-3], *out_hw).numpy().astype(lab.dtype)
 
 
 def _he_init(module: nn.Module) -> None:

@@ -209,7 +209,7 @@ class Segmenter:
         x = normalize(rgb_square)[None].contiguous(memory_format=torch.channels_last)
         with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.bf16):
             logits = self.net(x)
-        return logits.float().argmax(1)[0].numpy().astype(np.uint8)
+        return logits.float().max(1).indices[0].numpy().astype(np.uint8)
 
     def segment(self, rgb: np.ndarray, roi: tuple[int, int, int, int] | None = None, refine: bool = True) -> np.ndarray:
         """(H, W) uint8 surface labels of a camera image (H, W, 3) uint8 RGB.

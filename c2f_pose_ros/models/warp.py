@@ -90,10 +90,15 @@ def crop_grid(t: torch.Tensor, camera: PinholeCamera, crop_px: int, diameter_m: 
               turn_rad: torch.Tensor | None = None) -> torch.Tensor:
     """(B, H, W, 2) where each pixel of ``camera`` samples the crops of centres ``t`` (B, 3) metres
     (``grid_sample`` coordinates, ``align_corners=True``; :func:`warp_crops`, which samples them)."""
+    return grid_at_rays(crop_maps(t, crop_px, diameter_m, fill, turn_rad), _pixel_rays(camera, t.device))
+
+
+def crop_maps(t: torch.Tensor, crop_px: int, diameter_m: float, fill: float, turn_rad: torch.Tensor | None = None) -> torch.Tensor:
+    """(B, 3, 3): per crop, the map from a pixel's ray to its homogeneous ``grid_sample`` coordinates (see
+    :func:`grid_at_rays`) for the centres ``t`` (B, 3) metres, turned by ``turn_rad`` (B,) about the ray."""
     tt = t.to(torch.float32)
-    # One 3x3 map per crop from a pixel's ray to the crop's grid_sample coordinates (align_corners=True, the
-    # crop centre at 0): turned into the virtual camera (R_ray^T), turned back by the turn about its axis,
-    # scaled by its focal length over the crop's half side; then divided by its z. The whole warp is a few
+    # Turned into the virtual camera (R_ray^T), turned back by the turn about its axis, scaled by its focal
+    # length over the crop's half side (align_corners=True, the crop centre at 0). The whole warp is a few
     # tensor operations (it runs, and is back-propagated through, in every estimator iteration).
     H = ray_rotation(tt).transpose(-1, -2)  # (B, 3, 3)
     if turn_rad is not None:  # sample the unturned crop at Rz(-turn) of each point
@@ -101,8 +106,13 @@ def crop_grid(t: torch.Tensor, camera: PinholeCamera, crop_px: int, diameter_m: 
         top = torch.stack([c[:, None] * H[:, 0] + s[:, None] * H[:, 1], c[:, None] * H[:, 1] - s[:, None] * H[:, 0]], dim=1)
         H = torch.cat([top, H[:, 2:]], dim=1)
     g = 2.0 * crop_focal_px(tt.norm(dim=-1), crop_px, diameter_m, fill) / (crop_px - 1)  # (B,)
-    H = H * torch.stack([g, g, torch.ones_like(g)], dim=-1)[:, :, None]
-    p = torch.einsum("bij,hwj->bhwi", H, _pixel_rays(camera, t.device))  # (B, H, W, 3)
+    return H * torch.stack([g, g, torch.ones_like(g)], dim=-1)[:, :, None]
+
+
+def grid_at_rays(maps: torch.Tensor, rays: torch.Tensor) -> torch.Tensor:
+    """(B, ..., 2) ``grid_sample`` coordinates of the rays (..., 3) (e.g. ``K^-1 (u, v, 1)`` of pixels) under the
+    crop maps (B, 3, 3) of :func:`crop_maps`."""
+    p = torch.einsum("bij,...j->b...i", maps, rays)
     return p[..., :2] / p[..., 2:].clamp_min(1e-6)
 
 
