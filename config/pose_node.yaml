@@ -27,7 +27,7 @@ pose_node:
     estimator.linear_trust_px: [1.5, 1.5, 1.5, 3.0, 3.0]
     estimator.track_trust_px: 1.5
     estimator.finer_crop_below_px: 40
-    estimator.coarser_crop_from_px: 0
+    estimator.coarser_crop_from_px: 320
     estimator.lm_levels: [1, 2, 3, 4]
     estimator.exact_fallback_below: 0.5
     estimator.bf16: true

@@ -203,16 +203,19 @@ class EstimatorConfig:
             0.58 -> 2.69 / 1.58 / 0.75 deg), and the own crop at 40 px alone (80 px finer) did the
             same to it.
         coarser_crop_from_px: with a learned crop decoder, the levels of this size and up warp the next
-            coarser crop, sampled at twice its pixel size by the exact warp (0, the default: their own
-            crops; the paper preset keeps its own crops too). At 320 the last level warps the 160 px
-            level's crop (96 px for the sandwich instead of 192), starts from the 160 px level's
-            linearisation and runs half the network per pass: session 14, 12 ground-truth frames each,
-            paired, both cores: sandwich median 0.69 -> 0.62 s (mean 0.86 -> 0.64 s), lunchbox 1.59 ->
-            1.33 s, errors within single-frame noise; but on the report's 25 sandwich frames one ended
-            180 deg flipped at confidence 0.97 (frame 12, 5.3 deg without it; the flip's loss is above
-            the truth's, so the searches' paths, not the image, decided), hence off. At 160 as well the
-            lunchbox took 1.19 s, and tracking, which ends at 160 px, lost depth (sandwich tz 1.66 ->
-            3.81 mm).
+            coarser crop, sampled at twice its pixel size by the exact warp (0: their own crops; the paper
+            preset keeps its own crops). 320 (ours, since session 15): the last level warps the 160 px level's
+            crop (96 px for the sandwich instead of 192), starts from the 160 px level's linearisation and
+            runs half the network per pass (its linearisation and the result's scoring). With Levenberg-
+            Marquardt (``lm_levels``), 16-25 ground-truth frames per product, paired, one thread each of two
+            runs sharing the cores: median sandwich 0.93 -> 0.79 s (25 frames), lunchbox 0.79 -> 0.62, rice
+            ball 0.32 -> 0.27, cup soup 0.41 -> 0.36; mean rotation errors sandwich 0.63 / 0.66 / 0.37 ->
+            0.75 / 0.59 / 0.37 deg, lunchbox 0.45 / 0.49 / 0.38 -> 0.45 / 0.74 / 0.44 (one frame 0.4 -> 5.2
+            deg), rice ball 0.37 / 1.15 / 0.37 -> 0.29 / 0.87 / 0.36, cup soup equal; tz sandwich 1.63 ->
+            1.62 mm, lunchbox 1.54 -> 1.31, rice ball 2.71 -> 2.92, cup soup 1.61 -> 2.16; no failures. With
+            Adam (session 14) one of the 25 sandwich frames had ended 180 deg flipped with it (frame 12; 5.7
+            deg now). At 160 as well the lunchbox took 1.19 s instead of 1.33 (Adam), and tracking, which
+            ends at 160 px, lost depth (sandwich tz 1.66 -> 3.81 mm).
         lm_levels: levels (indices) where, with the linearised decoder, the hypotheses are optimised by
             Levenberg-Marquardt (:meth:`CoarseToFineEstimator._levenberg_marquardt`: Gauss-Newton steps on Eq. 1's
             squares, damped, boosted while they stay well inside the trust region) instead of Adam's steps; a
@@ -276,7 +279,7 @@ class EstimatorConfig:
     linear_trust_px: tuple[float, ...] = (1.5, 1.5, 1.5, 3.0, 3.0)
     track_trust_px: float = 1.5
     finer_crop_below_px: int = 40
-    coarser_crop_from_px: int = 0
+    coarser_crop_from_px: int = 320
     lm_levels: tuple[int, ...] = (1, 2, 3, 4)
     lm_patience: int = 2
     lm_boost_max: float = 8.0

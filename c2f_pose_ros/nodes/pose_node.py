@@ -99,7 +99,7 @@ ESTIMATOR_SPECS = {
     "finer_crop_below_px": ParamSpec("With a learned decoder, levels below this size warp the next finer crop (the decoder's most "
                                      "faithful image: 160), the others their own (cheaper).", (0, 640), read_only=True),
     "coarser_crop_from_px": ParamSpec("With a learned decoder, levels of this size and up warp the next coarser crop, sharing its "
-                                      "linearisation (cheaper; 0, the default: their own crops).", (0, 640), read_only=True),
+                                      "linearisation (320, the default: the last level from the 160 px crop, 1.1-1.3x faster; 0: their own crops).", (0, 640), read_only=True),
     "exact_fallback_below": ParamSpec("A linearised estimate whose confidence stays below this is searched again with the network in "
                                       "every iteration (0: never; costs a corrupted or poor mask up to 2x the time).", (0.0, 1.0), read_only=True),
     "min_mask_px": ParamSpec("Fewer mask pixels in the 320 px view: no estimate.", (1, 100000), read_only=True),
