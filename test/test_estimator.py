@@ -129,7 +129,7 @@ def test_levenberg_marquardt_converges_from_a_nearby_pose_in_fewer_iterations_th
     t = torch.cat([s[:, :2] * z, z], dim=1)
     window, tgt = est._window(t, 4, targets[4])
     with torch.no_grad():
-        direct = eq1_loss(decoder.forward_linearized(lin, q, t, 4, window), tgt)
+        direct = eq1_loss(est.G.forward_linearized(lin, q, t, 4, window), tgt)
     torch.testing.assert_close(loss, direct, rtol=1e-4, atol=1e-6)
 
 

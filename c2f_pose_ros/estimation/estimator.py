@@ -135,7 +135,12 @@ class EstimatorConfig:
             160 px on 16 sandwich frames, the turns of right poses score 8-47x the result's loss but
             for one frame at 2.5x, the turn of the flipped pose 1.0x. The same 25 sandwich frames:
             exact generator failures 1 -> 0; learned decoder the same errors; median +6% for both.
-        flip_check_level: the level (index) the flip check scores at.
+        flip_check_level: the level (index) the flip check scores at, and its close turns are searched from.
+            80 px (session 15): the 180 deg turns of the results of 25 sandwich, 16 lunchbox and 16 rice ball
+            ground-truth frames scored under 3x the result's loss at 80 px exactly where they did at 160 px
+            (two sandwich frames, 1.1-1.4x at both; every other turn 9-150x at 160 px, 5.7-111x at 80 px; at
+            40 px one more sandwich frame came under, 2.8x); paired against 160 px, the same estimates of all
+            57 frames and the cup soup's 16, median 4-15% faster (half the network per check).
         moment_match: before each level after the first, every hypothesis's depth and image position
             are corrected in closed form so that G's silhouette has the mask's area (area ~ 1 / z^2)
             and centroid; kept where Eq. 1 improves (ours). The fine levels' small translation steps
@@ -270,7 +275,7 @@ class EstimatorConfig:
     retries: int = 1
     flip_retry: bool = True
     flip_check_ratio: float = 3.0
-    flip_check_level: int = 3
+    flip_check_level: int = 2
     moment_match: bool = True
     runner_up_ratio: float = 1.5
     track_levels: tuple[int, ...] = (3,)
