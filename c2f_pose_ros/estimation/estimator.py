@@ -45,7 +45,7 @@ from c2f_pose_ros.core.metrics import class_ious
 from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.models.decoder import FINER_CROP_BELOW_PX, CropLinearization, PoseDecoder, downsample_labels
 from c2f_pose_ros.models.precision import use_bf16
-from c2f_pose_ros.models.warp import allocentric
+from c2f_pose_ros.models.warp import allocentric, crop_maps, crop_view, grid_at_rays, ray_grid, ray_rotation, sample_crops
 from c2f_pose_ros.rendering.raycast import one_hot
 
 # The 320 px target's blur with a learned decoder (``EstimatorConfig.target_blur_px`` < 0): sigma from
@@ -583,8 +583,6 @@ class CoarseToFineEstimator:
         the exact rice ball and cost the exact sandwich two failures: off by default).
         ``skip``: leave out the first ``skip`` distinct ones (a retry explores the next best).
         """
-        from c2f_pose_ros.models.warp import crop_view, ray_rotation
-
         cb = self._codebook
         top = len(self.dcfg.levels_px) - 1
         image = torch.from_numpy(one_hot(target320, self.num_classes))
@@ -944,8 +942,6 @@ class CoarseToFineEstimator:
         stops after ``lm_patience`` steps in a row that improve Eq. 1 by less than ``rel_tol``; one that
         leaves the trust region of ``lin`` is linearised again (:meth:`_relinearize`) and its model rebuilt.
         """
-        from c2f_pose_ros.models.warp import _pixel_rays, crop_maps, grid_at_rays, ray_rotation, sample_crops
-
         cfg = self.cfg
         px = self.dcfg.levels_px[lv]
         S = lin.logits.shape[-1]
@@ -977,7 +973,7 @@ class CoarseToFineEstimator:
             # Where each pixel samples the crop: at the pose, turned about the ray, and moved by each of s's steps.
             maps = crop_maps(torch.cat([t0, t0, t3]), S, self.dcfg.diameter_m, self.dcfg.fill,
                              torch.cat([turn[:n], turn[:n] + h[2], turn[:n].repeat(3)]))
-            rays = _pixel_rays(cam_w, t0.device)
+            rays = ray_grid(cam_w, t0.device)
             p0 = sample_crops(P[0], grid_at_rays(maps[:n], rays)).float()  # (n, C, h, w): G at the pose
             valid = (tgt[None, 0] < 0.5) | (p0[:, 1:].amax(dim=1) > p0[:, 0])
             n_valid = valid.sum(dim=(1, 2)).clamp_min(1)

@@ -90,7 +90,7 @@ def crop_grid(t: torch.Tensor, camera: PinholeCamera, crop_px: int, diameter_m: 
               turn_rad: torch.Tensor | None = None) -> torch.Tensor:
     """(B, H, W, 2) where each pixel of ``camera`` samples the crops of centres ``t`` (B, 3) metres
     (``grid_sample`` coordinates, ``align_corners=True``; :func:`warp_crops`, which samples them)."""
-    return grid_at_rays(crop_maps(t, crop_px, diameter_m, fill, turn_rad), _pixel_rays(camera, t.device))
+    return grid_at_rays(crop_maps(t, crop_px, diameter_m, fill, turn_rad), ray_grid(camera, t.device))
 
 
 def crop_maps(t: torch.Tensor, crop_px: int, diameter_m: float, fill: float, turn_rad: torch.Tensor | None = None) -> torch.Tensor:
@@ -124,7 +124,7 @@ def sample_crops(crops: torch.Tensor, grid: torch.Tensor) -> torch.Tensor:
     return torch.cat([bg, fg], dim=1).to(crops.dtype)
 
 
-def _pixel_rays(camera: PinholeCamera, device) -> torch.Tensor:
+def ray_grid(camera: PinholeCamera, device) -> torch.Tensor:
     """(H, W, 3) float32 rays ``K^-1 (u, v, 1)`` of every pixel of ``camera``."""
     v, u = torch.meshgrid(torch.arange(camera.height, dtype=torch.float32, device=device),
                           torch.arange(camera.width, dtype=torch.float32, device=device), indexing="ij")
