@@ -416,6 +416,12 @@ def eq1_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     return (err * valid).sum(dim=(1, 2)) / valid.sum(dim=(1, 2)).clamp_min(1)
 
 
+def _centres(s: torch.Tensor) -> torch.Tensor:
+    """(B, 3) object centres in the camera frame, metres, from the search's parameters ``s`` (B, 3) = (x/z, y/z, log z)."""
+    z = torch.exp(s[:, 2:3])
+    return torch.cat([s[:, :2] * z, z], dim=1)
+
+
 def outline_roughness_px(labels: np.ndarray) -> float:
     """How far, in pixels on average, the outline of ``labels``' (H, W) foreground strays from its smoothed
     self: the pixels where the silhouette and its Gaussian-smoothed (sigma 2 px) version disagree, per
@@ -875,8 +881,7 @@ class CoarseToFineEstimator:
                 # (once more, for the loss at the pose their last step left them at); the others
                 # keep their pose and loss.
                 idx = torch.nonzero(render).squeeze(1)
-                z = torch.exp(s[idx, 2:3])
-                t = torch.cat([s[idx, :2] * z, z], dim=1)
+                t = _centres(s[idx])
                 window, tgt = self._window(t, lv, targets[lv])
                 if lin is not None:
                     pred = self.G.forward_linearized(lin if len(idx) == len(q) else lin.select(idx), q[idx], t, lv, window)
@@ -952,10 +957,6 @@ class CoarseToFineEstimator:
         turns = torch.tensor(np.stack([rotvec_to_matrix(np.eye(3)[i] * float(h[i])) for i in range(2)]), dtype=torch.float32)
         B = len(q)
 
-        def centre(s_):
-            z = torch.exp(s_[:, 2:3])
-            return torch.cat([s_[:, :2] * z, z], dim=1)
-
         def model(R_allo, s_, idx):
             """Eq. 1 (b,), g = J^T r (b, 6) and J^T J (b, 6, 6) at hypotheses ``idx``'s poses ``(R_allo, s_)``."""
             n = len(idx)
@@ -963,11 +964,11 @@ class CoarseToFineEstimator:
             R3 = torch.cat([R_allo, turns[0] @ R_allo, turns[1] @ R_allo])  # the two turns across the ray
             turn, b = sub.offset(R3, torch.arange(n).repeat(3))
             P = torch.softmax(sub.logits[None] + torch.einsum("nbk,bkchw->nbchw", b.view(3, n, 2), sub.jacobian), dim=2)  # (3, n, C, S, S)
-            t0 = centre(s_)
+            t0 = _centres(s_)
             s3 = s_.repeat(3, 1)
             for j in range(3):
                 s3[j * n : (j + 1) * n, j] += h[3 + j]
-            t3 = centre(s3)
+            t3 = _centres(s3)
             window, tgt = self._window(torch.cat([t0, t3]), lv, target)
             _, cam_w = self.G.source(lv, window)
             # Where each pixel samples the crop: at the pose, turned about the ray, and moved by each of s's steps.
@@ -990,7 +991,7 @@ class CoarseToFineEstimator:
             J = ((torch.cat([across, moved]).float() - base[None]) * w[None, :, None]).flatten(2) / h[:, None, None]  # (6, n, C V)
             return loss, torch.einsum("knp,np->nk", J, r), torch.einsum("knp,lnp->nkl", J, J)
 
-        t = centre(s)
+        t = _centres(s)
         R = allocentric(quat_to_matrix(q.float()), t.float())
         everyone = torch.arange(B)
         loss, g, H = model(R, s, everyone)
@@ -1023,17 +1024,17 @@ class CoarseToFineEstimator:
             n_it += 1
             if len(keep):  # those that left the trust region: linearised again, their model rebuilt
                 old = lin
-                lin = self._relinearize(lin, matrix_to_quat(ray_rotation(centre(s)) @ R).float(), s, lv, keep, step)
+                lin = self._relinearize(lin, matrix_to_quat(ray_rotation(_centres(s)) @ R).float(), s, lv, keep, step)
                 moved = keep[(lin.R_allo[keep] != old.R_allo[keep]).flatten(1).any(dim=1)]
                 if len(moved):
                     loss[moved], g[moved], H[moved] = model(R[moved], s[moved], moved)
             bi = int(torch.argmin(loss))
-            t_b = centre(s[bi : bi + 1])[0]
+            t_b = _centres(s[bi : bi + 1])[0]
             history.append((px, it, float(loss[bi])))
             poses.append((px, it, matrix_to_quat(ray_rotation(t_b[None]) @ R[bi : bi + 1])[0].numpy().copy(), t_b.numpy().astype(np.float32)))
             if not active.any():
                 break
-        q = matrix_to_quat(ray_rotation(centre(s)) @ R).float()
+        q = matrix_to_quat(ray_rotation(_centres(s)) @ R).float()
         return q, s, loss, lin, n_it
 
     @torch.no_grad()
@@ -1047,8 +1048,7 @@ class CoarseToFineEstimator:
         at mid range, and the distance changes only the perspective inside a crop (the warp does the
         scale)."""
         step = self._lin_step_rad[lv] if step is None else step
-        z = torch.exp(s[:, 2:3])
-        t = torch.cat([s[:, :2] * z, z], dim=1)
+        t = _centres(s)
         cb = self._codebook
         if cb is not None and cb.lin is not None and step == cb.lin_step_rad and self.G.source_level(lv) == cb.lin.level:
             view = allocentric(quat_to_matrix(q.float()), t.float())[:, 2]  # the viewing ray in the object frame
@@ -1062,8 +1062,7 @@ class CoarseToFineEstimator:
         """``lin`` with the hypotheses among ``idx`` that have left its trust region linearised again at their poses."""
         if len(idx) == 0:
             return lin
-        z = torch.exp(s[idx, 2:3])
-        t = torch.cat([s[idx, :2] * z, z], dim=1)
+        t = _centres(s[idx])
         turn, b = lin.offset(allocentric(quat_to_matrix(q[idx]), t), idx)
         far = (b.norm(dim=-1) > step) | ((t.norm(dim=-1) - lin.distance_m[idx]).abs() > self.cfg.linear_trust_m)
         far = idx[far | (turn.abs() > max(np.radians(self.cfg.linear_trust_turn_deg), step))]
@@ -1078,8 +1077,7 @@ class CoarseToFineEstimator:
 
         def render(s_):
             """Eq. 1 (B,), G's image in its window, the target there and the window's corner."""
-            z = torch.exp(s_[:, 2:3])
-            t = torch.cat([s_[:, :2] * z, z], dim=1)
+            t = _centres(s_)
             (x0, y0, x1, y1), tgt = self._window(t, lv, target)
             if lin is not None:
                 pred = self.G.forward_linearized(lin, q, t, lv, (x0, y0, x1, y1))
@@ -1119,8 +1117,7 @@ class CoarseToFineEstimator:
 
     def _finish(self, q, s, lv, targets, history, poses, done_iters, lin=None) -> EstimateResult:
         with torch.no_grad():
-            z = torch.exp(s[:, 2:3])
-            t = torch.cat([s[:, :2] * z, z], dim=1)
+            t = _centres(s)
         return self._result(q, t, lv, targets[lv], history, poses, done_iters, lin)
 
     @torch.no_grad()
