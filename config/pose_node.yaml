@@ -29,5 +29,6 @@ pose_node:
     estimator.finer_crop_below_px: 40
     estimator.coarser_crop_from_px: 320
     estimator.lm_levels: [1, 2, 3, 4]
+    estimator.track_chords: true
     estimator.exact_fallback_below: 0.5
     estimator.bf16: true

@@ -153,14 +153,49 @@ def test_tracking_on_the_linearised_decoder_runs_no_network_while_the_pose_stays
     monkeypatch.setattr(decoder.net, "forward", lambda *a, **k: calls.append(1) or forward(*a, **k))
     second = est.estimate(mask, native_camera, track=True)
     assert calls == [] and not second.failed
-    q = torch.tensor(matrix_to_quat(second.T_cam_obj[:3, :3])[None], dtype=torch.float32)
-    t = torch.tensor(second.T_cam_obj[None, :3, 3], dtype=torch.float32)
     lv = est.cfg.track_levels[-1]
-    truth = est._result(q, t, lv, est._targets(est.prepare_target(mask, native_camera))[lv], [], [], {})
-    assert abs(second.loss - truth.loss) < 0.05 * truth.loss + 1e-4, (second.loss, truth.loss)
+
+    def network_loss(res):
+        q = torch.tensor(matrix_to_quat(res.T_cam_obj[:3, :3])[None], dtype=torch.float32)
+        t = torch.tensor(res.T_cam_obj[None, :3, 3], dtype=torch.float32)
+        return est._result(q, t, lv, est._targets(est.prepare_target(mask, native_camera))[lv], [], [], {}).loss
+
+    # Scored on its linearisation: G's loss at its pose to first order; the chords' slopes, taken up to two trust
+    # steps away, leave it further off (measured 10% here) than fresh slopes do (under 5%).
+    truth = network_loss(second)
+    assert abs(second.loss - truth) < 0.15 * truth + 1e-4, (second.loss, truth)
+    fresh = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0, track_chords=False))
+    fresh.estimate(mask, native_camera, init=start)
+    again = fresh.estimate(mask, native_camera, track=True)
+    truth = network_loss(again)
+    assert abs(again.loss - truth) < 0.05 * truth + 1e-4, (again.loss, truth)
+    calls.clear()
     est.reset_tracking()
     est.estimate(mask, native_camera, init=second.T_cam_obj)
     assert calls, "after reset_tracking the update linearises afresh"
+
+
+def test_a_tracking_update_that_leaves_its_trust_region_moves_by_chords(decoder, scene, native_camera, monkeypatch):
+    """Past its trust region a tracking update takes the logits at its new point from one network pose per hypothesis
+    and keeps the slopes (a chord), where a fresh linearisation takes three; both follow the product."""
+    p, T = scene
+    renderer = LabelRenderer(p)
+    moved = make_transform(rotation_about([0.2, 1.0, 0.0], np.radians(4.0)) @ T[:3, :3], T[:3, 3] + [0.002, 0.001, -0.003])
+    batches, errors = {}, {}
+    forward = decoder.net.forward
+    for chords in (True, False):
+        est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0, track_chords=chords))
+        est.estimate(renderer.render_labels(T, native_camera), native_camera, init=T)
+        batches[chords] = []
+        monkeypatch.setattr(decoder.net, "forward", lambda R, *a, _calls=batches[chords], **k: _calls.append(len(R)) or forward(R, *a, **k))
+        res = est.estimate(renderer.render_labels(moved, native_camera), native_camera, track=True)
+        monkeypatch.setattr(decoder.net, "forward", forward)
+        errors[chords] = rotation_error_deg(res.T_cam_obj, moved)
+        assert not res.failed
+    # One update from 4 deg away lands within the decoder's own accuracy (0.5-1 deg), the chords' as near as fresh slopes'.
+    assert errors[False] < 1.5 and errors[True] < errors[False] + 0.5, errors
+    assert batches[True] and set(batches[True]) == {1}, batches
+    assert batches[False] and set(batches[False]) == {3}, batches
 
 
 def test_empty_mask_fails_cleanly(decoder, native_camera):

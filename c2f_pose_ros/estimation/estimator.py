@@ -28,6 +28,7 @@ from typing import NamedTuple
 import cv2
 import numpy as np
 import torch
+import torch.nn.functional as F
 
 from c2f_pose_ros.core.camera import PinholeCamera, square_view_image
 from c2f_pose_ros.core.geometry import (
@@ -43,7 +44,7 @@ from c2f_pose_ros.core.geometry import (
 )
 from c2f_pose_ros.core.metrics import class_ious
 from c2f_pose_ros.core.sampling import PickingArea
-from c2f_pose_ros.models.decoder import FINER_CROP_BELOW_PX, CropLinearization, PoseDecoder, downsample_labels
+from c2f_pose_ros.models.decoder import FINER_CROP_BELOW_PX, CropLinearization, PoseDecoder, downsample_labels, rotation_offset
 from c2f_pose_ros.models.precision import use_bf16
 from c2f_pose_ros.models.warp import allocentric, crop_maps, crop_view, grid_at_rays, ray_grid, ray_rotation, sample_crops
 from c2f_pose_ros.rendering.raycast import one_hot
@@ -54,6 +55,10 @@ from c2f_pose_ros.rendering.raycast import one_hot
 # 0.14-0.54 (25 frames per product); docs/eval/blur/report.md has the paired runs behind both ends.
 LEARNED_BLUR_PX = (1.0, 2.0)
 BLUR_ROUGHNESS_PX = (0.15, 0.35)
+
+# A tracking update's chord (``EstimatorConfig.track_chords``) keeps a hypothesis's slopes while the point they were
+# taken at is within this many trust steps of the new one; beyond, it is linearised afresh.
+CHORD_REACH_STEPS = 2.0
 
 # The paper's Table I (update rates) and Table II (thresholds), per level 20/40/80/160/320.
 PAPER_ETA_Q = ((0.01, 0.01), (0.01, 0.01), (0.03, 0.005), (0.03, 0.005), (0.03, 0.005))  # (loss >= 0.2, < 0.2)
@@ -237,6 +242,19 @@ class EstimatorConfig:
             by less than ``rel_tol`` (or are rejected).
         lm_boost_max: the most a Levenberg-Marquardt step is lengthened (doubling after each kept step in the
             inner half of the trust region; 1: plain Gauss-Newton steps).
+        lm_predicted_stop: a hypothesis also stops, without paying for the trial, once the decrease its Gauss-Newton
+            model predicts for the damped step, ``|r|^2 - |r + J d|^2``, is under ``rel_tol`` of Eq. 1 (session 16, paired
+            on 16 ground-truth frames, both cores: sandwich median 0.48 -> 0.47 s, lunchbox 0.48 -> 0.43 s, errors equal
+            within single-frame noise; lunchbox tracking 119 -> 98 ms, rotation error 0.82 -> 0.77 deg).
+        track_chords: a tracking update (or an ``init=`` estimate) whose hypothesis leaves its trust region across the ray
+            or in depth takes a chord: the crop's logits at its pose without its turn about the ray (one network pose
+            where a linearisation takes three), the slopes kept while the point they were taken at is within
+            ``CHORD_REACH_STEPS`` trust steps (beyond, or turned about the ray past ``linear_trust_turn_deg``, it is
+            linearised afresh). Session 16, the paired tracking run (``docs/eval/speed/s16``), both cores: lunchbox
+            median 144 -> 73 ms and 186 -> 114 ms (two hours), rotation error 0.77 -> 0.74 and 0.77 -> 0.89 deg, sandwich
+            60 -> 61 ms (its crop is smaller and relinearises less). Scored on its linearisation, the update's loss
+            is further off G's at its pose than with fresh slopes (10% against 5% in the tracking test). The full
+            searches keep fresh linearisations: chords there were no faster and lost a sandwich frame 0.7 -> 2.0 deg.
         linear_trust_m: see ``linear_trust_px``.
         linear_trust_turn_deg: see ``linear_trust_px``.
         exact_fallback_below: a result of the linearised search whose confidence is still below this
@@ -288,6 +306,8 @@ class EstimatorConfig:
     lm_levels: tuple[int, ...] = (1, 2, 3, 4)
     lm_patience: int = 2
     lm_boost_max: float = 8.0
+    lm_predicted_stop: bool = True
+    track_chords: bool = True
     linear_trust_m: float = 0.03
     linear_trust_turn_deg: float = 10.0
     exact_fallback_below: float = 0.5
@@ -568,7 +588,7 @@ class CoarseToFineEstimator:
             n = (P**2).sum(dim=1) + 1.0
             tables.append(torch.cat([m.flatten(1) for m in (n, A * n, A * P[:, 0], P[:, 1:])], dim=1).half())
             fg.append(A.flatten(1).half())
-        table = CropLinearization(cb_level, *(torch.cat(x) for x in zip(*(lin[1:] for lin in lins)))) if lins else None
+        table = CropLinearization(cb_level, *(torch.cat(x) for x in zip(*(lin[1:5] for lin in lins)))) if lins else None
         return _Codebook(R, torch.cat(tables), torch.cat(fg), self.dcfg.crop_px[cb_level], table, lin_step)
 
     @torch.inference_mode()
@@ -816,6 +836,7 @@ class CoarseToFineEstimator:
         network in every iteration even where the decoder can be linearised."""
         cfg = self.cfg
         linear = linear and self._linear
+        chords = warm is not None and cfg.track_chords  # a tracking update's relinearisations (track_chords)
         rng = np.random.default_rng(cfg.seed)
         if starts is not None:  # placed already: from the codebook's level up (20 px cannot tell the flips apart)
             q0, t0 = starts
@@ -854,7 +875,7 @@ class CoarseToFineEstimator:
                 # crop; or the last tracking update's) is kept where the pose is inside this level's trust region.
                 carried = self._track_lin if warm is not None and self._track_lin is not None else lin
                 if carried is not None and carried.level == self.G.source_level(lv) and len(carried.logits) == len(q):
-                    lin = self._relinearize(carried, q.detach(), s.detach(), lv, torch.arange(len(q)), step)
+                    lin = self._relinearize(carried, q.detach(), s.detach(), lv, torch.arange(len(q)), step, chords)
                 else:
                     lin = self._linearize(q.detach(), s.detach(), lv, step)
             else:
@@ -864,7 +885,7 @@ class CoarseToFineEstimator:
                 if lin is not None:  # a depth moved past the trust region
                     lin = self._relinearize(lin, q.detach(), s, lv, torch.arange(len(q)), step)
             if lin is not None and lv in cfg.lm_levels and self.G.source_level(lv) <= lv:  # (a finer crop is area-pooled: Adam)
-                q, s, loss, lin, n_it = self._levenberg_marquardt(q.detach(), s.detach(), lv, targets[lv], lin, step, iters[lv], history, poses)
+                q, s, loss, lin, n_it = self._levenberg_marquardt(q.detach(), s.detach(), lv, targets[lv], lin, step, iters[lv], history, poses, chords)
                 done_iters[self.dcfg.levels_px[lv]] = n_it
                 continue
             q = q.detach().requires_grad_(True)
@@ -907,7 +928,7 @@ class CoarseToFineEstimator:
                     render = active.clone()
                     active &= stall < cfg.patience
                     if lin is not None:
-                        lin = self._relinearize(lin, q.detach(), s.detach(), lv, torch.nonzero(render).squeeze(1), step)
+                        lin = self._relinearize(lin, q.detach(), s.detach(), lv, torch.nonzero(render).squeeze(1), step, chords)
                 b = int(torch.argmin(loss))
                 zb = float(np.exp(float(s_prev[b, 2])))
                 history.append((self.dcfg.levels_px[lv], it, float(loss[b])))
@@ -926,7 +947,7 @@ class CoarseToFineEstimator:
 
     @torch.no_grad()
     def _levenberg_marquardt(self, q: torch.Tensor, s: torch.Tensor, lv: int, target: Target, lin: CropLinearization, step: float,
-                             iters: int, history: list, poses: list) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, CropLinearization, int]:
+                             iters: int, history: list, poses: list, chords: bool = False) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, CropLinearization, int]:
         """Levenberg-Marquardt on Eq. 1 through G's linearisation ``lin`` at level ``lv``, for hypotheses ``q`` (B, 4),
         ``s`` (B, 3) = (x/z, y/z, log z); returns ``(q, s, loss (B,), lin, iterations)``.
 
@@ -963,7 +984,11 @@ class CoarseToFineEstimator:
             sub = lin if n == len(lin.logits) else lin.select(idx)
             R3 = torch.cat([R_allo, turns[0] @ R_allo, turns[1] @ R_allo])  # the two turns across the ray
             turn, b = sub.offset(R3, torch.arange(n).repeat(3))
-            P = torch.softmax(sub.logits[None] + torch.einsum("nbk,bkchw->nbchw", b.view(3, n, 2), sub.jacobian), dim=2)  # (3, n, C, S, S)
+            b = b.view(3, n, 2)
+            P = torch.softmax(sub.logits + torch.einsum("nk,nkchw->nchw", b[0], sub.jacobian), dim=1)  # (n, C, S, S)
+            # The crop's derivatives in the two turns across the ray, through the softmax: dP = P (dl - sum_c P dl).
+            dlogits = torch.einsum("jnk,nkchw->njchw", (b[1:] - b[:1]) / h[:2, None, None], sub.jacobian)  # (n, 2, C, S, S)
+            dP = P[:, None] * (dlogits - (P[:, None] * dlogits).sum(dim=2, keepdim=True))
             t0 = _centres(s_)
             s3 = s_.repeat(3, 1)
             for j in range(3):
@@ -975,21 +1000,24 @@ class CoarseToFineEstimator:
             maps = crop_maps(torch.cat([t0, t0, t3]), S, self.dcfg.diameter_m, self.dcfg.fill,
                              torch.cat([turn[:n], turn[:n] + h[2], turn[:n].repeat(3)]))
             rays = ray_grid(cam_w, t0.device)
-            p0 = sample_crops(P[0], grid_at_rays(maps[:n], rays)).float()  # (n, C, h, w): G at the pose
+            p0 = sample_crops(P, grid_at_rays(maps[:n], rays))  # (n, C, h, w): G at the pose
             valid = (tgt[None, 0] < 0.5) | (p0[:, 1:].amax(dim=1) > p0[:, 0])
             n_valid = valid.sum(dim=(1, 2)).clamp_min(1)
             loss = (((p0 - tgt[None]) ** 2).sum(dim=1) * valid).sum(dim=(1, 2)) / n_valid
-            # The six nearby images at the valid pixels only (those of any hypothesis): the turned crops where the
-            # pose samples, the pose's crop where the moved poses sample.
+            # The six derivatives at the valid pixels only (those of any hypothesis): the crop's derivatives where the
+            # pose samples (the background's is minus the others' sum), and the crop where the four moved poses
+            # sample, by forward differences (G is bilinear in the crop's position).
             pix = torch.nonzero(valid.any(dim=0).flatten()).squeeze(1)
             g_pix = grid_at_rays(maps, rays.flatten(0, 1)[pix]).unflatten(0, (5, n))  # (5, n, V, 2)
-            across = sample_crops(P[1:].flatten(0, 1), g_pix[0].repeat(2, 1, 1)[:, None])[:, :, 0].unflatten(0, (2, n))  # (2, n, C, V)
-            moved = sample_crops(P[0], g_pix[1:].transpose(0, 1)).permute(2, 0, 1, 3)  # (4, n, C, V)
+            C = P.shape[1]
+            d_fg = F.grid_sample(dP[:, :, 1:].flatten(1, 2), g_pix[0][:, None], mode="bilinear", padding_mode="zeros", align_corners=True)
+            d_fg = d_fg[:, :, 0].unflatten(1, (2, C - 1))  # (n, 2, C - 1, V)
+            base = p0.flatten(2)[:, :, pix]  # (n, C, V)
+            moved = (sample_crops(P, g_pix[1:].transpose(0, 1)).transpose(1, 2) - base[:, None]) / h[2:, None, None]  # (n, 4, C, V)
             w = valid.flatten(1)[:, pix] / n_valid.sqrt()[:, None]  # (n, V)
-            base = p0.flatten(2)[:, :, pix]
+            J = (torch.cat([torch.cat([-d_fg.sum(dim=2, keepdim=True), d_fg], dim=2), moved], dim=1) * w[:, None, None]).flatten(2)  # (n, 6, C V)
             r = ((base - tgt.flatten(1)[None, :, pix]) * w[:, None]).flatten(1)  # (n, C V)
-            J = ((torch.cat([across, moved]).float() - base[None]) * w[None, :, None]).flatten(2) / h[:, None, None]  # (6, n, C V)
-            return loss, torch.einsum("knp,np->nk", J, r), torch.einsum("knp,lnp->nkl", J, J)
+            return loss, torch.bmm(J, r[:, :, None])[:, :, 0], torch.bmm(J, J.transpose(1, 2))
 
         t = _centres(s)
         R = allocentric(quat_to_matrix(q.float()), t.float())
@@ -1000,11 +1028,23 @@ class CoarseToFineEstimator:
         stall = torch.zeros(B, dtype=torch.long)
         active = torch.ones(B, dtype=torch.bool)
         n_it = 0
+        best_poses = []  # (R_allo (3, 3), s (3,)) of the best hypothesis after each iteration
         for it in range(iters):
             idx = torch.nonzero(active).squeeze(1)
             Hd = H[idx].double()
             A = Hd + (lam[idx, None, None].double() * torch.diag_embed(torch.diagonal(Hd, dim1=-2, dim2=-1))) + 1e-12 * torch.eye(6, dtype=torch.float64)
-            d = -torch.linalg.solve(A, g[idx].double()[..., None])[..., 0].float() * boost[idx, None]
+            d = -torch.linalg.solve(A, g[idx].double()[..., None])[..., 0]
+            if cfg.lm_predicted_stop:
+                # The model's own decrease for the damped step, |r|^2 - |r + J d|^2: too small to count, the
+                # hypothesis has converged on its model and stops without paying for the trial.
+                gain = -(2.0 * (g[idx].double() * d).sum(dim=1) + torch.einsum("bi,bij,bj->b", d, Hd, d))
+                done = gain < cfg.rel_tol * loss[idx].double()
+                if done.any():
+                    active[idx[done]] = False
+                    idx, d = idx[~done], d[~done]
+                    if len(idx) == 0:
+                        break
+            d = d.float() * boost[idx, None]
             # Into the trust region: the rotation and the scale at the product's radius, the centre's image shift.
             reach = torch.stack([d[:, :3].norm(dim=1) / step, d[:, 3:5].mul(torch.tensor([cam.fx, cam.fy])).norm(dim=1) / trust_px,
                                  d[:, 5].abs() / step], dim=1).amax(dim=1)
@@ -1024,16 +1064,20 @@ class CoarseToFineEstimator:
             n_it += 1
             if len(keep):  # those that left the trust region: linearised again, their model rebuilt
                 old = lin
-                lin = self._relinearize(lin, matrix_to_quat(ray_rotation(_centres(s)) @ R).float(), s, lv, keep, step)
+                lin = self._relinearize(lin, None, s, lv, keep, step, chords, R_allo=R)
                 moved = keep[(lin.R_allo[keep] != old.R_allo[keep]).flatten(1).any(dim=1)]
                 if len(moved):
                     loss[moved], g[moved], H[moved] = model(R[moved], s[moved], moved)
             bi = int(torch.argmin(loss))
-            t_b = _centres(s[bi : bi + 1])[0]
             history.append((px, it, float(loss[bi])))
-            poses.append((px, it, matrix_to_quat(ray_rotation(t_b[None]) @ R[bi : bi + 1])[0].numpy().copy(), t_b.numpy().astype(np.float32)))
+            best_poses.append((R[bi].clone(), s[bi].clone()))
             if not active.any():
                 break
+        if best_poses:  # the best hypothesis's pose at each iteration, converted once
+            R_b, s_b = (torch.stack(x) for x in zip(*best_poses))
+            t_b = _centres(s_b)
+            for (lv_px, it, _), q_b, t_i in zip(history[-len(best_poses):], matrix_to_quat(ray_rotation(t_b) @ R_b).numpy(), t_b.numpy().astype(np.float32)):
+                poses.append((lv_px, it, q_b, t_i))
         q = matrix_to_quat(ray_rotation(_centres(s)) @ R).float()
         return q, s, loss, lin, n_it
 
@@ -1058,15 +1102,39 @@ class CoarseToFineEstimator:
             return self.G.linearize(q, t, lv, step)
 
     @torch.no_grad()
-    def _relinearize(self, lin, q: torch.Tensor, s: torch.Tensor, lv: int, idx: torch.Tensor, step: float):
-        """``lin`` with the hypotheses among ``idx`` that have left its trust region linearised again at their poses."""
+    def _relinearize(self, lin, q: torch.Tensor | None, s: torch.Tensor, lv: int, idx: torch.Tensor, step: float, chords: bool = False,
+                     R_allo: torch.Tensor | None = None):
+        """``lin`` with the hypotheses among ``idx`` that have left its trust region linearised again at their poses
+        ``q`` (B, 4) (or their allocentric rotations ``R_allo`` (B, 3, 3)), ``s`` (B, 3); with ``chords``, those that
+        moved across the ray or in depth (not turned about it) by chords instead."""
         if len(idx) == 0:
             return lin
         t = _centres(s[idx])
-        turn, b = lin.offset(allocentric(quat_to_matrix(q[idx]), t), idx)
-        far = (b.norm(dim=-1) > step) | ((t.norm(dim=-1) - lin.distance_m[idx]).abs() > self.cfg.linear_trust_m)
-        far = idx[far | (turn.abs() > max(np.radians(self.cfg.linear_trust_turn_deg), step))]
-        return lin.updated(far, self._linearize(q[far], s[far], lv, step)) if len(far) else lin
+        R = allocentric(quat_to_matrix(q[idx]), t) if R_allo is None else R_allo[idx]
+        turn, b = lin.offset(R, idx)
+        moved = (b.norm(dim=-1) > step) | ((t.norm(dim=-1) - lin.distance_m[idx]).abs() > self.cfg.linear_trust_m)
+        turned = turn.abs() > max(np.radians(self.cfg.linear_trust_turn_deg), step)
+        cb = self._codebook
+        if chords and not (cb is not None and cb.lin is not None and lin.level == cb.lin.level):
+            # Chords: the logits at the pose without its turn about the ray, Rz(-turn) R (one network pose instead of
+            # three; the pose is then the point turned, exactly), the slopes kept from where they were taken while
+            # that is within CHORD_REACH_STEPS trust steps of the new point.
+            c, s_ = torch.cos(turn), torch.sin(turn)
+            o, z = torch.ones_like(c), torch.zeros_like(c)
+            R0 = torch.stack([c, s_, z, -s_, c, z, z, z, o], dim=1).view(-1, 3, 3) @ R
+            chord = moved & ~turned & (rotation_offset(R0, lin.slopes_at[idx])[1].norm(dim=-1) <= CHORD_REACH_STEPS * step)
+            if chord.any():
+                d0 = t[chord].norm(dim=-1)
+                with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
+                    logits = self.G.crop_logits(R0[chord], d0, lin.level)
+                ch = idx[chord]
+                lin = lin.updated(ch, CropLinearization(lin.level, R0[chord], d0, logits, lin.jacobian[ch], lin.slopes_at[ch]))
+            moved = moved & ~chord
+        far = moved | turned
+        if not far.any():
+            return lin
+        q_far = q[idx[far]] if q is not None else torch.as_tensor(matrix_to_quat(ray_rotation(t[far]) @ R[far]), dtype=torch.float32)
+        return lin.updated(idx[far], self._linearize(q_far, s[idx[far]], lv, step))
 
     @torch.no_grad()
     def _match_moments(self, q: torch.Tensor, s: torch.Tensor, lv: int, target: Target, lin=None) -> torch.Tensor:

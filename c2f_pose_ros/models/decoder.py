@@ -256,12 +256,16 @@ class CropLinearization(NamedTuple):
     when it has moved far. The slopes are secants over one step (:meth:`PoseDecoder.linearize`).
     Between re-linearisations only the softmax and the exact warp run.
 
+    A chord (the estimator's tracking updates) moves a point without a new slope: the logits are taken at the new
+    point, the slopes kept from ``slopes_R_allo``.
+
     Attributes:
         level: the crop level linearised (the source level of the image level it serves).
         R_allo: (B, 3, 3) allocentric rotations of the linearisation points.
         distance_m: (B,) their distances.
         logits: (B, C, S, S) the crops' logits there (exact).
         jacobian: (B, 2, C, S, S) d logits / d(b_x, b_y), per radian.
+        slopes_R_allo: (B, 3, 3) the allocentric rotations where ``jacobian`` was taken (None: ``R_allo``).
     """
 
     level: int
@@ -269,15 +273,24 @@ class CropLinearization(NamedTuple):
     distance_m: torch.Tensor
     logits: torch.Tensor
     jacobian: torch.Tensor
+    slopes_R_allo: torch.Tensor | None = None
+
+    @property
+    def slopes_at(self) -> torch.Tensor:
+        """(B, 3, 3) the allocentric rotations where the slopes were taken."""
+        return self.R_allo if self.slopes_R_allo is None else self.slopes_R_allo
+
+    def _tensors(self) -> tuple[torch.Tensor, ...]:
+        return self.R_allo, self.distance_m, self.logits, self.jacobian, self.slopes_at
 
     def select(self, idx: torch.Tensor) -> CropLinearization:
         """The hypotheses ``idx`` (a LongTensor) only."""
-        return CropLinearization(self.level, self.R_allo[idx], self.distance_m[idx], self.logits[idx], self.jacobian[idx])
+        return CropLinearization(self.level, *(x[idx] for x in self._tensors()))
 
     def updated(self, idx: torch.Tensor, new: CropLinearization) -> CropLinearization:
         """A copy with hypotheses ``idx`` replaced by ``new``'s (in that order)."""
-        out = [x.clone() for x in self[1:]]
-        for x, y in zip(out, new[1:]):
+        out = [x.clone() for x in self._tensors()]
+        for x, y in zip(out, new._tensors()):
             x[idx] = y
         return CropLinearization(self.level, *out)
 
@@ -285,14 +298,21 @@ class CropLinearization(NamedTuple):
         """``(turn, b)`` of the allocentric rotations ``R_allo`` (B, 3, 3) from the linearisation points (those
         of hypotheses ``idx`` only, if given): the (B,) turn about the viewing ray and the (B, 2)
         ``(b_x, b_y)`` of the linear part, radians."""
-        R0 = self.R_allo if idx is None else self.R_allo[idx]
-        A = R_allo @ R0.transpose(-1, -2).to(R_allo.dtype)
-        turn = torch.atan2(A[:, 1, 0] - A[:, 0, 1], A[:, 0, 0] + A[:, 1, 1])
-        c, s = torch.cos(turn), torch.sin(turn)
-        # B = Rz(-turn) A: rows 0 and 1 of A turned back, row 2 as it is; b = vee of B's skew part.
-        B_02 = c * A[:, 0, 2] + s * A[:, 1, 2]
-        B_12 = c * A[:, 1, 2] - s * A[:, 0, 2]
-        return turn, 0.5 * torch.stack([A[:, 2, 1] - B_12, B_02 - A[:, 2, 0]], dim=-1)
+        return rotation_offset(R_allo, self.R_allo if idx is None else self.R_allo[idx])
+
+
+def rotation_offset(R_allo: torch.Tensor, R0_allo: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """``(turn, b)`` of allocentric rotations ``R_allo`` (B, 3, 3) from ``R0_allo`` (B, 3, 3): ``R R0^T = Rz(turn) B``,
+    the (B,) turn about the viewing ray and the (B, 2) ``(b_x, b_y)`` of the rest (radians, first order:
+    :class:`CropLinearization`)."""
+    A = R_allo @ R0_allo.transpose(-1, -2).to(R_allo.dtype)
+    turn = torch.atan2(A[:, 1, 0] - A[:, 0, 1], A[:, 0, 0] + A[:, 1, 1])
+    c, s = torch.cos(turn), torch.sin(turn)
+    # B = Rz(-turn) A: rows 0 and 1 of A turned back, row 2 as it is; b = vee of B's skew part.
+    B_02 = c * A[:, 0, 2] + s * A[:, 1, 2]
+    B_12 = c * A[:, 1, 2] - s * A[:, 0, 2]
+    return turn, 0.5 * torch.stack([A[:, 2, 1] - B_12, B_02 - A[:, 2, 0]], dim=-1)
+
 
 
 class PoseDecoder(nn.Module):
@@ -397,13 +417,23 @@ class PoseDecoder(nn.Module):
         Raises:
             ValueError: not the crop architecture (the others have no crops to linearise).
         """
-        if self.cfg.architecture != "crop":
-            raise ValueError(f"only the crop architecture can be linearised, not {self.cfg.architecture!r}")
         R0, d0 = R_allo.float(), distance_m.float()
         turns = torch.tensor(rotvec_to_matrix(np.eye(3)[:2] * step_rad), dtype=torch.float32)  # (2, 3, 3)
-        L = self.net(torch.cat([R0, turns[0] @ R0, turns[1] @ R0]), d0.repeat(3), max_level=crop_level)[crop_level].float().unflatten(0, (3, len(R0)))
+        L = self.crop_logits(torch.cat([R0, turns[0] @ R0, turns[1] @ R0]), d0.repeat(3), crop_level).unflatten(0, (3, len(R0)))
         J = (L[1:] - L[0]) / float(step_rad)  # (2, B, C, S, S)
         return CropLinearization(crop_level, R0, d0, L[0], J.transpose(0, 1).contiguous())
+
+    @torch.no_grad()
+    def crop_logits(self, R_allo: torch.Tensor, distance_m: torch.Tensor, crop_level: int) -> torch.Tensor:
+        """(B, C, S, S) float32 logits of the crops of ``crop_level`` at allocentric rotations ``R_allo`` (B, 3, 3) and
+        distances ``distance_m`` (B,) (crop architecture; :meth:`crops` gives their softmax).
+
+        Raises:
+            ValueError: not the crop architecture (the others have no crop logits).
+        """
+        if self.cfg.architecture != "crop":
+            raise ValueError(f"only the crop architecture can be linearised, not {self.cfg.architecture!r}")
+        return self.net(R_allo.float(), distance_m.float(), max_level=crop_level)[crop_level].float()
 
     def forward_linearized(self, lin: CropLinearization, q: torch.Tensor, t: torch.Tensor, level: int,
                            window: tuple[int, int, int, int] | None = None) -> torch.Tensor:
