@@ -1,5 +1,10 @@
-"""Paired A/B of HEAD's package (c2f_head, /tmp/headpkg) against the working tree's, frame by frame in one process.
-    PYTHONPATH=.:/tmp/headpkg python /tmp/code_ab.py PRODUCT N [THREADS]"""
+"""Paired A/B of a git revision's package (as c2f_head) against the working tree's, frame by frame in one process:
+
+    rm -rf /tmp/headpkg && mkdir -p /tmp/headpkg && git archive HEAD c2f_pose_ros | tar -x -C /tmp/headpkg \
+      && mv /tmp/headpkg/c2f_pose_ros /tmp/headpkg/c2f_head \
+      && grep -rl c2f_pose_ros /tmp/headpkg/c2f_head --include=*.py | xargs sed -i 's/c2f_pose_ros/c2f_head/g'
+    PYTHONPATH=.:/tmp/headpkg python docs/eval/speed/s16/tools/code_ab.py PRODUCT N [THREADS]
+"""
 import sys, importlib, numpy as np, torch
 torch.set_num_threads(int(sys.argv[3]) if len(sys.argv) > 3 else 2)
 name, n = sys.argv[1], int(sys.argv[2])

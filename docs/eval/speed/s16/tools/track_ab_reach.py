@@ -2,12 +2,6 @@
 
     PYTHONPATH=. python docs/eval/speed/s16/tools/track_ab_reach.py PRODUCT THREADS 'dict(track_chords=False)' 'dict()' 'dict(_reach=1e9)'
 """
-"""Paired tracking A/B: one estimator per config tracks the same drifting sequences (c2f_record_bag's motion model,
-seeds 5-7, 10 frames each
-the first frame of each a full estimate), their updates interleaved frame by frame.
-
-    PYTHONPATH=. python docs/eval/speed/s15/tools/track_ab.py PRODUCT THREADS 'dict()' 'dict(track_iters=4)' ...
-"""
 import sys
 
 import numpy as np
