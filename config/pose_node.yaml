@@ -22,6 +22,7 @@ pose_node:
     estimator.flip_retry: true
     estimator.flip_check_ratio: 3.0
     estimator.moment_match: true
+    estimator.track_max_span_px: 90.0
     estimator.track_iters: 6
     estimator.target_blur_px: -1.0
     estimator.linear_trust_px: [1.5, 1.5, 1.5, 3.0, 3.0]

@@ -109,7 +109,7 @@ def test_levenberg_marquardt_converges_from_a_nearby_pose_in_fewer_iterations_th
     start = make_transform(rotation_about([1.0, -0.5, 0.5], np.radians(4.0)) @ T[:3, :3], T[:3, 3] + [0.003, -0.002, 0.008])
     out = {}
     for name, lm in (("adam", ()), ("lm", (3, 4))):
-        cfg = EstimatorConfig(codebook_size=0, track_levels=(3, 4), track_iters=30, track_trust_px=3.0, lm_levels=lm)
+        cfg = EstimatorConfig(codebook_size=0, track_levels=(3, 4), track_max_span_px=0.0, track_iters=30, track_trust_px=3.0, lm_levels=lm)
         res = CoarseToFineEstimator(decoder, cfg).estimate(mask, native_camera, init=start)
         out[name] = (rotation_error_deg(res.T_cam_obj, T), per_axis_errors(res.T_cam_obj, T), res.loss, sum(res.iterations.values()))
     (rot_a, _, loss_a, it_a), (rot_l, e_l, loss_l, it_l) = out["adam"], out["lm"]
@@ -153,7 +153,7 @@ def test_tracking_on_the_linearised_decoder_runs_no_network_while_the_pose_stays
     monkeypatch.setattr(decoder.net, "forward", lambda *a, **k: calls.append(1) or forward(*a, **k))
     second = est.estimate(mask, native_camera, track=True)
     assert calls == [] and not second.failed
-    lv = est.cfg.track_levels[-1]
+    lv = est.track_levels[-1]
 
     def network_loss(res):
         q = torch.tensor(matrix_to_quat(res.T_cam_obj[:3, :3])[None], dtype=torch.float32)

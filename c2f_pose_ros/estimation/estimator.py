@@ -151,7 +151,16 @@ class EstimatorConfig:
             and centroid; kept where Eq. 1 improves (ours). The fine levels' small translation steps
             cannot undo a scale left a few percent off by the coarse ones.
         runner_up_ratio: a distinct hypothesis (> 30 deg away) within this loss ratio is reported.
-        track_levels: levels a tracking update runs (ours).
+        track_levels: levels a tracking update runs (ours), each replaced by the finest level at or below it where the
+            product spans at most ``track_max_span_px`` (:attr:`CoarseToFineEstimator.track_levels` has the result).
+        track_max_span_px: the most a product may span, in pixels of a tracking level (its diameter at mid range); a
+            tracking update runs the finest level at or below each of ``track_levels`` under it (0: the levels as
+            given). An update's cost grows with the product's pixels, its rotation accuracy with its span: at 160 px
+            the lunchbox spans 107 px (the sandwich 79, the cup soup 51, the rice ball 46), so at 90 its updates run
+            at 80 px (54 px). Session 16, the paired tracking run (three sequences of 10 frames, both cores): lunchbox
+            139 -> 49 ms median, rotation 0.86 -> 1.37 deg, tx/ty/tz 0.28/0.22/1.28 -> 0.52/0.36/1.92 mm; at 80 px the
+            others gained less and lost depth (sandwich 54 -> 32 ms and tz 1.47 -> 3.46 mm, cup soup 43 -> 29 ms and
+            1.46 -> 3.57 mm).
         track_iters: iterations per tracking level.
         target_blur_px: the finest level's destination image (320 px) has its one-hot blurred by a
             Gaussian of this sigma in pixels before Eq. 1 (ours; 0: off, the paper's hard labels).
@@ -297,6 +306,7 @@ class EstimatorConfig:
     moment_match: bool = True
     runner_up_ratio: float = 1.5
     track_levels: tuple[int, ...] = (3,)
+    track_max_span_px: float = 90.0
     track_iters: int = 6
     target_blur_px: float = -1.0
     linear_trust_px: tuple[float, ...] = (1.5, 1.5, 1.5, 3.0, 3.0)
@@ -553,6 +563,11 @@ class CoarseToFineEstimator:
         mid_m = sum(decoder.cfg.distance_range_m) / 2
         rad_per_px = [mid_m / (self.dcfg.level_camera(i).fx * decoder.product.diameter_m / 2) for i in range(len(self.dcfg.levels_px))]
         self._rad_per_px = rad_per_px
+        # A tracking level where the product spans more than track_max_span_px (mean, mid range) gives way to the next coarser.
+        span_px = [self.dcfg.level_camera(i).fx * decoder.product.diameter_m / mid_m for i in range(len(self.dcfg.levels_px))]
+        coarser = [max([j for j in range(lv + 1) if span_px[j] <= config.track_max_span_px] or [0]) if config.track_max_span_px > 0 else lv
+                   for lv in config.track_levels]
+        self.track_levels: tuple[int, ...] = tuple(sorted(set(coarser)))
         self._lin_step_rad = [px * k for px, k in zip(config.linear_trust_px, rad_per_px)]
         self._track_step_rad = [config.track_trust_px * k for k in rad_per_px]
         use_codebook = config.preset == "ours" and config.codebook_size and decoder.cfg.architecture != "paper"
@@ -687,7 +702,7 @@ class CoarseToFineEstimator:
         """The destination image at ``levels`` (default: every level an estimate may use)."""
         out = {}
         if levels is None:
-            levels = set(self.cfg.levels) | set(self.cfg.track_levels)  # the codebook scores target320 itself
+            levels = set(self.cfg.levels) | set(self.track_levels)  # the codebook scores target320 itself
         top = self.dcfg.levels_px[-1]
         sigma_top = self.target_blur_sigma(target320) if len(self.dcfg.levels_px) - 1 in set(levels) else 0.0
         for lv in sorted(set(levels)):
@@ -761,7 +776,7 @@ class CoarseToFineEstimator:
                                   has_pose=False, time_s=time.perf_counter() - t0)
         warm = None if self.cfg.preset == "paper" else init if init is not None else self._last if track else None
         # A tracking update needs the destination image at its levels only (the others cost ~40 ms).
-        targets = self._targets(target320, self.cfg.track_levels if warm is not None else None)
+        targets = self._targets(target320, self.track_levels if warm is not None else None)
         if self.cfg.preset == "paper":
             res = self._estimate_paper(targets, target320)
         elif warm is not None:
@@ -846,7 +861,7 @@ class CoarseToFineEstimator:
         elif warm is not None:
             q0 = matrix_to_quat(warm[:3, :3])[None]
             t0 = warm[:3, 3][None]
-            levels = list(cfg.track_levels)
+            levels = list(self.track_levels)
             iters = {lv: cfg.track_iters for lv in levels}
         else:
             t_init = self._init_translation(target320)
