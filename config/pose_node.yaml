@@ -14,7 +14,7 @@ pose_node:
     estimator.preset: ours
     estimator.num_starts: 20
     estimator.max_iters: [30, 20, 15, 30, 30]
-    estimator.beam: [12, 6, 4, 1, 1]
+    estimator.beam: [12, 6, 3, 1, 1]
     estimator.codebook_size: 1000
     estimator.codebook_turns: 36
     estimator.min_mask_px: 150

@@ -85,7 +85,11 @@ class EstimatorConfig:
             0.39 -> 1.03 / 0.90 / 0.32 deg and tz 3.15 -> 2.75 mm, sandwich 1.31 / 1.04 / 0.52 -> 1.13 /
             0.93 / 0.46 deg, median time +3-5%; the exact rice ball tz 3.23 -> 1.79 mm): 10 cut the
             fine levels off while the pose still moved.
-        beam: hypotheses optimised together at each level, pruned to the best distinct ones (ours).
+        beam: hypotheses optimised together at each level, pruned to the best distinct ones (ours). 3 at 80 px instead
+            of 4 (session 16, paired, 16 frames per product, both cores): the same estimates of all 64 ground-truth
+            frames and of 16 corrupted sandwich and cup soup masks each (the fourth hypothesis never won), median
+            sandwich 1.87 -> 1.50 s and corrupted 1.57 -> 1.45 s (a loaded hour), cup soup 0.43 -> 0.39 s, lunchbox
+            0.73 -> 0.71 s (``docs/eval/speed/s16/beam_80px_*.log``; 2 gave the same errors, no faster).
         codebook_size: allocentric rotations (viewing directions, with ``codebook_turns`` > 1) whose
             crops are precomputed once; the starts are the best of them by Eq. 1 against the mask
             (ours; 0: ``num_starts`` random rotations).
@@ -286,7 +290,7 @@ class EstimatorConfig:
     num_starts: int = 20
     levels: tuple[int, ...] = (1, 2, 3, 4)
     max_iters: tuple[int, ...] = (30, 20, 15, 30, 30)
-    beam: tuple[int, ...] = (12, 6, 4, 1, 1)
+    beam: tuple[int, ...] = (12, 6, 3, 1, 1)
     codebook_size: int = 1000
     codebook_level: int = 1
     codebook_turns: int = 36
@@ -646,16 +650,20 @@ class CoarseToFineEstimator:
         max_trace = 1.0 + 2.0 * np.cos(np.radians(15.0))
         want = n + skip
         chosen, R_chosen = [], np.empty((want, 3, 3))  # indices into loss, and their camera-frame rotations, best first
-        for lo in range(0, len(order), 512):  # the rotations of the best-scored first
-            idx = order[lo : lo + 512]
+        for lo in range(0, len(order), 512):  # the rotations of the best-scored first, 512 at a time
+            idx = order[lo : lo + 512].numpy()
             R = (R_ray @ Rz[idx % n_turns] @ cb.R_allo.double()[idx // n_turns]).numpy()
-            for j, i in enumerate(idx.tolist()):
-                if len(chosen) == want:
-                    break
-                k = len(chosen)
-                if (np.einsum("kab,ab->k", R_chosen[:k], R[j]) < max_trace).all():
-                    R_chosen[k] = R[j]
-                    chosen.append(i)
+            flat = R.reshape(len(R), 9)
+            # Greedy in score order: a candidate is free while no chosen one is within 15 deg of it.
+            free = (flat @ R_chosen[: len(chosen)].reshape(-1, 9).T < max_trace).all(axis=1) if chosen else np.ones(len(R), bool)
+            close = flat @ flat.T >= max_trace  # (m, m): within 15 deg
+            while len(chosen) < want and free.any():
+                j = int(np.argmax(free))
+                R_chosen[len(chosen)] = R[j]
+                chosen.append(int(idx[j]))
+                free &= ~close[j]
+            if len(chosen) == want:
+                break
         keep = slice(skip, len(chosen)) if len(chosen) > skip else slice(max(len(chosen) - n, 0), len(chosen))
         return matrix_to_quat(R_chosen[keep]), centres[depth[chosen[keep]].numpy()]
 
