@@ -149,7 +149,12 @@ class EstimatorConfig:
             ground-truth frames scored under 3x the result's loss at 80 px exactly where they did at 160 px
             (two sandwich frames, 1.1-1.4x at both; every other turn 9-150x at 160 px, 5.7-111x at 80 px; at
             40 px one more sandwich frame came under, 2.8x); paired against 160 px, the same estimates of all
-            57 frames and the cup soup's 16, median 4-15% faster (half the network per check).
+            57 frames and the cup soup's 16, median 4-15% faster (half the network per check). 40 px (session 16),
+            scored through the codebook's linearisations (the nearest entry's crop and slopes, as the 40 px search
+            level does: no network, 4-5 ms a check instead of 24-51 ms at 80 px): over 25 sandwich and 16 lunchbox,
+            rice ball and cup soup ground-truth frames the lowest ratio of a right result's turns was 2.1x for the
+            sandwich (one frame more under 3x than at 80 px, whose searched turns only cost time), 4.8, 5.8 and
+            3.9x for the others; the sandwich's two close turns, 1.1 and 1.9x at 80 px, were 0.9 and 1.0x.
         moment_match: before each level after the first, every hypothesis's depth and image position
             are corrected in closed form so that G's silhouette has the mask's area (area ~ 1 / z^2)
             and centroid; kept where Eq. 1 improves (ours). The fine levels' small translation steps
@@ -306,7 +311,7 @@ class EstimatorConfig:
     retries: int = 1
     flip_retry: bool = True
     flip_check_ratio: float = 3.0
-    flip_check_level: int = 2
+    flip_check_level: int = 1
     moment_match: bool = True
     runner_up_ratio: float = 1.5
     track_levels: tuple[int, ...] = (3,)
@@ -828,8 +833,15 @@ class CoarseToFineEstimator:
         q = torch.tensor(np.vstack([matrix_to_quat(T_cam_obj[:3, :3])[None], q_flip]), dtype=torch.float32)
         t = torch.tensor(np.vstack([T_cam_obj[:3, 3][None], t_flip]), dtype=torch.float32)
         window, tgt = self._window(t, lv, target)
-        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
-            loss = eq1_loss(self.G(q, t, lv, window).float(), tgt)
+        cb = self._codebook
+        if self._linear and cb is not None and cb.lin is not None and self.G.source_level(lv) == cb.lin.level:
+            # The codebook's linearisations at the nearest entries: no network.
+            s = torch.cat([t[:, :2] / t[:, 2:], torch.log(t[:, 2:])], dim=1)
+            pred = self.G.forward_linearized(self._linearize(q, s, lv, cb.lin_step_rad), q, t, lv, window)
+        else:
+            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
+                pred = self.G(q, t, lv, window).float()
+        loss = eq1_loss(pred, tgt)
         close = (loss[1:] < self.cfg.flip_check_ratio * loss[0]).numpy()
         return (q_flip[close], t_flip[close]) if close.any() else None
 

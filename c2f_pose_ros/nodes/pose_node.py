@@ -85,7 +85,7 @@ ESTIMATOR_SPECS = {
     "moment_match": ParamSpec("Before each level, correct each hypothesis's depth and position to the mask's silhouette area and centroid.", read_only=True),
     "flip_retry": ParamSpec("A result still flagged is searched again from itself turned 180/120/90 deg about each object axis.", read_only=True),
     "flip_check_ratio": ParamSpec("A result not doubted is still searched from its 180 deg turns that score below this multiple "
-                                  "of its own Eq. 1 at 80 px (flip_check_level), from that level up (0: off).", (0.0, 100.0), read_only=True),
+                                  "of its own Eq. 1 at 40 px (flip_check_level; scored through the codebook's linearisations, no network), from that level up (0: off).", (0.0, 100.0), read_only=True),
     "target_blur_px": ParamSpec("Sigma in pixels of the Gaussian blur of the 320 px level's one-hot mask before Eq. 1 "
                                 "(a segmenter's outline is a few pixels noisy; 0: hard labels; negative: with a learned decoder "
                                 "1-2 px by the mask's outline roughness, 0 with the exact generator).", (-1.0, 10.0), read_only=True),
