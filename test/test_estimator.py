@@ -493,3 +493,31 @@ def test_outline_roughness_tells_a_segmenters_outline_from_a_rendered_one(native
             # sigma: at most a fifth of the way from 1 px to 2 px for a rendered outline, past a third for a corrupted one
             assert clean < lo + 0.2 * (hi - lo) and rough > lo + 0.33 * (hi - lo), (name, clean, rough)
     assert outline_roughness_px(np.zeros((320, 320), np.uint8)) == 0.0
+
+
+def test_the_network_fallback_skips_masks_whose_rough_outline_lowers_every_confidence(decoder, native_camera, monkeypatch):
+    """An estimate whose confidence stays low is searched again with the network in every iteration, unless the mask's
+    outline is rough (a segmenter's noise lowers the confidence of right poses too): the bar falls to 0 with it."""
+    import cv2
+
+    from c2f_pose_ros.estimation.estimator import roughness_weight
+
+    other = load_product("lunchbox")  # another product's labels: no pose of the sandwich explains them
+    mask = LabelRenderer(other).render_labels(make_transform(rotation_about([1.0, 0.0, 0.0], 0.5), [0.0, 0.0, 0.42]), native_camera)
+    fg = (mask > 0).astype(np.uint8)
+    band = (cv2.dilate(fg, np.ones((7, 7), np.uint8)) - cv2.erode(fg, np.ones((7, 7), np.uint8))) > 0
+    rough = mask.copy()
+    flip = band & (np.random.default_rng(0).random(mask.shape) < 0.5)
+    rough[flip] = np.where(mask[flip] > 0, 0, 1)  # the outline's band speckled
+    cfg = EstimatorConfig(codebook_size=100, num_starts=2, levels=(1, 2), max_iters=(4, 3, 2, 2, 2), retries=0, flip_retry=False)
+    est = CoarseToFineEstimator(decoder, cfg)
+    assert roughness_weight(est.prepare_target(mask, native_camera)) == 0.0
+    assert roughness_weight(est.prepare_target(rough, native_camera)) == 1.0
+    searches = []
+    search = est._estimate_ours
+    monkeypatch.setattr(est, "_estimate_ours", lambda *a, **k: searches.append(k.get("linear", True)) or search(*a, **k))
+    for m, fallback in ((mask, True), (rough, False)):
+        searches.clear()
+        res = est.estimate(m, native_camera)
+        assert res.confidence < cfg.exact_fallback_below and res.failed
+        assert (False in searches) == fallback, (fallback, searches)

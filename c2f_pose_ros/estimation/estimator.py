@@ -285,6 +285,10 @@ class EstimatorConfig:
             (``confidence_min``, 0.6) it cost the corrupted sandwich masks its whole speed-up
             (median 18.5 s with the network, 19.9 s linearised: a corrupted mask leaves most poses
             under 0.6, 16 of 25 sandwich frames at 0.33-0.55 while 0.7-6.8 deg off), hence the lower bar.
+            The bar falls linearly to 0 as the mask's outline roughens (:func:`roughness_weight`, the target blur's
+            measure: rendered masks 0-0.07, corrupted ones 0.26-1): at 0.5 the searches with the network ran on
+            a quarter of 16 corrupted sandwich masks and changed none of their estimates, at twice the time
+            (session 16, paired: mean 3.17 -> 1.81 s without them, the same errors; the cup soup's never ran).
         seed: random seed of the initial rotations (None: fresh every call).
         bf16: run G under bfloat16 autocast where the CPU computes bf16 natively (ours; the loss
             stays float32; :func:`~c2f_pose_ros.models.precision.use_bf16`).
@@ -471,6 +475,12 @@ def outline_roughness_px(labels: np.ndarray) -> float:
     smooth = cv2.GaussianBlur(fg.astype(np.float32), (0, 0), 2.0) > 0.5
     length = sum(cv2.arcLength(c, True) for c in cv2.findContours(fg, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)[0])
     return float((smooth != (fg > 0)).sum() / max(length, 1.0))
+
+
+def roughness_weight(labels: np.ndarray) -> float:
+    """Where the outline roughness (:func:`outline_roughness_px`) of ``labels`` lies between a clean mask's and a rough
+    one's (``BLUR_ROUGHNESS_PX``): 0 at or below the first, 1 at or above the second, linear between."""
+    return float(np.clip((outline_roughness_px(labels) - BLUR_ROUGHNESS_PX[0]) / (BLUR_ROUGHNESS_PX[1] - BLUR_ROUGHNESS_PX[0]), 0.0, 1.0))
 
 
 def _ious(pred_labels: np.ndarray, target_labels: np.ndarray, num_classes: int) -> tuple[float, float]:
@@ -737,8 +747,7 @@ class CoarseToFineEstimator:
         """The sigma (px) the 320 px target ``target320`` (class ids) is blurred by (``target_blur_px``)."""
         if self._target_blur_px is not None:
             return self._target_blur_px
-        a = float(np.clip((outline_roughness_px(target320) - BLUR_ROUGHNESS_PX[0]) / (BLUR_ROUGHNESS_PX[1] - BLUR_ROUGHNESS_PX[0]), 0.0, 1.0))
-        return LEARNED_BLUR_PX[0] + a * (LEARNED_BLUR_PX[1] - LEARNED_BLUR_PX[0])
+        return LEARNED_BLUR_PX[0] + roughness_weight(target320) * (LEARNED_BLUR_PX[1] - LEARNED_BLUR_PX[0])
 
     def _window(self, t: torch.Tensor, lv: int, target: Target) -> tuple[tuple[int, int, int, int], torch.Tensor]:
         """The box of level ``lv`` that holds G's footprint for the centres ``t`` (B, 3) and the target's
@@ -809,7 +818,8 @@ class CoarseToFineEstimator:
                 if starts is not None:
                     first = self.cfg.codebook_level if doubted else self.cfg.flip_check_level
                     res = self._better(res, self._estimate_ours(targets, target320, starts=starts, first_level=first))
-            if res.confidence < self.cfg.exact_fallback_below and self._linear:
+            # The bar falls to 0 as the mask's outline roughens: a rough mask lowers the confidence of right poses too.
+            if self._linear and res.confidence < self.cfg.exact_fallback_below and res.confidence < self.cfg.exact_fallback_below * (1.0 - roughness_weight(target320)):
                 for attempt in range(self.cfg.retries + 1 if self._codebook is not None else 1):
                     again = self._estimate_ours(targets, target320, skip=attempt * used, linear=False)
                     res = self._better(res, again)

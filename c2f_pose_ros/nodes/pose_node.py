@@ -101,7 +101,8 @@ ESTIMATOR_SPECS = {
     "coarser_crop_from_px": ParamSpec("With a learned decoder, levels of this size and up warp the next coarser crop, sharing its "
                                       "linearisation (320, the default: the last level from the 160 px crop, 1.1-1.3x faster; 0: their own crops).", (0, 640), read_only=True),
     "exact_fallback_below": ParamSpec("A linearised estimate whose confidence stays below this is searched again with the network in "
-                                      "every iteration (0: never; costs a corrupted or poor mask up to 2x the time).", (0.0, 1.0), read_only=True),
+                                      "every iteration (0: never); the bar falls to 0 as the mask's outline roughens (a rough "
+                                      "mask lowers the confidence of right poses too).", (0.0, 1.0), read_only=True),
     "min_mask_px": ParamSpec("Fewer mask pixels in the 320 px view: no estimate.", (1, 100000), read_only=True),
     "track_iters": ParamSpec("Iterations of a tracking update.", (1, 200), read_only=True),
     "track_max_span_px": ParamSpec("A tracking update runs at 160 px, or at the finest coarser level where the product spans at most "

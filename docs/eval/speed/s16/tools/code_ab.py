@@ -14,7 +14,7 @@ for pkg in ("c2f_head", "c2f_pose_ros"):
     E = importlib.import_module(pkg + ".estimation.estimator"); ev = importlib.import_module(pkg + ".estimation.evaluation")
     lg = importlib.import_module(pkg + ".models.decoder_training"); pr = importlib.import_module(pkg + ".products")
     p = pr.load_product(name); G = lg.load_generator(p, "learned")
-    mods[pkg] = (E.CoarseToFineEstimator(G, E.EstimatorConfig()), ev, p, G, ev.make_test_set(p, G.cfg.native_camera, n=n, case="gt"))
+    mods[pkg] = (E.CoarseToFineEstimator(G, E.EstimatorConfig()), ev, p, G, ev.make_test_set(p, G.cfg.native_camera, n=n, case=__import__("os").environ.get("CASE", "gt")))
     rows[pkg] = []
 for i in range(n):
     for pkg, (est, ev, p, G, frames) in mods.items():
