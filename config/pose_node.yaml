@@ -31,5 +31,6 @@ pose_node:
     estimator.coarser_crop_from_px: 320
     estimator.lm_levels: [1, 2, 3, 4]
     estimator.track_chords: true
+    estimator.track_threads: 1
     estimator.exact_fallback_below: 0.5
     estimator.bf16: true

@@ -521,3 +521,19 @@ def test_the_network_fallback_skips_masks_whose_rough_outline_lowers_every_confi
         res = est.estimate(m, native_camera)
         assert res.confidence < cfg.exact_fallback_below and res.failed
         assert (False in searches) == fallback, (fallback, searches)
+
+
+def test_a_tracking_update_runs_on_track_threads_and_restores_torchs(decoder, scene, native_camera, monkeypatch):
+    p, T = scene
+    mask = LabelRenderer(p).render_labels(T, native_camera)
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0, track_threads=1))
+    seen = []
+    search = est._estimate_ours
+    monkeypatch.setattr(est, "_estimate_ours", lambda *a, **k: seen.append(torch.get_num_threads()) or search(*a, **k))
+    before = torch.get_num_threads()
+    torch.set_num_threads(2)
+    try:
+        res = est.estimate(mask, native_camera, init=T)
+        assert seen == [1] and torch.get_num_threads() == 2 and not res.failed
+    finally:
+        torch.set_num_threads(before)

@@ -278,6 +278,10 @@ class EstimatorConfig:
             60 -> 61 ms (its crop is smaller and relinearises less). Scored on its linearisation, the update's loss
             is further off G's at its pose than with fresh slopes (10% against 5% in the tracking test). The full
             searches keep fresh linearisations: chords there were no faster and lost a sandwich frame 0.7 -> 2.0 deg.
+        track_threads: the most CPU threads a tracking update (or an ``init=`` estimate) runs on, torch's setting restored
+            after it (0: torch's setting). An update's tensors are small: session 16's tracking run (9 updates, ground
+            truth) on two threads against one, the same estimates: lunchbox (at 80 px) 77-102 ms against 31-33, the
+            sandwich, rice ball and cup soup 34-38 against 33-40 ms.
         linear_trust_m: see ``linear_trust_px``.
         linear_trust_turn_deg: see ``linear_trust_px``.
         exact_fallback_below: a result of the linearised search whose confidence is still below this
@@ -336,6 +340,7 @@ class EstimatorConfig:
     lm_boost_max: float = 8.0
     lm_predicted_stop: bool = True
     track_chords: bool = True
+    track_threads: int = 1
     linear_trust_m: float = 0.03
     linear_trust_turn_deg: float = 10.0
     exact_fallback_below: float = 0.5
@@ -360,6 +365,8 @@ class EstimatorConfig:
             raise ValueError(f"finer_crop_below_px and coarser_crop_from_px must be >= 0, got {self.finer_crop_below_px}, {self.coarser_crop_from_px}")
         if self.codebook_turns < 1:
             raise ValueError(f"codebook_turns must be >= 1, got {self.codebook_turns}")
+        if self.track_threads < 0:
+            raise ValueError(f"track_threads must be >= 0, got {self.track_threads}")
         if self.lm_patience < 1 or self.lm_boost_max < 1.0 or any(not 0 <= lv < 5 for lv in self.lm_levels):
             raise ValueError(f"lm_patience must be >= 1, lm_boost_max >= 1 and lm_levels indices 0..4, got "
                              f"{self.lm_patience}, {self.lm_boost_max}, {self.lm_levels}")
@@ -807,7 +814,13 @@ class CoarseToFineEstimator:
         if self.cfg.preset == "paper":
             res = self._estimate_paper(targets, target320)
         elif warm is not None:
-            res = self._estimate_ours(targets, target320, warm=np.asarray(warm, dtype=np.float64))
+            threads = torch.get_num_threads()
+            if self.cfg.track_threads and self.cfg.track_threads < threads:
+                torch.set_num_threads(self.cfg.track_threads)
+            try:
+                res = self._estimate_ours(targets, target320, warm=np.asarray(warm, dtype=np.float64))
+            finally:
+                torch.set_num_threads(threads)
         else:
             res = self._estimate_ours(targets, target320)
             used = min(self.cfg.num_starts, self.cfg.beam[self.cfg.levels[0]])  # the starts the first level ran

@@ -107,6 +107,8 @@ ESTIMATOR_SPECS = {
     "track_iters": ParamSpec("Iterations of a tracking update.", (1, 200), read_only=True),
     "track_max_span_px": ParamSpec("A tracking update runs at 160 px, or at the finest coarser level where the product spans at most "
                                    "this many pixels (the lunchbox: 80 px, 2.8x faster; 0: always 160 px).", (0.0, 1000.0), read_only=True),
+    "track_threads": ParamSpec("The most CPU threads a tracking update runs on (0: torch_threads'); its tensors are small, and on two "
+                               "threads the lunchbox's updates took 2.5-3x as long as on one.", (0, 256), read_only=True),
     "track_chords": ParamSpec("A tracking update that leaves its trust region takes the decoder's crop at the new pose and keeps "
                               "its slopes (one network pose instead of three; lunchbox updates 1.5-1.9x faster).", read_only=True),
     "bf16": ParamSpec("Run the decoder under bfloat16 autocast where the CPU has bf16 instructions.", read_only=True),
