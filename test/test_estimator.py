@@ -228,10 +228,13 @@ def test_another_products_mask_gives_low_confidence(decoder, native_camera):
     cfg = EstimatorConfig(codebook_size=200, max_iters=(10, 5, 4, 3, 3), retries=0)
     res = CoarseToFineEstimator(decoder, cfg).estimate(mask, native_camera)
     assert res.confidence < 0.6 and res.failed
-    # A flagged estimate is run again from the codebook's next-best starts; the lower loss is kept.
-    again = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=200, max_iters=(10, 5, 4, 3, 3), retries=1)).estimate(mask, native_camera)
-    assert sum(again.iterations.values()) > sum(res.iterations.values())
-    assert again.loss <= res.loss and again.failed
+    # A flagged estimate is run again from the codebook's next-best starts; the lower loss is kept. (The flip
+    # search and the network fallback start from whichever result that leaves, so they are off for this.)
+    alone = dict(codebook_size=200, max_iters=(10, 5, 4, 3, 3), flip_retry=False, exact_fallback_below=0.0)
+    first = CoarseToFineEstimator(decoder, EstimatorConfig(**alone, retries=0)).estimate(mask, native_camera)
+    again = CoarseToFineEstimator(decoder, EstimatorConfig(**alone, retries=1)).estimate(mask, native_camera)
+    assert sum(again.iterations.values()) > sum(first.iterations.values())
+    assert again.loss <= first.loss and again.failed
 
 
 def test_bad_inputs_raise_clear_errors(decoder, native_camera):
@@ -341,7 +344,8 @@ def test_codebook_scores_are_eq1_of_each_crop(decoder, scene, native_camera, tur
     from c2f_pose_ros.models.warp import crop_view
 
     p, T_gt = scene
-    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=300, codebook_depths=5, codebook_turns=turns))
+    # float32: under bf16 autocast (where the CPU has it) the codebook's crops are rounded to ~3 digits.
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=300, codebook_depths=5, codebook_turns=turns, bf16=False))
     cb = est._codebook
     target = est.prepare_target(LabelRenderer(p).render_labels(T_gt, native_camera), native_camera)
     view = crop_view(torch.from_numpy(one_hot(target, p.num_classes)), torch.tensor(T_gt[:3, 3]), decoder.cfg.level_camera(4),
@@ -388,7 +392,7 @@ def test_the_codebook_level_looks_its_linearisations_up(decoder):
     distance; other levels (and no linearised search) run the network."""
     from c2f_pose_ros.models.warp import ray_rotation
 
-    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=200))
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=200, bf16=False))  # float32, as the reference
     cb = est._codebook
     assert cb.lin is not None and cb.lin.level == est.G.source_level(1) == est.cfg.codebook_level
     assert cb.lin_step_rad == est._lin_step_rad[1] and len(cb.lin.logits) == 200

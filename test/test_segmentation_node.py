@@ -49,12 +49,14 @@ def test_masks_keep_the_header_and_size_and_bad_images_are_dropped(ros, weights_
         good = [_img("rgb8", sec=1), _img("bgra8", channels=4, sec=2), _img("bgr8", h=72, w=64, sec=3)]
         bad = [_img("mono16", channels=2, sec=10), _img("rgb8", sec=11), _img("yuv422", channels=2, sec=12)]
         bad[1].step = 10  # wrong step
-        sent = 0
-        for msg in (good[0], bad[0], good[1], bad[1], bad[2], good[2]):
+        # The node works on the newest frame and drops a backlog, so each good frame is sent once the previous
+        # one's mask is back (a first inference can take a second while oneDNN builds its kernels).
+        for msg, masks_after in ((good[0], 1), (bad[0], 0), (good[1], 2), (bad[1], 0), (bad[2], 0), (good[2], 3)):
             pub.publish(msg)
-            spin_until(node, lambda: False, 0.4)
-            sent += 1
-        assert spin_until(node, lambda: len(masks) >= 3, 30, proc), stop_node(proc)
+            if masks_after:
+                assert spin_until(node, lambda k=masks_after: len(masks) >= k, 30, proc), stop_node(proc)
+            else:
+                spin_until(node, lambda: False, 0.4)
         spin_until(node, lambda: False, 0.5)
         assert [m.header.stamp.sec for m in masks] == [1, 2, 3]  # the bad ones published nothing
         for m, g in zip(masks, good):
