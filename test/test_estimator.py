@@ -192,8 +192,11 @@ def test_a_tracking_update_that_leaves_its_trust_region_moves_by_chords(decoder,
         monkeypatch.setattr(decoder.net, "forward", forward)
         errors[chords] = rotation_error_deg(res.T_cam_obj, moved)
         assert not res.failed
-    # One update from 4 deg away lands within the decoder's own accuracy (0.5-1 deg), the chords' as near as fresh slopes'.
-    assert errors[False] < 1.5 and errors[True] < errors[False] + 0.5, errors
+    # One update from 4 deg away lands within half a degree of the decoder's own minimum (an estimate started at the
+    # truth: 1.1-1.3 deg with the weights shipped so far), the chords' as near as fresh slopes'.
+    own = rotation_error_deg(CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0)).estimate(
+        renderer.render_labels(moved, native_camera), native_camera, init=moved).T_cam_obj, moved)
+    assert errors[False] < min(own + 0.5, 2.5) and errors[True] < errors[False] + 0.5, (errors, own)
     assert batches[True] and set(batches[True]) == {1}, batches
     assert batches[False] and set(batches[False]) == {3}, batches
 
