@@ -167,17 +167,26 @@ def iou_scores(pred: np.ndarray, gt: np.ndarray, num_classes: int) -> tuple[floa
 
 
 @torch.inference_mode()
-def evaluate_decoder(model: PoseDecoder, product: Product, n: int = 64, seed: int = 999, batch: int = 16) -> list[dict]:
-    """Held-out IoU of ``argmax G(q, t)`` against the rendered 320 px ground truth, area-downsampled per level."""
+def evaluate_decoder(model: PoseDecoder, product: Product, n: int = 64, seed: int = 999, batch: int = 16,
+                     supersample: int = 4) -> list[dict]:
+    """Held-out IoU of ``argmax G(q, t)`` against the rendered ground truth, area-downsampled per level.
+
+    The ground truth is rendered at ``supersample`` times the top level's size (1280 px) and each level is
+    its area majority. From a 320 px render the 160 px level's 2x2 blocks split 2-2 at 3.4% of the
+    sandwich's pixels, all given to the lower class id: the argmax of any faithful G differs there half
+    the time (sandwich face IoU at 160 px 0.944 against 0.954 from the 1280 px render; 1 for the old
+    behaviour).
+    """
     model.eval()
     data = DecoderData(product, model.cfg)
     T = data.poses(n, np.random.default_rng(seed))
     q = torch.as_tensor(matrix_to_quat(T[:, :3, :3]), dtype=torch.float32)
     t = torch.as_tensor(T[:, :3, 3], dtype=torch.float32)
     out = []
-    top = np.stack([data.renderer.render_labels(Ti, model.cfg.level_camera(len(model.cfg.levels_px) - 1)) for Ti in T])
+    cam = model.cfg.native_camera.square_view(model.cfg.levels_px[-1] * supersample)
+    top = [data.renderer.render_labels(Ti, cam) for Ti in T]
     for level in range(len(model.cfg.levels_px)):
-        gt = downsample_labels(top, product.num_classes, model.cfg.levels_px[level])
+        gt = np.stack([downsample_labels(lab, product.num_classes, model.cfg.levels_px[level]) for lab in top])  # each: its box only
         pred = np.concatenate([model(q[i : i + batch], t[i : i + batch], level).argmax(1).numpy() for i in range(0, n, batch)])
         sil, face = iou_scores(pred, gt, product.num_classes)
         out.append({"level_px": model.cfg.levels_px[level], "silhouette_iou": sil, "face_iou": face})
