@@ -477,6 +477,11 @@ def _centres(s: torch.Tensor) -> torch.Tensor:
     return torch.cat([s[:, :2] * z, z], dim=1)
 
 
+def _search_params(t: torch.Tensor) -> torch.Tensor:
+    """The search's parameters (B, 3) = (x/z, y/z, log z) of object centres ``t`` (B, 3) metres (:func:`_centres` inverted)."""
+    return torch.cat([t[:, :2] / t[:, 2:], torch.log(t[:, 2:])], dim=1)
+
+
 def outline_roughness_px(labels: np.ndarray) -> float:
     """How far, in pixels on average, the outline of ``labels``' (H, W) foreground strays from its smoothed
     self: the pixels where the silhouette and its Gaussian-smoothed (sigma 2 px) version disagree, per
@@ -867,8 +872,7 @@ class CoarseToFineEstimator:
         cb = self._codebook
         if self._linear and cb is not None and cb.lin is not None and self.G.source_level(lv) == cb.lin.level:
             # The codebook's linearisations at the nearest entries: no network.
-            s = torch.cat([t[:, :2] / t[:, 2:], torch.log(t[:, 2:])], dim=1)
-            pred = self.G.forward_linearized(self._linearize(q, s, lv, cb.lin_step_rad), q, t, lv, window)
+            pred = self.G.forward_linearized(self._linearize(q, _search_params(t), lv, cb.lin_step_rad), q, t, lv, window)
         else:
             with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
                 pred = self.G(q, t, lv, window).float()
@@ -925,7 +929,7 @@ class CoarseToFineEstimator:
             levels = list(cfg.levels)
             iters = {lv: cfg.max_iters[lv] for lv in levels}
         q = torch.tensor(q0, dtype=torch.float32)
-        s = torch.tensor(np.column_stack([t0[:, 0] / t0[:, 2], t0[:, 1] / t0[:, 2], np.log(t0[:, 2])]), dtype=torch.float32)
+        s = _search_params(torch.as_tensor(t0, dtype=torch.float64)).float()
         history, poses, done_iters = [], [], {}
         loss = None
         lin = None

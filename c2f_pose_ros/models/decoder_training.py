@@ -174,8 +174,8 @@ def evaluate_decoder(model: PoseDecoder, product: Product, n: int = 64, seed: in
     The ground truth is rendered at ``supersample`` times the top level's size (1280 px) and each level is
     its area majority. From a 320 px render the 160 px level's 2x2 blocks split 2-2 at 3.4% of the
     sandwich's pixels, all given to the lower class id: the argmax of any faithful G differs there half
-    the time (sandwich face IoU at 160 px 0.944 against 0.954 from the 1280 px render; 1 for the old
-    behaviour).
+    the time (sandwich face IoU at 160 px 0.944 against 0.954 from the 1280 px render; ``supersample=1``
+    scores against the 320 px render as before).
     """
     model.eval()
     data = DecoderData(product, model.cfg)
