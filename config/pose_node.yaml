@@ -33,4 +33,5 @@ pose_node:
     estimator.track_chords: true
     estimator.track_threads: 1
     estimator.exact_fallback_below: 0.5
+    estimator.exact_hop_deg: 20.0
     estimator.bf16: true

@@ -544,3 +544,30 @@ def test_a_tracking_update_runs_on_track_threads_and_restores_torchs(decoder, sc
         assert seen == [1] and torch.get_num_threads() == 2 and not res.failed
     finally:
         torch.set_num_threads(before)
+
+
+def test_the_exact_generator_searches_its_linearised_crops_and_renders_itself_at_320_px(scene, native_camera, monkeypatch):
+    """With the exact generator the search runs on linearisations of its ray-cast crops, as with a learned decoder,
+    and only the 320 px level (``exact_direct_levels``) iterates on G's own render and gradients, against the sharp
+    target; the estimate is as exact as the mesh (ground-truth mask)."""
+    from c2f_pose_ros.models.decoder import PoseDecoder, exact_decoder
+
+    p, T = scene
+    mask = LabelRenderer(p).render_labels(T, native_camera)
+    est = CoarseToFineEstimator(exact_decoder(p), EstimatorConfig())
+    assert est._lin_step_rad[4] == 0 and min(est._lin_step_rad[1:4]) > 0 and est._hop_deg > 0
+    assert est.target_blur_sigma(est.prepare_target(mask, native_camera)) == 0.0
+    rendered = []
+    forward = PoseDecoder.forward
+
+    def spy(self, q, t, level, window=None):
+        if torch.is_grad_enabled():  # an iteration on G itself; scoring a result needs no gradients
+            rendered.append(level)
+        return forward(self, q, t, level, window)
+
+    monkeypatch.setattr(PoseDecoder, "forward", spy)
+    res = est.estimate(mask, native_camera)
+    e = per_axis_errors(res.T_cam_obj, T)
+    assert rotation_error_deg(res.T_cam_obj, T) < 1.0 and max(e["tx_mm"], e["ty_mm"]) < 1.0 and e["tz_mm"] < 1.5, e
+    assert rendered and set(rendered) == {4}, sorted(set(rendered))
+    assert res.iterations[320] <= est.cfg.exact_direct_iters * 4  # the search, a hop search and at most a retry and turns

@@ -5,11 +5,12 @@ import pytest
 import torch
 
 from c2f_pose_ros.core.camera import PinholeCamera
-from c2f_pose_ros.core.geometry import matrix_to_quat
+from c2f_pose_ros.core.geometry import matrix_to_quat, rotation_about
 from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.estimation.estimator import eq1_loss
 from c2f_pose_ros.models.decoder import downsample_labels, exact_decoder
 from c2f_pose_ros.models.exact import SoftRasterizer, decimated
+from c2f_pose_ros.models.warp import ray_rotation
 from c2f_pose_ros.products import SHIPPED, load_product
 from c2f_pose_ros.rendering.raycast import LabelRenderer, one_hot
 
@@ -49,7 +50,7 @@ def test_decimation_keeps_the_labels_it_shows(name):
         assert np.count_nonzero(views != reference) <= 0.01 * np.logical_or(views > 0, reference > 0).sum()
         np.testing.assert_array_equal(np.unique(c), np.unique(p.face_labels))
     G = exact_decoder(p)
-    assert len(G.net_coarse.faces) <= len(G.net.faces) <= len(p.mesh.faces)
+    assert len(G.net.faces) <= len(p.mesh.faces)
     if name == "cupsoup":  # whole-mesh decimation kept it whole; by class it shrinks
         assert len(G.net.faces) <= 0.75 * len(p.mesh.faces), len(G.net.faces)
 
@@ -78,7 +79,7 @@ def test_soft_output_is_a_probability_image_close_to_the_ray_cast():
         gt = downsample_labels(top, p.num_classes, n)
         pred = out.argmax(1).numpy()
         seen = (gt > 0) | (pred > 0)
-        assert (pred[seen] == gt[seen]).mean() > (0.85 if n <= 40 else 0.95), n
+        assert (pred[seen] == gt[seen]).mean() > 0.95, n  # every level rendered at >= 320 px and area-pooled
 
 
 def test_gradients_match_finite_differences():
@@ -158,3 +159,36 @@ def test_load_generator_chooses_learned_or_exact(tmp_path):
     relabelled = replace(p, classes=(*p.classes, SurfaceClass(p.num_classes, "sticker", (9, 9, 9), "label")))
     with pytest.raises(ValueError, match="6 classes, product 'lunchbox' has 7"):
         load_generator(relabelled, "learned")
+
+
+def test_the_linearised_exact_generator_is_its_render_at_the_point_and_first_order_near_it():
+    """The exact generator in the estimator's linearised search: its crops are ray cast and area-pooled, the
+    linearisation's image at its point is the soft rasteriser's own image of that pose (to the warp's
+    resampling), and half a step away, in any direction across the ray (central differences), the linear
+    model is nearer the crops there than the crops at the point are."""
+    p = load_product("riceball")
+    G = exact_decoder(p)
+    R = rotation_about([0.3, -1.0, 0.4], 2.0)
+    q = torch.tensor(matrix_to_quat(R)[None], dtype=torch.float32)
+    t = torch.tensor([[0.02, -0.01, 0.45]])
+    step = 0.03
+    Rr = ray_rotation(t.double())[0].numpy()
+    for level in (2, 3):
+        lin = G.linearize(q, t, level, step)
+        crops = torch.softmax(lin.logits, dim=1)
+        torch.testing.assert_close(crops.sum(1), torch.ones_like(crops[:, 0]))
+        w = G.footprint(t, level)
+        with torch.no_grad():
+            at = G.forward_linearized(lin, q, t, level, w)
+            direct = G(q, t, level, w)
+        seen = (at.argmax(1) > 0) | (direct.argmax(1) > 0)
+        assert (at.argmax(1) == direct.argmax(1))[seen].float().mean() > 0.95, level
+        moved, stayed = 0.0, 0.0
+        for angle in np.radians([0.0, 100.0, 200.0, 300.0]):
+            b = 0.5 * step * np.array([np.cos(angle), np.sin(angle)])
+            q2 = torch.tensor(matrix_to_quat(Rr @ rotation_about([*b, 0.0], np.linalg.norm(b)) @ Rr.T @ R)[None], dtype=torch.float32)
+            with torch.no_grad():
+                there = G.forward_linearized(G.linearize(q2, t, level, step), q2, t, level, w)  # the crops at q2, warped
+                moved += float((G.forward_linearized(lin, q2, t, level, w) - there).abs().sum())
+                stayed += float((at - there).abs().sum())
+        assert moved < 0.8 * stayed, (level, moved, stayed)

@@ -180,7 +180,8 @@ class EstimatorConfig:
             Gaussian of this sigma in pixels before Eq. 1 (ours; 0: off, the paper's hard labels).
             Negative, the default: with a learned decoder, 1 px for a clean outline up to 2 px for a
             rough one (``LEARNED_BLUR_PX`` over ``BLUR_ROUGHNESS_PX`` of ``outline_roughness_px``);
-            with the exact generator, 0. A segmenter's outline is a few pixels noisy, and Eq. 1
+            with the exact generator's linearised crops too (they are warped as softly), 0 where it renders itself
+            (``exact_direct_levels``, the default, or ``linear_trust_px`` 0). A segmenter's outline is a few pixels noisy, and Eq. 1
             against a hard, noisy outline is flat over the noise band while its valid-pixel
             denominator grows with G's silhouette, so the last level's fit drifted too near. The
             same 25 frames per product (``docs/eval/blur/report.md``): 1 px took the ground truth's
@@ -189,10 +190,10 @@ class EstimatorConfig:
             ball tz 4.80 mm, a 120 deg failure) but on rough ones took the rice ball to 5.88 mm,
             hence the sigma from the outline (rice ball corrupted 7.31 -> 5.89 mm, gt unchanged).
             The coarser levels, the flip check's included, keep hard labels: blurring 160 px's too
-            (0.5 px) moved two of 50 searches into other basins. The exact generator's edges are
+            (0.5 px) moved two of 50 searches into other basins. The exact generator's rendered edges are
             sharp, and a blurred target cost it depth (sandwich tz 1.28 -> 1.98 mm, rice ball 1.30
             -> 3.60 mm).
-        linear_trust_px: per level; with a learned crop decoder, each level's network is replaced by its linearisation
+        linear_trust_px: per level; with a learned crop decoder (or the exact generator), each level's network is replaced by its linearisation
             around each hypothesis (:meth:`~c2f_pose_ros.models.decoder.PoseDecoder.linearize`: one
             forward pass of three poses per hypothesis, the crops' logits and their slopes in the two
             rotation axes across the viewing ray; a turn about the ray is exact, it turns the crop;
@@ -298,6 +299,29 @@ class EstimatorConfig:
             measure: rendered masks 0-0.07, corrupted ones 0.26-1): at 0.5 the searches with the network ran on
             a quarter of 16 corrupted sandwich masks and changed none of their estimates, at twice the time
             (session 16, paired: mean 3.17 -> 1.81 s without them, the same errors; the cup soup's never ran).
+        exact_hop_deg: with the exact generator, a result is also searched again from itself turned by this many degrees
+            both ways about each object axis (through the centre of mass), from ``exact_hop_level`` up, and the lower loss
+            kept (0: off). A top view of the cup soup (a disc and the lid mark) tilted 11-21 deg shows the tilt only in
+            a slightly elliptical outline, and both generators' searches ended there (learned 11.5 and 13.3 deg, exact
+            21.3 and 12.3 deg) although the exact G's loss at the truth was a third of the result's: 20 deg hops
+            brought those frames to 1.5 and 0.2 deg (12 deg hops: 21.3 and 8.1 deg; 30 deg: 2.8 and 0.2, a third frame
+            0.5 -> 6.7 deg). Session 18, 25 ground-truth frames each, one thread, paired, 12 deg: sandwich 0.42 / 0.54 /
+            0.17 -> 0.35 / 0.41 / 0.16 deg, tz 0.93 -> 0.79 mm, median 1.03 -> 1.24 s. Not with the learned decoder:
+            its results sit where its own minima are (G's faithful to ~0.95 face IoU), and its median must stay under
+            0.5 s.
+        exact_hop_level: see ``exact_hop_deg``.
+        exact_direct_levels: with the exact generator, the levels (indices) whose iterations render G itself (the soft
+            rasteriser, Adam's steps on its gradients) instead of its linearised ray-cast crops; the others are
+            linearised as a learned decoder's are (in the crops' probabilities: ``PoseDecoder.linear_in_probs``).
+            The crops are as exact as the mesh, but the 320 px level warps the 160 px level's crop at twice its size
+            (``coarser_crop_from_px``), and warped crops bias depth: rendering G there instead, with its sharp target
+            (``target_blur_px``), polishes what they cannot resolve. Session 18, 25 ground-truth frames each, one
+            thread, paired: rice ball (): 0.63 / 0.71 / 0.20 deg, 0.22 / 0.36 / 2.26 mm, 0.26 s median (the target
+            blurred 1 px); (4,): 0.46 / 0.43 / 0.15 deg, 0.17 / 0.23 / 0.95 mm, 0.61 s. The 320 px level on its own
+            finest crop, linearised, instead (no polish): rice ball tz 1.63-2.10 mm, the sandwich's rotations as
+            good, the cup soup's better (0.94 / 0.32 / 0.34 against 1.17 / 0.47 / 0.47 deg, tz 0.94 mm both).
+        exact_direct_iters: most iterations at each of ``exact_direct_levels`` (a 320 px render and its backward pass
+            cost 24-47 ms for the sandwich, lunchbox and rice ball, 261 ms for the 408-triangle cup soup; one thread).
         seed: random seed of the initial rotations (None: fresh every call).
         bf16: run G under bfloat16 autocast where the CPU computes bf16 natively (ours; the loss
             stays float32; :func:`~c2f_pose_ros.models.precision.use_bf16`).
@@ -344,6 +368,10 @@ class EstimatorConfig:
     linear_trust_m: float = 0.03
     linear_trust_turn_deg: float = 10.0
     exact_fallback_below: float = 0.5
+    exact_hop_deg: float = 20.0
+    exact_hop_level: int = 2
+    exact_direct_levels: tuple[int, ...] = (4,)
+    exact_direct_iters: int = 10
     seed: int | None = 0
     bf16: bool = True
     area: PickingArea = field(default_factory=PickingArea)
@@ -588,14 +616,10 @@ class CoarseToFineEstimator:
         self._centre_obj = decoder.product.center_of_mass_m
         self._symmetries = decoder.product.symmetry_transforms()[1:, :3, :3]  # the turns the flip searches skip
         self._bf16 = use_bf16(config.bf16)  # resolved once: only where the CPU has bf16 instructions
-        # The 320 px target's blur: fixed, or (None) from each mask's outline. By default a learned decoder's
-        # soft edges gain from it and the exact generator's sharp ones lose.
-        self._target_blur_px: float | None = (
-            config.target_blur_px if config.target_blur_px >= 0 else 0.0 if decoder.cfg.architecture == "exact" else None
-        )
+        exact = decoder.cfg.architecture == "exact"
         # The linearised network's step per level (radians): ``linear_trust_px`` at the product's radius, mid range.
         # 0 at a level: the network in every iteration there.
-        self._linear = config.preset == "ours" and max(config.linear_trust_px) > 0 and decoder.cfg.architecture == "crop"
+        self._linear = config.preset == "ours" and max(config.linear_trust_px) > 0 and decoder.cfg.architecture in ("crop", "exact")
         mid_m = sum(decoder.cfg.distance_range_m) / 2
         rad_per_px = [mid_m / (self.dcfg.level_camera(i).fx * decoder.product.diameter_m / 2) for i in range(len(self.dcfg.levels_px))]
         self._rad_per_px = rad_per_px
@@ -605,6 +629,18 @@ class CoarseToFineEstimator:
                    for lv in config.track_levels]
         self.track_levels: tuple[int, ...] = tuple(sorted(set(coarser)))
         self._lin_step_rad = [px * k for px, k in zip(config.linear_trust_px, rad_per_px)]
+        self._hop_deg = config.exact_hop_deg if exact and config.preset == "ours" else 0.0
+        self._max_iters = list(config.max_iters)
+        if exact and self._linear:  # the levels that render the exact generator itself (exact_direct_levels)
+            for lv in config.exact_direct_levels:
+                self._lin_step_rad[lv] = 0.0
+                self._max_iters[lv] = config.exact_direct_iters
+        # The 320 px target's blur: fixed, or (None) from each mask's outline. The soft edges of a learned decoder's and of
+        # the exact generator's warped crops gain from it, the exact generator's own sharp render loses.
+        top = len(decoder.cfg.levels_px) - 1
+        self._target_blur_px: float | None = (
+            config.target_blur_px if config.target_blur_px >= 0 else 0.0 if exact and not (self._linear and self._lin_step_rad[top] > 0) else None
+        )
         self._track_step_rad = [config.track_trust_px * k for k in rad_per_px]
         use_codebook = config.preset == "ours" and config.codebook_size and decoder.cfg.architecture != "paper"
         self._codebook = self._build_codebook() if use_codebook else None
@@ -632,7 +668,7 @@ class CoarseToFineEstimator:
                 if lin_step > 0:
                     lin = self.G.linearize_crops(R[i : i + 250], d[i : i + 250], cb_level, lin_step)
                     lins.append(CropLinearization(cb_level, lin.R_allo, lin.distance_m, lin.logits.half(), lin.jacobian.half()))
-                    P = torch.softmax(lin.logits, dim=1)
+                    P = self.G.crop_probs(lin.logits)
                 else:
                     P = self.G.crops(R[i : i + 250], d[i : i + 250], cb_level).float()  # (k, C, S, S)
             A = (P[:, 1:].amax(dim=1) > P[:, 0]).float()  # argmax is a product class: a valid pixel (Eq. 1)
@@ -845,6 +881,9 @@ class CoarseToFineEstimator:
                 if starts is not None:
                     first = self.cfg.codebook_level if doubted else self.cfg.flip_check_level
                     res = self._better(res, self._estimate_ours(targets, target320, starts=starts, first_level=first))
+            if res.has_pose and self._hop_deg > 0:  # the exact generator's neighbouring basins (exact_hop_deg)
+                starts = _flipped(res.T_cam_obj, self._centre_obj, angles_deg=(self._hop_deg, -self._hop_deg))
+                res = self._better(res, self._estimate_ours(targets, target320, starts=starts, first_level=self.cfg.exact_hop_level))
             if self._linear and res.confidence < self.cfg.exact_fallback_below * clean:
                 for attempt in range(self.cfg.retries + 1 if self._codebook is not None else 1):
                     again = self._estimate_ours(targets, target320, skip=attempt * used, linear=False)
@@ -913,7 +952,7 @@ class CoarseToFineEstimator:
             q0, t0 = starts
             first = cfg.codebook_level if first_level is None else first_level
             levels = [lv for lv in cfg.levels if lv >= first] or list(cfg.levels)
-            iters = {lv: cfg.max_iters[lv] for lv in levels}
+            iters = {lv: self._max_iters[lv] for lv in levels}
         elif warm is not None:
             q0 = matrix_to_quat(warm[:3, :3])[None]
             t0 = warm[:3, 3][None]
@@ -927,7 +966,7 @@ class CoarseToFineEstimator:
                 q0 = self._initial_rotations(cfg.num_starts, rng)
                 t0 = np.repeat(t_init[None], len(q0), axis=0)
             levels = list(cfg.levels)
-            iters = {lv: cfg.max_iters[lv] for lv in levels}
+            iters = {lv: self._max_iters[lv] for lv in levels}
         q = torch.tensor(q0, dtype=torch.float32)
         s = _search_params(torch.as_tensor(t0, dtype=torch.float64)).float()
         history, poses, done_iters = [], [], {}
@@ -1056,10 +1095,13 @@ class CoarseToFineEstimator:
             R3 = torch.cat([R_allo, turns[0] @ R_allo, turns[1] @ R_allo])  # the two turns across the ray
             turn, b = sub.offset(R3, torch.arange(n).repeat(3))
             b = b.view(3, n, 2)
-            P = torch.softmax(sub.logits + torch.einsum("nk,nkchw->nchw", b[0], sub.jacobian), dim=1)  # (n, C, S, S)
-            # The crop's derivatives in the two turns across the ray, through the softmax: dP = P (dl - sum_c P dl).
+            x = sub.logits + torch.einsum("nk,nkchw->nchw", b[0], sub.jacobian)
+            P = self.G.crop_probs(x)  # (n, C, S, S)
             dlogits = torch.einsum("jnk,nkchw->njchw", (b[1:] - b[:1]) / h[:2, None, None], sub.jacobian)  # (n, 2, C, S, S)
-            dP = P[:, None] * (dlogits - (P[:, None] * dlogits).sum(dim=2, keepdim=True))
+            if self.G.linear_in_probs:  # the crop's derivatives in the two turns across the ray: the slopes, unclamped
+                dP = dlogits * (x > 0)[:, None]
+            else:  # through the softmax: dP = P (dl - sum_c P dl)
+                dP = P[:, None] * (dlogits - (P[:, None] * dlogits).sum(dim=2, keepdim=True))
             t0 = _centres(s_)
             s3 = s_.repeat(3, 1)
             for j in range(3):

@@ -32,8 +32,9 @@ import torch.nn as nn
 import torch.nn.functional as F
 
 from c2f_pose_ros.core.camera import PinholeCamera
-from c2f_pose_ros.core.geometry import matrix_to_quat, quat_to_matrix, rotvec_to_matrix
+from c2f_pose_ros.core.geometry import quat_to_matrix, rotvec_to_matrix
 from c2f_pose_ros.models.warp import allocentric, crop_camera, warp_crops
+from c2f_pose_ros.rendering.raycast import one_hot
 
 LEVELS_PX = (20, 40, 80, 160, 320)
 ARCHITECTURES = ("crop", "paper", "exact")
@@ -233,7 +234,22 @@ class PaperDecoder(nn.Module):
         return outs
 
 
-CROP_SUPERSAMPLE = 2  # the exact generator's crops (codebook) are rendered at 2x and area-pooled
+# The exact generator renders each level at (at least) this size and area-pools it to the level (16/8/4/2/1x
+# at 20..320 px), so that its output is the area-downsampled label image the targets are, not a few point
+# samples per pixel. Held-out face IoU at 20/40/80/160/320 px against the 1280 px truth (32 poses, session
+# 18, ``docs/eval/exact/s18/exact_levels.py``), 2x below 320 px -> this: rice ball 0.657 / 0.891 / 0.966 /
+# 0.983 / 0.988 -> 0.985 / 0.990 / 0.992 / 0.983 / 0.988, cup soup 0.519 / 0.802 / 0.930 -> 0.988 / 0.981
+# / 0.979 at the three coarse levels (the learned decoders: 0.93-0.97).
+EXACT_RENDER_PX = 320
+# Its object-centred crops (what its linearisations and the codebook hold) are ray cast at this many times their
+# side (at most the finest crop's side) and area-pooled.
+EXACT_CROP_SUPERSAMPLE = 8
+# ... and blurred by a Gaussian of this sigma (crop pixels), which widens the basins of the search as a learned
+# decoder's soft crops do; the 320 px level, where the estimator renders G itself (``exact_direct_levels``), is
+# sharp. Session 18, 25 ground-truth sandwich frames (0 -> 0.5 px): mean rotation errors 0.87 / 0.62 / 0.25 ->
+# 0.42 / 0.54 / 0.17 deg, tz 1.41 -> 0.93 mm (four frames 3.9-8.6 deg off -> under 3.5); 1 px: 0.84 / 0.58 / 0.17
+# deg, one frame 11 deg off.
+EXACT_CROP_BLUR_PX = 0.5
 
 # Learned levels below this size are the next finer crop warped at 2x and area-pooled; from it up,
 # a level's own crop is warped directly. Held-out face IoU at 160 px (48 poses): sandwich 0.947 vs
@@ -245,7 +261,8 @@ FINER_CROP_BELOW_PX = 160
 
 
 class CropLinearization(NamedTuple):
-    """The crop decoder's logits of one source level, linearised around one pose per hypothesis.
+    """The crops of one source level, linearised around one pose per hypothesis: the crop decoder's logits (the exact
+    generator's probabilities: :attr:`PoseDecoder.linear_in_probs`).
 
     A pose's allocentric rotation ``R`` is split, relative to the linearisation point's ``R_allo``, into
     a turn about the viewing ray and the rest: ``R R_allo^T = Rz(turn) B``. The turn is exact (it
@@ -328,32 +345,20 @@ class PoseDecoder(nn.Module):
         super().__init__()
         self.cfg = cfg
         self._product = product
+        self._renderer = None  # the exact generator's ray caster (its crops), made when first needed
         self._cams = [cfg.level_camera(i) for i in range(len(cfg.levels_px))]
         if cfg.architecture == "exact":
-            from c2f_pose_ros.models.exact import SoftRasterConfig, SoftRasterizer
+            from c2f_pose_ros.models.exact import SoftRasterizer
 
             p = self.product
             self.net = SoftRasterizer(p.mesh.vertices, p.mesh.faces, p.face_labels, cfg.num_classes)
-            # A coarser mesh for renders up to 80 px, where 300 triangles are mostly sub-pixel (the 4-class cup
-            # soup, 20 px, 12 hypotheses: 232 -> 41 ms); the same mesh when it is small already, or when
-            # fewer triangles would show its labels wrong (the 6-class cup soup's borders: decimated()).
-            coarse = SoftRasterConfig(max_faces=64)
-            self.net_coarse = self.net
-            if len(p.mesh.faces) > coarse.max_faces:
-                small = SoftRasterizer(p.mesh.vertices, p.mesh.faces, p.face_labels, cfg.num_classes, coarse)
-                if len(small.faces) < len(self.net.faces):
-                    self.net_coarse = small
+            self._radius_m = float(self.net.vertices.norm(dim=-1).max())  # the exact footprint's sphere: the decimated mesh's
         else:
             self.net = CropDecoder(cfg) if cfg.architecture == "crop" else PaperDecoder(cfg)
-        # The exact generator renders the levels below the top at 2x and area-pools them, so its
-        # output is close to the area-downsampled label image the targets are, not point samples
-        # (sandwich, face IoU at 20/40/80 px: 0.37/0.67/0.86 point-sampled, 0.87/0.95/0.97 at 2x).
-        if cfg.architecture == "exact":  # the exact footprint's sphere: every vertex of both meshes
-            self._radius_m = float(max(net.vertices.norm(dim=-1).max() for net in (self.net, self.net_coarse)))
         self.finer_crop_below_px = FINER_CROP_BELOW_PX
         self.coarser_crop_from_px: int | None = None  # with_finer_crop_below
-        top = cfg.levels_px[-1]
-        self._supersample = [2 if 2 * n <= top else 1 for n in cfg.levels_px]
+        # The exact generator's render of each level, area-pooled by its factor (EXACT_RENDER_PX).
+        self._supersample = [max(1, EXACT_RENDER_PX // n) for n in cfg.levels_px]
         self._fine_cams = [cfg.native_camera.square_view(n * k) for n, k in zip(cfg.levels_px, self._supersample)]
 
     @property
@@ -377,12 +382,11 @@ class PoseDecoder(nn.Module):
             raise ValueError(f"window {window} is not a non-empty box inside the {n} px level")
         if self.cfg.architecture == "exact":
             cam = self._fine_cams[level]
-            net = self.net_coarse if cam.width <= 80 else self.net
             k = self._supersample[level]
             if window is not None:  # that window of the level, at the supersampled scale
                 cam = cam.cropped(k * x0, k * y0, k * (x1 - x0), k * (y1 - y0))
             with torch.autocast(q.device.type, enabled=False):  # vertex positions need float32
-                img = net(q.float(), t.float(), cam)
+                img = self.net(q.float(), t.float(), cam)
             return F.avg_pool2d(img, k) if k > 1 else img
         if self.cfg.architecture == "paper":
             return torch.softmax(self.net(q, t, max_level=level)[level].float(), dim=1)[..., y0:y1, x0:x1]
@@ -415,24 +419,33 @@ class PoseDecoder(nn.Module):
         ``distance_m`` (B,) (:meth:`linearize`, given the crop camera's pose instead of the camera's).
 
         Raises:
-            ValueError: not the crop architecture (the others have no crops to linearise).
+            ValueError: the paper architecture (it has no crops to linearise).
         """
         R0, d0 = R_allo.float(), distance_m.float()
-        turns = torch.tensor(rotvec_to_matrix(np.eye(3)[:2] * step_rad), dtype=torch.float32)  # (2, 3, 3)
-        L = self.crop_logits(torch.cat([R0, turns[0] @ R0, turns[1] @ R0]), d0.repeat(3), crop_level).unflatten(0, (3, len(R0)))
-        J = (L[1:] - L[0]) / float(step_rad)  # (2, B, C, S, S)
+        # The network's smooth logits: forward differences. The exact generator's crops change only where an edge
+        # crosses a pixel, which a forward step sees on one side of the point alone: central differences.
+        central = self.linear_in_probs
+        axes = np.concatenate([np.eye(3)[:2], -np.eye(3)[:2]]) if central else np.eye(3)[:2]
+        turns = torch.tensor(rotvec_to_matrix(axes * step_rad), dtype=torch.float32)  # (2 or 4, 3, 3)
+        L = self.crop_logits(torch.cat([R0, *(turn @ R0 for turn in turns)]), d0.repeat(1 + len(turns)), crop_level)
+        L = L.unflatten(0, (1 + len(turns), len(R0)))
+        J = (L[1:3] - L[3:5]) / (2.0 * step_rad) if central else (L[1:] - L[0]) / float(step_rad)  # (2, B, C, S, S)
         return CropLinearization(crop_level, R0, d0, L[0], J.transpose(0, 1).contiguous())
 
     @torch.no_grad()
     def crop_logits(self, R_allo: torch.Tensor, distance_m: torch.Tensor, crop_level: int) -> torch.Tensor:
         """(B, C, S, S) float32 logits of the crops of ``crop_level`` at allocentric rotations ``R_allo`` (B, 3, 3) and
-        distances ``distance_m`` (B,) (crop architecture; :meth:`crops` gives their softmax).
+        distances ``distance_m`` (B,): what a linearisation is linear in (:meth:`crop_probs` maps them to the crops
+        :meth:`crops` gives). The crop network's logits; the exact generator's ray-cast crops themselves
+        (``linear_in_probs``).
 
         Raises:
-            ValueError: not the crop architecture (the others have no crop logits).
+            ValueError: the paper architecture (it has no crops).
         """
+        if self.cfg.architecture == "exact":
+            return self.crops(R_allo, distance_m, crop_level)
         if self.cfg.architecture != "crop":
-            raise ValueError(f"only the crop architecture can be linearised, not {self.cfg.architecture!r}")
+            raise ValueError("the paper architecture has no crops to linearise")
         return self.net(R_allo.float(), distance_m.float(), max_level=crop_level)[crop_level].float()
 
     def forward_linearized(self, lin: CropLinearization, q: torch.Tensor, t: torch.Tensor, level: int,
@@ -444,7 +457,25 @@ class PoseDecoder(nn.Module):
             raise ValueError(f"the linearisation is of crop level {lin.level}, level {level} warps {self.source_level(level)}")
         turn, b = lin.offset(allocentric(quat_to_matrix(q), t))
         logits = lin.logits + torch.einsum("bk,bkchw->bchw", b.to(lin.jacobian.dtype), lin.jacobian)
-        return self._place(torch.softmax(logits, dim=1), t, level, window, turn)
+        return self._place(self.crop_probs(logits), t, level, window, turn)
+
+    @property
+    def linear_in_probs(self) -> bool:
+        """Whether its linearisations (:class:`CropLinearization`) are linear in the crops' probabilities rather than
+        in their logits: the exact generator's, whose ray-cast crops are area coverages (an edge moving within a
+        pixel changes its coverage linearly; measured on the rice ball's 32 and 64 px crops half a step from the
+        point in six directions: the linear model's crops 0.48x and 0.64x as far from the true ones as the
+        point's are, a linear model in log(P) 1.19x and 1.29x). The network's logits go through a softmax."""
+        return self.cfg.architecture == "exact"
+
+    def crop_probs(self, x: torch.Tensor) -> torch.Tensor:
+        """(B, C, S, S) class probabilities of crops from the (B, C, S, S) values a linearisation is linear in
+        (:meth:`crop_logits`): a softmax of the network's logits; the exact generator's probabilities clamped at
+        0 and renormalised."""
+        if not self.linear_in_probs:
+            return torch.softmax(x, dim=1)
+        x = x.clamp_min(0.0)
+        return x / x.sum(dim=1, keepdim=True).clamp_min(1e-6)
 
     def with_finer_crop_below(self, px: int, coarser_from_px: int | None = None) -> PoseDecoder:
         """This decoder (the same network and weights, shared) with the levels below ``px`` warping the next
@@ -529,19 +560,51 @@ class PoseDecoder(nn.Module):
             return torch.softmax(self.net(R_allo, distance_m, max_level=level)[level].float(), dim=1)
         if self.cfg.architecture == "paper":
             raise ValueError("the paper architecture renders full frames, not object-centred crops")
-        # Rendered at CROP_SUPERSAMPLE x and area-pooled, like the learned crops (which are trained on
-        # area-downsampled labels): a point-sampled 32 px crop aliases every class edge.
-        S, k = self.cfg.crop_px[level], CROP_SUPERSAMPLE
-        q = torch.as_tensor(matrix_to_quat(R_allo.double()), dtype=torch.float32)
-        out = torch.empty(len(R_allo), self.cfg.num_classes, S, S)
-        dist = distance_m.detach().double()
-        for d in torch.unique(dist).tolist():  # one virtual camera per distance
-            sel = dist == d
-            t = torch.tensor([[0.0, 0.0, d]]).expand(int(sel.sum()), 3)
-            with torch.autocast(R_allo.device.type, enabled=False):
-                net = self.net_coarse if S * k <= 80 else self.net
-                out[sel] = F.avg_pool2d(net(q[sel], t, crop_camera(d, S * k, self.cfg.diameter_m, self.cfg.fill)), k)
-        return out
+        # Ray cast at up to EXACT_CROP_SUPERSAMPLE x (at least 2x, else at most the finest crop's side, as the learned
+        # crops' training targets are) and area-pooled: a point-sampled 16 px crop aliases every class edge. The
+        # coarser levels' crops are blurred (EXACT_CROP_BLUR_PX), the finest one is not.
+        S = self.cfg.crop_px[level]
+        side = min(S * EXACT_CROP_SUPERSAMPLE, max(self.cfg.crop_px[-1], 2 * S))
+        labels = crop_label_renders(self.renderer, R_allo.detach().double().cpu().numpy(), distance_m.detach().double().cpu().numpy(),
+                                    self.cfg, side)
+        P = F.avg_pool2d(torch.from_numpy(one_hot(labels, self.cfg.num_classes)), side // S)
+        top = level == len(self.cfg.crop_px) - 1
+        return _blur(P, EXACT_CROP_BLUR_PX) if EXACT_CROP_BLUR_PX > 0 and not top else P
+
+    @property
+    def renderer(self):
+        """The ray-cast :class:`~c2f_pose_ros.rendering.raycast.LabelRenderer` of the product's whole labelled mesh
+        (the exact generator's crops)."""
+        if self._renderer is None:
+            from c2f_pose_ros.rendering.raycast import LabelRenderer
+
+            self._renderer = LabelRenderer(self.product)
+        return self._renderer
+
+
+def _blur(P: torch.Tensor, sigma: float) -> torch.Tensor:
+    """(B, C, S, S) float32 images blurred by a Gaussian of ``sigma`` pixels (edges replicated), outside any autocast."""
+    r = int(np.ceil(3 * sigma))
+    g = torch.exp(-0.5 * (torch.arange(-r, r + 1, dtype=torch.float32) / sigma) ** 2)
+    g = g / g.sum()
+    C = P.shape[1]
+    with torch.autocast(P.device.type, enabled=False):
+        P = F.conv2d(F.pad(P.float(), (r, r, 0, 0), mode="replicate"), g.view(1, 1, 1, -1).expand(C, 1, 1, -1), groups=C)
+        return F.conv2d(F.pad(P, (0, 0, r, r), mode="replicate"), g.view(1, 1, -1, 1).expand(C, 1, -1, 1), groups=C)
+
+
+def crop_label_renders(renderer, R_allo: np.ndarray, distance_m: np.ndarray, cfg: DecoderConfig, side_px: int) -> np.ndarray:
+    """(B, side_px, side_px) uint8 ray-cast class ids of the object-centred crops at allocentric rotations ``R_allo``
+    (B, 3, 3) and distances ``distance_m`` (B,): the product at ``(0, 0, d)`` seen by the virtual crop camera
+    (:func:`~c2f_pose_ros.models.warp.crop_camera`) of ``side_px`` pixels. What the crop decoder is trained on
+    and the exact generator's crops are (area-pooled to a level's side); ``renderer`` a
+    :class:`~c2f_pose_ros.rendering.raycast.LabelRenderer`."""
+    from c2f_pose_ros.core.geometry import make_transform
+
+    out = np.empty((len(R_allo), side_px, side_px), np.uint8)
+    for i, (R, d) in enumerate(zip(R_allo, distance_m)):
+        out[i] = renderer.render_labels(make_transform(R, [0.0, 0.0, float(d)]), crop_camera(float(d), side_px, cfg.diameter_m, cfg.fill))
+    return out
 
 
 def exact_decoder(product) -> PoseDecoder:

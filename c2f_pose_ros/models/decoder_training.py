@@ -16,14 +16,14 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat
+from c2f_pose_ros.core.geometry import matrix_to_quat
 from c2f_pose_ros.core.metrics import class_ious
 from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
-from c2f_pose_ros.models.decoder import DecoderConfig, PoseDecoder, downsample_labels
+from c2f_pose_ros.models.decoder import DecoderConfig, PoseDecoder, crop_label_renders, downsample_labels
 from c2f_pose_ros.models.precision import use_bf16
 from c2f_pose_ros.models.training import LoopConfig, RunState, resumed_config, run_budgeted
-from c2f_pose_ros.models.warp import allocentric, crop_camera
+from c2f_pose_ros.models.warp import allocentric
 from c2f_pose_ros.products import Product, load_product
 from c2f_pose_ros.rendering.raycast import LabelRenderer, one_hot
 
@@ -80,12 +80,8 @@ class DecoderData:
         C = cfg.num_classes
         finest = []
         if cfg.architecture == "crop":
-            Tt = torch.as_tensor(T[:, :3, 3])
-            R_allo = allocentric(torch.as_tensor(T[:, :3, :3]), Tt).numpy()
-            dist = np.linalg.norm(T[:, :3, 3], axis=1)
-            for R, d in zip(R_allo, dist):
-                cam = crop_camera(d, cfg.crop_px[-1], cfg.diameter_m, cfg.fill)
-                finest.append(self.renderer.render_labels(make_transform(R, [0.0, 0.0, d]), cam))
+            R_allo = allocentric(torch.as_tensor(T[:, :3, :3]), torch.as_tensor(T[:, :3, 3])).numpy()
+            finest = crop_label_renders(self.renderer, R_allo, np.linalg.norm(T[:, :3, 3], axis=1), cfg, cfg.crop_px[-1])
         else:
             cam = cfg.level_camera(len(cfg.levels_px) - 1)
             finest = [self.renderer.render_labels(Ti, cam) for Ti in T]

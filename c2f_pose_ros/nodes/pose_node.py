@@ -103,6 +103,8 @@ ESTIMATOR_SPECS = {
     "exact_fallback_below": ParamSpec("A linearised estimate whose confidence stays below this is searched again with the network in "
                                       "every iteration (0: never); the bar falls to 0 as the mask's outline roughens (a rough "
                                       "mask lowers the confidence of right poses too).", (0.0, 1.0), read_only=True),
+    "exact_hop_deg": ParamSpec("With the exact generator, a result is searched again from itself turned this many degrees both ways "
+                               "about each object axis, the lower loss kept (0: off; about 1.5-2x the time).", (0.0, 90.0), read_only=True),
     "min_mask_px": ParamSpec("Fewer mask pixels in the 320 px view: no estimate.", (1, 100000), read_only=True),
     "track_iters": ParamSpec("Iterations of a tracking update.", (1, 200), read_only=True),
     "track_max_span_px": ParamSpec("A tracking update runs at 160 px, or at the finest coarser level where the product spans at most "
