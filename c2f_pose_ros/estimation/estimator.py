@@ -301,14 +301,14 @@ class EstimatorConfig:
             (session 16, paired: mean 3.17 -> 1.81 s without them, the same errors; the cup soup's never ran).
         exact_hop_deg: with the exact generator, a result is also searched again from itself turned by this many degrees
             both ways about each object axis (through the centre of mass), from ``exact_hop_level`` up, and the lower loss
-            kept (0: off). A top view of the cup soup (a disc and the lid mark) tilted 11-21 deg shows the tilt only in
-            a slightly elliptical outline, and both generators' searches ended there (learned 11.5 and 13.3 deg, exact
-            21.3 and 12.3 deg) although the exact G's loss at the truth was a third of the result's: 20 deg hops
-            brought those frames to 1.5 and 0.2 deg (12 deg hops: 21.3 and 8.1 deg; 30 deg: 2.8 and 0.2, a third frame
-            0.5 -> 6.7 deg). Session 18, 25 ground-truth frames each, one thread, paired, 12 deg: sandwich 0.42 / 0.54 /
-            0.17 -> 0.35 / 0.41 / 0.16 deg, tz 0.93 -> 0.79 mm, median 1.03 -> 1.24 s. Not with the learned decoder:
-            its results sit where its own minima are (G's faithful to ~0.95 face IoU), and its median must stay under
-            0.5 s.
+            kept (0: off). Cup soup side views ended 5-12 deg off in a neighbouring basin (the learned decoder's too:
+            7.5 and 13.3 deg) although the exact G's loss at the truth was a third to half of the result's at 80, 160
+            and 320 px (``docs/eval/exact/s18/loss_at_truth.py``). Session 18, the same 25 ground-truth frames, one
+            thread, paired (``docs/eval/exact/s18/logs/ab_cup_hops.log``), cup soup 0 / 12 / 20 deg: rotation 1.77 /
+            0.51 / 0.56 -> 1.43 / 0.42 / 0.51 -> 1.17 / 0.47 / 0.47 deg, ty 1.03 -> 0.84 -> 0.64 mm, tz 1.49 -> 1.08 ->
+            0.94 mm, median 2.0 -> 4.0 -> 4.0 s (its frame 11: 12.3 -> 8.1 -> 2.3 deg; a top view of its lid, 21 deg
+            off, stays); sandwich 0 -> 12 deg: 0.42 / 0.54 / 0.17 -> 0.35 / 0.41 / 0.16 deg, tz 0.93 -> 0.79 mm, median
+            1.03 -> 1.24 s. Not with the learned decoder: its median must stay under 0.5 s.
         exact_hop_level: see ``exact_hop_deg``.
         exact_direct_levels: with the exact generator, the levels (indices) whose iterations render G itself (the soft
             rasteriser, Adam's steps on its gradients) instead of its linearised ray-cast crops; the others are
