@@ -10,6 +10,9 @@ from c2f_pose_ros.core.geometry import geodesic_angle
 from c2f_pose_ros.products import load_product
 p = load_product(sys.argv[1]); idx = [int(x) for x in sys.argv[2].split(",")]
 G = D.exact_decoder(p)
+if os.environ.get("SOFT"):  # the soft rasteriser's edge softness (render pixels)
+    import dataclasses
+    G.net.config = dataclasses.replace(G.net.config, softness_px=float(os.environ["SOFT"]))
 frames = make_test_set(p, G.cfg.native_camera, n=int(os.environ.get("N", "25")), case="gt")  # the poses depend on n
 for c in sys.argv[3:]:
     est = CoarseToFineEstimator(G, EstimatorConfig(**eval(c)))
