@@ -556,6 +556,7 @@ def test_the_exact_generator_searches_its_linearised_crops_and_renders_itself_at
     mask = LabelRenderer(p).render_labels(T, native_camera)
     est = CoarseToFineEstimator(exact_decoder(p), EstimatorConfig())
     assert est._lin_step_rad[4] == 0 and min(est._lin_step_rad[1:4]) > 0 and est._hop_deg > 0
+    assert not est._fallback  # its own render of a search's hypotheses at every level would take seconds a pass
     assert est.target_blur_sigma(est.prepare_target(mask, native_camera)) == 0.0
     rendered = []
     forward = PoseDecoder.forward

@@ -285,7 +285,7 @@ class EstimatorConfig:
             sandwich, rice ball and cup soup 34-38 against 33-40 ms.
         linear_trust_m: see ``linear_trust_px``.
         linear_trust_turn_deg: see ``linear_trust_px``.
-        exact_fallback_below: a result of the linearised search whose confidence is still below this
+        exact_fallback_below: a result of the learned decoder's linearised search whose confidence is still below this
             after the retries and the flip search is searched again from the codebook's starts, the
             first search's and each retry's until one is not doubted, with the network in every
             iteration; the lowest loss is kept (ours; 0: never). The linearised and the network's
@@ -630,6 +630,9 @@ class CoarseToFineEstimator:
         self.track_levels: tuple[int, ...] = tuple(sorted(set(coarser)))
         self._lin_step_rad = [px * k for px, k in zip(config.linear_trust_px, rad_per_px)]
         self._hop_deg = config.exact_hop_deg if exact and config.preset == "ours" else 0.0
+        # The network fallback (exact_fallback_below) is the learned decoder's: the exact generator's own render, every
+        # level at >= 320 px, costs ~6 s a pass for a search's 12-20 hypotheses at 40 px.
+        self._fallback = self._linear and not exact
         self._max_iters = list(config.max_iters)
         if exact and self._linear:  # the levels that render the exact generator itself (exact_direct_levels)
             for lv in config.exact_direct_levels:
@@ -884,7 +887,7 @@ class CoarseToFineEstimator:
             if res.has_pose and self._hop_deg > 0:  # the exact generator's neighbouring basins (exact_hop_deg)
                 starts = _flipped(res.T_cam_obj, self._centre_obj, angles_deg=(self._hop_deg, -self._hop_deg))
                 res = self._better(res, self._estimate_ours(targets, target320, starts=starts, first_level=self.cfg.exact_hop_level))
-            if self._linear and res.confidence < self.cfg.exact_fallback_below * clean:
+            if self._fallback and res.confidence < self.cfg.exact_fallback_below * clean:
                 for attempt in range(self.cfg.retries + 1 if self._codebook is not None else 1):
                     again = self._estimate_ours(targets, target320, skip=attempt * used, linear=False)
                     res = self._better(res, again)

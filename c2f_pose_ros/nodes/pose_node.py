@@ -100,7 +100,7 @@ ESTIMATOR_SPECS = {
                                      "faithful image: 160), the others their own (cheaper).", (0, 640), read_only=True),
     "coarser_crop_from_px": ParamSpec("With a learned decoder, levels of this size and up warp the next coarser crop, sharing its "
                                       "linearisation (320, the default: the last level from the 160 px crop, 1.1-1.3x faster; 0: their own crops).", (0, 640), read_only=True),
-    "exact_fallback_below": ParamSpec("A linearised estimate whose confidence stays below this is searched again with the network in "
+    "exact_fallback_below": ParamSpec("A learned decoder's linearised estimate whose confidence stays below this is searched again with the network in "
                                       "every iteration (0: never); the bar falls to 0 as the mask's outline roughens (a rough "
                                       "mask lowers the confidence of right poses too).", (0.0, 1.0), read_only=True),
     "exact_hop_deg": ParamSpec("With the exact generator, a result is searched again from itself turned this many degrees both ways "
