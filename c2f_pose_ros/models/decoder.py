@@ -242,11 +242,11 @@ class PaperDecoder(nn.Module):
 # / 0.979 at the three coarse levels (the learned decoders: 0.93-0.97).
 EXACT_RENDER_PX = 320
 # Its object-centred crops (what its linearisations and the codebook hold) are ray cast at this many times their
-# side (at most the finest crop's side) and area-pooled.
+# side (but at least 2x, and otherwise at most the finest crop's side) and area-pooled.
 EXACT_CROP_SUPERSAMPLE = 8
 # ... and blurred by a Gaussian of this sigma (crop pixels), which widens the basins of the search as a learned
-# decoder's soft crops do; the 320 px level, where the estimator renders G itself (``exact_direct_levels``), is
-# sharp. Session 18, 25 ground-truth sandwich frames (0 -> 0.5 px): mean rotation errors 0.87 / 0.62 / 0.25 ->
+# decoder's soft crops do; the finest crop is not blurred, nor the 320 px level, where the estimator renders G
+# itself (``exact_direct_levels``). Session 18, 25 ground-truth sandwich frames (0 -> 0.5 px): mean rotation errors 0.87 / 0.62 / 0.25 ->
 # 0.42 / 0.54 / 0.17 deg, tz 1.41 -> 0.93 mm (four frames 3.9-8.6 deg off -> under 3.5); 1 px: 0.84 / 0.58 / 0.17
 # deg, one frame 11 deg off.
 EXACT_CROP_BLUR_PX = 0.5
@@ -352,7 +352,8 @@ class PoseDecoder(nn.Module):
 
             p = self.product
             self.net = SoftRasterizer(p.mesh.vertices, p.mesh.faces, p.face_labels, cfg.num_classes)
-            self._radius_m = float(self.net.vertices.norm(dim=-1).max())  # the exact footprint's sphere: the decimated mesh's
+            # The exact footprint's sphere: every vertex of the decimated mesh (its render) and of the whole one (its crops).
+            self._radius_m = float(max(self.net.vertices.norm(dim=-1).max(), np.linalg.norm(p.mesh.vertices, axis=1).max()))
         else:
             self.net = CropDecoder(cfg) if cfg.architecture == "crop" else PaperDecoder(cfg)
         self.finer_crop_below_px = FINER_CROP_BELOW_PX
