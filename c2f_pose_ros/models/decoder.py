@@ -26,15 +26,16 @@ import copy
 from dataclasses import asdict, dataclass
 from typing import NamedTuple
 
+import cv2
 import numpy as np
 import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
 from c2f_pose_ros.core.camera import PinholeCamera
-from c2f_pose_ros.core.geometry import quat_to_matrix, rotvec_to_matrix
+from c2f_pose_ros.core.geometry import make_transform, quat_to_matrix, rotvec_to_matrix
 from c2f_pose_ros.models.warp import allocentric, crop_camera, warp_crops
-from c2f_pose_ros.rendering.raycast import one_hot
+from c2f_pose_ros.rendering.raycast import LabelRenderer, one_hot
 
 LEVELS_PX = (20, 40, 80, 160, 320)
 ARCHITECTURES = ("crop", "paper", "exact")
@@ -119,8 +120,6 @@ def downsample_labels(labels, num_classes: int, size: int):
 def _majority(lab, num_classes: int, out_hw: tuple[int, int]):
     """(..., h, w) = ``out_hw`` majority class of the (..., H, W) integer labels ``lab`` over the area each
     output pixel covers (argmax of the pooled one-hot; ties: the lower id)."""
-    from c2f_pose_ros.rendering.raycast import one_hot
-
     oh = torch.from_numpy(one_hot(lab, num_classes))
     pooled = F.adaptive_avg_pool2d(oh.reshape(-1, *oh.shape[-3:]), out_hw)
     return pooled.max(-3).indices.reshape(*oh.shape[:-3], *out_hw).numpy().astype(lab.dtype)
@@ -568,30 +567,19 @@ class PoseDecoder(nn.Module):
         side = min(S * EXACT_CROP_SUPERSAMPLE, max(self.cfg.crop_px[-1], 2 * S))
         labels = crop_label_renders(self.renderer, R_allo.detach().double().cpu().numpy(), distance_m.detach().double().cpu().numpy(),
                                     self.cfg, side)
-        P = F.avg_pool2d(torch.from_numpy(one_hot(labels, self.cfg.num_classes)), side // S)
-        top = level == len(self.cfg.crop_px) - 1
-        return _blur(P, EXACT_CROP_BLUR_PX) if EXACT_CROP_BLUR_PX > 0 and not top else P
+        P = F.avg_pool2d(torch.from_numpy(one_hot(labels, self.cfg.num_classes)), side // S).numpy()
+        if EXACT_CROP_BLUR_PX > 0 and level < len(self.cfg.crop_px) - 1:
+            P = np.stack([cv2.GaussianBlur(c.transpose(1, 2, 0), (0, 0), EXACT_CROP_BLUR_PX, borderType=cv2.BORDER_REPLICATE)
+                          .transpose(2, 0, 1) for c in P])
+        return torch.from_numpy(np.ascontiguousarray(P))
 
     @property
     def renderer(self):
         """The ray-cast :class:`~c2f_pose_ros.rendering.raycast.LabelRenderer` of the product's whole labelled mesh
         (the exact generator's crops)."""
         if self._renderer is None:
-            from c2f_pose_ros.rendering.raycast import LabelRenderer
-
             self._renderer = LabelRenderer(self.product)
         return self._renderer
-
-
-def _blur(P: torch.Tensor, sigma: float) -> torch.Tensor:
-    """(B, C, S, S) float32 images blurred by a Gaussian of ``sigma`` pixels (edges replicated), outside any autocast."""
-    r = int(np.ceil(3 * sigma))
-    g = torch.exp(-0.5 * (torch.arange(-r, r + 1, dtype=torch.float32) / sigma) ** 2)
-    g = g / g.sum()
-    C = P.shape[1]
-    with torch.autocast(P.device.type, enabled=False):
-        P = F.conv2d(F.pad(P.float(), (r, r, 0, 0), mode="replicate"), g.view(1, 1, 1, -1).expand(C, 1, 1, -1), groups=C)
-        return F.conv2d(F.pad(P, (0, 0, r, r), mode="replicate"), g.view(1, 1, -1, 1).expand(C, 1, -1, 1), groups=C)
 
 
 def crop_label_renders(renderer, R_allo: np.ndarray, distance_m: np.ndarray, cfg: DecoderConfig, side_px: int) -> np.ndarray:
@@ -600,8 +588,6 @@ def crop_label_renders(renderer, R_allo: np.ndarray, distance_m: np.ndarray, cfg
     (:func:`~c2f_pose_ros.models.warp.crop_camera`) of ``side_px`` pixels. What the crop decoder is trained on
     and the exact generator's crops are (area-pooled to a level's side); ``renderer`` a
     :class:`~c2f_pose_ros.rendering.raycast.LabelRenderer`."""
-    from c2f_pose_ros.core.geometry import make_transform
-
     out = np.empty((len(R_allo), side_px, side_px), np.uint8)
     for i, (R, d) in enumerate(zip(R_allo, distance_m)):
         out[i] = renderer.render_labels(make_transform(R, [0.0, 0.0, float(d)]), crop_camera(float(d), side_px, cfg.diameter_m, cfg.fill))

@@ -78,7 +78,6 @@ class DecoderData:
         """Per-level soft targets ``[(n, C, N_l, N_l) float32]`` for poses ``T`` (n, 4, 4)."""
         cfg = self.cfg
         C = cfg.num_classes
-        finest = []
         if cfg.architecture == "crop":
             R_allo = allocentric(torch.as_tensor(T[:, :3, :3]), torch.as_tensor(T[:, :3, 3])).numpy()
             finest = crop_label_renders(self.renderer, R_allo, np.linalg.norm(T[:, :3, 3], axis=1), cfg, cfg.crop_px[-1])
