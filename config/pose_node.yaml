@@ -22,6 +22,8 @@ pose_node:
     estimator.flip_retry: true
     estimator.flip_check_ratio: 3.0
     estimator.moment_match: true
+    estimator.ambiguity_px_frac: 0.01
+    estimator.reject_ambiguous: true
     estimator.track_max_span_px: 90.0
     estimator.track_iters: 6
     estimator.target_blur_px: -1.0

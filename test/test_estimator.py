@@ -548,8 +548,9 @@ def test_a_tracking_update_runs_on_track_threads_and_restores_torchs(decoder, sc
 
 def test_the_exact_generator_searches_its_linearised_crops_and_renders_itself_at_320_px(scene, native_camera, monkeypatch):
     """With the exact generator the search runs on linearisations of its ray-cast crops, as with a learned decoder,
-    and only the 320 px level (``exact_direct_levels``) iterates on G's own render and gradients, against the sharp
-    target; the estimate is as exact as the mesh (ground-truth mask)."""
+    and only the 320 px level (``exact_direct_levels``) iterates on G's own render (Levenberg-Marquardt, seven poses a
+    model), against the sharp target; the 160 px render is the ambiguity check's, once; the estimate is as exact as
+    the mesh (ground-truth mask)."""
     from c2f_pose_ros.models.decoder import PoseDecoder, exact_decoder
 
     p, T = scene
@@ -562,13 +563,14 @@ def test_the_exact_generator_searches_its_linearised_crops_and_renders_itself_at
     forward = PoseDecoder.forward
 
     def spy(self, q, t, level, window=None):
-        if torch.is_grad_enabled():  # an iteration on G itself; scoring a result needs no gradients
-            rendered.append(level)
+        rendered.append((level, len(q)))
         return forward(self, q, t, level, window)
 
     monkeypatch.setattr(PoseDecoder, "forward", spy)
     res = est.estimate(mask, native_camera)
     e = per_axis_errors(res.T_cam_obj, T)
     assert rotation_error_deg(res.T_cam_obj, T) < 1.0 and max(e["tx_mm"], e["ty_mm"]) < 1.0 and e["tz_mm"] < 1.5, e
-    assert rendered and set(rendered) == {4}, sorted(set(rendered))
+    levels = [lv for lv, _ in rendered]
+    assert set(levels) == {3, 4} and levels.count(3) == 1, sorted(rendered)
+    assert sum(n == 7 for lv, n in rendered if lv == 4) >= 2, rendered  # LM's models: the pose and its six moves
     assert res.iterations[320] <= est.cfg.exact_direct_iters * 4  # the search, a hop search and at most a retry and turns

@@ -192,3 +192,75 @@ def test_the_linearised_exact_generator_is_its_render_at_the_point_and_first_ord
                 moved += float((G.forward_linearized(lin, q2, t, level, w) - there).abs().sum())
                 stayed += float((at - there).abs().sum())
         assert moved < 0.8 * stayed, (level, moved, stayed)
+
+
+def test_levenberg_marquardt_on_the_render_lands_nearer_than_adam():
+    """At the level that renders the exact generator (320 px), Levenberg-Marquardt on its own image (J by forward
+    differences, every step checked on the render) lowers Eq. 1 from a pose 0.7 deg and 1-2 mm off (where the 160 px
+    level leaves it), lands nearer the truth than it started, and lower than Adam's iterations from the same start."""
+    from c2f_pose_ros.core.geometry import geodesic_angle, quat_to_matrix
+    from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig, _centres, _search_params
+
+    p = load_product("sandwich")
+    G = exact_decoder(p)
+    cam = G.cfg.native_camera
+    R = rotation_about([0.4, -1.0, 0.3], 2.2)
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = R, [0.02, -0.015, 0.46]
+    mask = LabelRenderer(p).render_labels(T, cam)
+    R0 = rotation_about([1.0, 0.5, 0.0], np.radians(0.7)) @ R
+    q0 = torch.tensor(matrix_to_quat(R0)[None], dtype=torch.float32)
+    s0 = _search_params(torch.tensor([[0.021, -0.014, 0.462]], dtype=torch.float64)).float()
+    out = {}
+    for lm in (True, False):
+        est = CoarseToFineEstimator(G, EstimatorConfig(codebook_size=0, exact_direct_lm=lm))
+        tg = est._targets(est.prepare_target(mask, cam), levels=[4])[4]
+        start = float(est._render_loss(q0, s0, 4, tg)[0])
+        if lm:
+            q, s, loss, n = est._lm_rendered(q0.clone(), s0.clone(), 4, tg, 10, [], [])
+        else:
+            res = est._estimate_ours({4: tg}, None, starts=(q0.numpy(), _centres(s0).numpy()), first_level=4)
+            q, s, loss = torch.tensor(matrix_to_quat(res.T_cam_obj[:3, :3])[None]), _search_params(torch.tensor(res.T_cam_obj[None, :3, 3])), res.loss
+        err_deg = float(np.degrees(geodesic_angle(quat_to_matrix(q.double()[0]).numpy(), R)))
+        out[lm] = (float(est._render_loss(q.float(), s.float(), 4, tg)[0]), err_deg, float(np.linalg.norm(_centres(s.double())[0].numpy() - T[:3, 3])))
+        if lm:
+            assert abs(float(loss[0]) - out[lm][0]) < 1e-4 * max(1.0, out[lm][0]) + 1e-5  # its loss is the render's at its pose
+    assert out[True][0] < 0.5 * start, (out, start)
+    assert out[True][1] < 1.0 and out[True][2] < 2e-3, out
+    assert out[True][0] < out[False][0], out
+
+
+def test_a_view_the_labels_cannot_tell_from_its_turn_is_flagged_ambiguous():
+    """A box seen on one face only looks the same turned 180 deg about that face's normal: the estimate is flagged
+    ambiguous, failed (not published), its turn the runner-up; tilted to show a second face it is not, and neither is
+    the lunchbox's top view, whose turn about +y is one of its declared symmetries."""
+    import trimesh
+
+    from c2f_pose_ros.core.geometry import geodesic_angle, make_transform
+    from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimateResult, EstimatorConfig
+    from c2f_pose_ros.tools.add_product import product_from_mesh
+
+    box = product_from_mesh(trimesh.creation.box(extents=(0.21, 0.158, 0.072)), "box")
+    assert box.symmetries == ()
+    cases = [(box, rotation_about([1.0, 0.0, 0.0], np.pi), True),  # +z, its largest face, towards the camera
+             (box, rotation_about([1.0, 0.2, 0.0], np.pi - 0.5), False),
+             (load_product("lunchbox"), rotation_about([1.0, 0.0, 0.0], -np.pi / 2), False)]  # +y (the lid) towards the camera
+    for product, R, ambiguous in cases:
+        G = exact_decoder(product)
+        cam = G.cfg.native_camera
+        T = make_transform(R, [0.005, -0.004, 0.5])
+        mask = LabelRenderer(product).render_labels(T, cam)
+        if ambiguous:
+            assert len(np.unique(mask[mask > 0])) == 1  # one face
+        est = CoarseToFineEstimator(G, EstimatorConfig(codebook_size=0))
+        t320 = est.prepare_target(mask, cam)
+        res = EstimateResult(T, 0.0, 1.0, 1.0, 1.0, False)
+        est._check_ambiguity(res, est._targets(t320, [3]), t320)
+        assert res.ambiguous == ambiguous and res.failed == ambiguous, (product.name, res.reason)
+        if ambiguous:
+            assert "ambiguous" in res.reason
+            assert abs(float(np.degrees(geodesic_angle(res.runner_up[:3, :3], R))) - 180.0) < 1.0
+            lax = CoarseToFineEstimator(G, EstimatorConfig(codebook_size=0, reject_ambiguous=False))
+            res = EstimateResult(T, 0.0, 1.0, 1.0, 1.0, False)
+            lax._check_ambiguity(res, lax._targets(t320, [3]), t320)
+            assert res.ambiguous and not res.failed

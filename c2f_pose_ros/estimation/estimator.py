@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field, fields, replace
+from functools import partial
 from typing import NamedTuple
 
 import cv2
@@ -35,6 +36,7 @@ from c2f_pose_ros.core.geometry import (
     geodesic_angle,
     make_transform,
     matrix_to_quat,
+    quat_multiply,
     quat_normalize,
     quat_to_matrix,
     random_rotations,
@@ -165,6 +167,12 @@ class EstimatorConfig:
             and centroid; kept where Eq. 1 improves (ours). The fine levels' small translation steps
             cannot undo a scale left a few percent off by the coarse ones.
         runner_up_ratio: a distinct hypothesis (> 30 deg away) within this loss ratio is reported.
+        ambiguity_px_frac: a full estimate whose 180 deg turn about an object axis (through the centre of mass; not one
+            of the product's symmetries) G draws with the same labels at 160 px, on all but this share of the pixels
+            either of them covers, is ``ambiguous``: the labels cannot tell the two apart (a box seen on one face
+            only: the carton's frames 30 and 33 of 51, 180.0 deg off at confidence 0.99-1.00 in session 18). The turn
+            is its ``runner_up`` (0: no check).
+        reject_ambiguous: an ambiguous estimate is ``failed`` (not published by the pose node) as well.
         track_levels: levels a tracking update runs (ours), each replaced by the finest level at or below it where the
             product spans at most ``track_max_span_px`` (:attr:`CoarseToFineEstimator.track_levels` has the result).
         track_max_span_px: the most a product may span, in pixels of a tracking level (its diameter at mid range); a
@@ -310,6 +318,9 @@ class EstimatorConfig:
             off, stays); sandwich 0 -> 12 deg: 0.42 / 0.54 / 0.17 -> 0.35 / 0.41 / 0.16 deg, tz 0.93 -> 0.79 mm, median
             1.03 -> 1.24 s. Not with the learned decoder: its median must stay under 0.5 s.
         exact_hop_level: see ``exact_hop_deg``.
+        exact_hop_ranked: the hops are searched side by side through the linearised levels, all of them, and ranked by
+            G's own render at the first of ``exact_direct_levels`` (False: pruned to the beam by the linearised levels'
+            Eq. 1, which can rank them unlike the render does).
         exact_direct_levels: with the exact generator, the levels (indices) whose iterations render G itself (the soft
             rasteriser, Adam's steps on its gradients) instead of its linearised ray-cast crops; the others are
             linearised as a learned decoder's are (in the crops' probabilities: ``PoseDecoder.linear_in_probs``).
@@ -322,6 +333,13 @@ class EstimatorConfig:
             good, the cup soup's better (0.94 / 0.32 / 0.34 against 1.17 / 0.47 / 0.47 deg, tz 0.94 mm both).
         exact_direct_iters: most iterations at each of ``exact_direct_levels`` (a 320 px render and its backward pass
             cost 24-47 ms for the sandwich, lunchbox and rice ball, 261 ms for the 408-triangle cup soup; one thread).
+        exact_direct_lm: those levels take Levenberg-Marquardt steps on G's render (:meth:`CoarseToFineEstimator._lm_rendered`:
+            J by forward differences, seven renders, and each step checked on one more) instead of Adam's. Adam's first
+            steps move every parameter by its rate whatever its gradient: started near a minimum it can end above its
+            start, and ten of them stopped short (a sandwich frame 3.2 deg off at Eq. 1 0.021 where the truth has 0.009).
+            Session 19, six sandwich frames, paired (``docs/eval/exact/s19/``): 3.9 / 1.0 / 1.0 / 1.0 / 0.5 / 0.7 ->
+            0.9 / 1.9 / 0.7 / 0.3 / 0.2 / 0.7 deg.
+        exact_direct_trust_px: the largest move of one of its steps, in pixels of the level (per parameter).
         seed: random seed of the initial rotations (None: fresh every call).
         bf16: run G under bfloat16 autocast where the CPU computes bf16 natively (ours; the loss
             stays float32; :func:`~c2f_pose_ros.models.precision.use_bf16`).
@@ -351,6 +369,8 @@ class EstimatorConfig:
     flip_check_level: int = 1
     moment_match: bool = True
     runner_up_ratio: float = 1.5
+    ambiguity_px_frac: float = 0.01
+    reject_ambiguous: bool = True
     track_levels: tuple[int, ...] = (3,)
     track_max_span_px: float = 90.0
     track_iters: int = 6
@@ -370,8 +390,12 @@ class EstimatorConfig:
     exact_fallback_below: float = 0.5
     exact_hop_deg: float = 20.0
     exact_hop_level: int = 2
+    exact_hop_ranked: bool = True
     exact_direct_levels: tuple[int, ...] = (4,)
     exact_direct_iters: int = 10
+    exact_direct_lm: bool = True
+    exact_direct_trust_px: float = 4.0
+    exact_direct_boost_max: float = 8.0
     seed: int | None = 0
     bf16: bool = True
     area: PickingArea = field(default_factory=PickingArea)
@@ -446,6 +470,7 @@ class EstimateResult:
             the identity and must not be used.
         runner_up: (4, 4) a distinct hypothesis with a close loss (the face-flip ambiguity), or None.
         runner_up_loss: its loss.
+        ambiguous: the labels cannot tell ``T_cam_obj`` from ``runner_up``, its turn (``ambiguity_px_frac``).
         iterations: iterations per level run.
         time_s: wall time.
         loss_history: [(level_px, iteration, loss of the best hypothesis)].
@@ -462,6 +487,7 @@ class EstimateResult:
     has_pose: bool = True
     runner_up: np.ndarray | None = None
     runner_up_loss: float | None = None
+    ambiguous: bool = False
     iterations: dict = field(default_factory=dict)
     time_s: float = 0.0
     loss_history: list = field(default_factory=list)
@@ -630,6 +656,7 @@ class CoarseToFineEstimator:
         self.track_levels: tuple[int, ...] = tuple(sorted(set(coarser)))
         self._lin_step_rad = [px * k for px, k in zip(config.linear_trust_px, rad_per_px)]
         self._hop_deg = config.exact_hop_deg if exact and config.preset == "ours" else 0.0
+        self._rendered_lm = exact and config.exact_direct_lm
         # The network fallback (exact_fallback_below) is the learned decoder's: the exact generator's own render, every
         # level at >= 320 px, costs ~6 s a pass for a search's 12-20 hypotheses at 40 px.
         self._fallback = self._linear and not exact
@@ -866,12 +893,13 @@ class CoarseToFineEstimator:
             finally:
                 torch.set_num_threads(threads)
         else:
-            res = self._estimate_ours(targets, target320)
+            ours = partial(self._estimate_ours, targets, target320)
+            res = ours()
             used = min(self.cfg.num_starts, self.cfg.beam[self.cfg.levels[0]])  # the starts the first level ran
             for attempt in range(1, self.cfg.retries + 1):
                 if not self._doubtful(res) or self._codebook is None:
                     break
-                res = self._better(res, self._estimate_ours(targets, target320, skip=attempt * used))
+                res = self._better(res, ours(skip=attempt * used))
             # A rough outline lowers the confidence of right poses too, so the searches that a low confidence alone
             # calls for, the doubted result's 15 turns and the network fallback, hold it to bars that fall to 0 with the
             # mask's roughness (the retry above and the close turns' check, which compare losses, stay).
@@ -883,16 +911,18 @@ class CoarseToFineEstimator:
                 starts = _flipped(res.T_cam_obj, self._centre_obj, symmetries=self._symmetries) if doubted else self._close_flips(res.T_cam_obj, target320, targets)
                 if starts is not None:
                     first = self.cfg.codebook_level if doubted else self.cfg.flip_check_level
-                    res = self._better(res, self._estimate_ours(targets, target320, starts=starts, first_level=first))
+                    res = self._better(res, ours(starts=starts, first_level=first))
             if res.has_pose and self._hop_deg > 0:  # the exact generator's neighbouring basins (exact_hop_deg)
                 starts = _flipped(res.T_cam_obj, self._centre_obj, angles_deg=(self._hop_deg, -self._hop_deg))
-                res = self._better(res, self._estimate_ours(targets, target320, starts=starts, first_level=self.cfg.exact_hop_level))
+                res = self._better(res, ours(starts=starts, first_level=self.cfg.exact_hop_level, side_by_side=self.cfg.exact_hop_ranked))
             if self._fallback and res.confidence < self.cfg.exact_fallback_below * clean:
                 for attempt in range(self.cfg.retries + 1 if self._codebook is not None else 1):
-                    again = self._estimate_ours(targets, target320, skip=attempt * used, linear=False)
+                    again = ours(skip=attempt * used, linear=False)
                     res = self._better(res, again)
                     if not self._doubtful(again):
                         break
+            if res.has_pose and not res.failed and self.cfg.ambiguity_px_frac > 0:
+                self._check_ambiguity(res, targets, target320)
         res.time_s = time.perf_counter() - t0
         self._last = None if res.failed else res.T_cam_obj.copy()
         return res
@@ -922,6 +952,36 @@ class CoarseToFineEstimator:
         close = (loss[1:] < self.cfg.flip_check_ratio * loss[0]).numpy()
         return (q_flip[close], t_flip[close]) if close.any() else None
 
+    @torch.no_grad()
+    def _check_ambiguity(self, res: EstimateResult, targets: dict[int, Target], target320: np.ndarray) -> None:
+        """Flag ``res`` ``ambiguous`` (and ``failed`` with ``reject_ambiguous``) when one of its 180 deg turns
+        (:func:`_flipped`, the product's symmetries left out) has G's labels at 160 px on all but ``ambiguity_px_frac``
+        of the pixels either covers; that turn becomes the runner-up."""
+        q_flip, t_flip = _flipped(res.T_cam_obj, self._centre_obj, angles_deg=(180.0,), symmetries=self._symmetries)
+        if len(q_flip) == 0:
+            return
+        lv = 3
+        target = targets[lv] if lv in targets else self._targets(target320, [lv])[lv]
+        q = torch.tensor(np.vstack([matrix_to_quat(res.T_cam_obj[:3, :3])[None], q_flip]), dtype=torch.float32)
+        t = torch.tensor(np.vstack([res.T_cam_obj[:3, 3][None], t_flip]), dtype=torch.float32)
+        window, tgt = self._window(t, lv, target)
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
+            pred = self.G(q, t, lv, window).float()
+        labels = pred.max(dim=1).indices
+        either = (labels[1:] > 0) | (labels[:1] > 0)
+        differ = ((labels[1:] != labels[:1]) & either).sum(dim=(1, 2)) / either.sum(dim=(1, 2)).clamp_min(1)
+        k = int(torch.argmin(differ))
+        if float(differ[k]) > self.cfg.ambiguity_px_frac:
+            return
+        R = quat_to_matrix(torch.tensor(q_flip[k], dtype=torch.float64)).numpy()
+        res.ambiguous = True
+        res.runner_up = make_transform(R, t_flip[k])
+        res.runner_up_loss = float(eq1_loss(pred[k + 1 : k + 2], tgt)[0])
+        if self.cfg.reject_ambiguous:
+            res.failed = True
+            res.reason = (f"ambiguous: the estimate turned 180 deg shows the same labels on {100 * (1 - float(differ[k])):.1f}% "
+                          "of the pixels (a view the labels cannot tell from its turn)")
+
     def _doubtful(self, res: EstimateResult, scale: float = 1.0) -> bool:
         """Worth searching again: flagged, or a face class (slivers too) matches badly (``retry_face_iou``); with
         ``scale``, against ``confidence_min`` and ``retry_face_iou`` times it."""
@@ -943,10 +1003,12 @@ class CoarseToFineEstimator:
     # ------------------------------------------------------------------ ours
     def _estimate_ours(self, targets, target320, warm: np.ndarray | None = None, skip: int = 0,
                        starts: tuple[np.ndarray, np.ndarray] | None = None, linear: bool = True,
-                       first_level: int | None = None) -> EstimateResult:
+                       first_level: int | None = None, side_by_side: bool = False) -> EstimateResult:
         """One search. ``warm``: track from that pose; ``starts``: (K, 4) quaternions and (K, 3) translations to
         start from (levels from ``first_level`` up, by default ``codebook_level``); ``linear`` False: the
-        network in every iteration even where the decoder can be linearised."""
+        network in every iteration even where the decoder can be linearised; ``side_by_side``: every start is
+        kept through the linearised levels and the first level that renders G (``exact_direct_levels``) ranks
+        them by its own Eq. 1 (see ``exact_hop_deg``)."""
         cfg = self.cfg
         linear = linear and self._linear
         chords = warm is not None and cfg.track_chords  # a tracking update's relinearisations (track_chords)
@@ -975,9 +1037,13 @@ class CoarseToFineEstimator:
         history, poses, done_iters = [], [], {}
         loss = None
         lin = None
+        rendered = [lv for lv in levels if self._linear and self._lin_step_rad[lv] == 0] if side_by_side else []
         for lv in levels:
-            if loss is not None and q.shape[0] > cfg.beam[lv]:
-                q, s, loss, kept = self._prune(q.detach(), s.detach(), loss.detach(), cfg.beam[lv])
+            beam = cfg.beam[lv] if not rendered or lv >= rendered[0] else len(q)
+            if loss is not None and q.shape[0] > beam:
+                if rendered and lv == rendered[0]:  # ranked by G's render here, not by the linearised level below
+                    loss = self._render_loss(q.detach(), s.detach(), lv, targets[lv])
+                q, s, loss, kept = self._prune(q.detach(), s.detach(), loss.detach(), beam)
                 lin = lin.select(kept) if lin is not None else None
             elif loss is None and q.shape[0] > cfg.beam[lv] and warm is None and starts is None:
                 q, s = q[: cfg.beam[lv]], s[: cfg.beam[lv]]  # the codebook's starts come best first (given ones all run)
@@ -999,6 +1065,10 @@ class CoarseToFineEstimator:
                     lin = self._relinearize(lin, q.detach(), s, lv, torch.arange(len(q)), step)
             if lin is not None and lv in cfg.lm_levels and self.G.source_level(lv) <= lv:  # (a finer crop is area-pooled: Adam)
                 q, s, loss, lin, n_it = self._levenberg_marquardt(q.detach(), s.detach(), lv, targets[lv], lin, step, iters[lv], history, poses, chords)
+                done_iters[self.dcfg.levels_px[lv]] = n_it
+                continue
+            if lin is None and self._rendered_lm and lv in cfg.exact_direct_levels and warm is None:
+                q, s, loss, n_it = self._lm_rendered(q.detach(), s.detach(), lv, targets[lv], iters[lv], history, poses)
                 done_iters[self.dcfg.levels_px[lv]] = n_it
                 continue
             q = q.detach().requires_grad_(True)
@@ -1057,6 +1127,80 @@ class CoarseToFineEstimator:
         # its trust region), so an update whose pose stayed inside runs no network at all.
         self._track_lin = lin
         return self._finish(q.detach(), s.detach(), levels[-1], targets, history, poses, done_iters, lin)
+
+    @torch.no_grad()
+    def _lm_rendered(self, q: torch.Tensor, s: torch.Tensor, lv: int, target: Target, iters: int, history: list,
+                     poses: list) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, int]:
+        """Levenberg-Marquardt on Eq. 1 of G's own image at level ``lv`` (``exact_direct_lm``), for hypotheses ``q`` (B, 4),
+        ``s`` (B, 3) = (x/z, y/z, log z), each on its own (``history`` follows the first, the best); returns
+        ``(q, s, loss (B,), iterations)``.
+
+        The parameters are a turn about the camera's axes (applied before ``q``) and ``s``. ``J`` comes from
+        forward differences of a tenth of a pixel, the pose and its six moves rendered together, at the valid pixels
+        of the pose (Eq. 1's ``r = (G - T) sqrt(valid / n_valid)``, as in :meth:`_levenberg_marquardt`). A step solves
+        ``(J^T J + lambda diag(J^T J)) d = -J^T r``, times a boost, scaled into the trust region
+        (``exact_direct_trust_px``), and is rendered: kept where Eq. 1 drops (lambda / 3, the boost doubled up to
+        ``exact_direct_boost_max``, ``J`` built again at the new pose), else lambda x 4, the boost back to 1, and the
+        step again from the same model. (A ``J`` kept for three steps, a chord, took 30 iterations where this takes 12:
+        the edges it saw have moved.) A hypothesis stops after ``lm_patience`` steps in a row that gain less than
+        ``rel_tol``."""
+        cfg = self.cfg
+        cam = self.dcfg.level_camera(lv)
+        k = self._rad_per_px[lv]
+        unit = torch.tensor([k, k, k, 1.0 / cam.fx, 1.0 / cam.fy, k])  # each parameter's move of one pixel
+        h, trust = 0.1 * unit, cfg.exact_direct_trust_px * unit
+        steps = torch.diag(h)
+
+        def moved(q_, s_, d):
+            ang = d[:, :3].norm(dim=1, keepdim=True)
+            dq = torch.cat([d[:, :3] / ang.clamp_min(1e-12) * torch.sin(ang / 2), torch.cos(ang / 2)], dim=1)
+            return quat_normalize(quat_multiply(dq, q_)), s_ + d[:, 3:]
+
+        q, s = q.clone(), s.clone()
+        loss = torch.zeros(len(q))
+        n_max = 0
+        for b in range(len(q)):
+            qb, sb = q[b : b + 1], s[b : b + 1]
+            lam, boost, stall = 1e-3, 1.0, 0
+            model = None  # (residual r (C h w,), J (C h w, 6)) at the pose
+            n_it = 0
+            for it in range(iters):
+                if model is None:
+                    moves = [moved(qb, sb, steps[j][None]) for j in range(6)]
+                    qs, ss = torch.cat([qb] + [m[0] for m in moves]), torch.cat([sb] + [m[1] for m in moves])
+                    window, tgt = self._window(_centres(ss), lv, target)
+                    with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
+                        pred = self.G(qs, _centres(ss), lv, window).float()
+                    p0 = pred[0]
+                    valid = ((tgt[0] < 0.5) | (p0[1:].amax(dim=0) > p0[0])).float()
+                    w = (valid / valid.sum().clamp_min(1)).sqrt()
+                    model = (((p0 - tgt) * w).flatten(), ((pred[1:] - p0) * w / h[:, None, None, None]).flatten(1).T)
+                r, J = model
+                JtJ, g = J.T @ J, J.T @ r
+                err = float(r @ r)
+                d = -torch.linalg.solve(JtJ + torch.diag(lam * torch.diagonal(JtJ) + 1e-9), g) * boost
+                d = d / float((d.abs() / trust).max().clamp_min(1.0))
+                qn, sn = moved(qb, sb, d[None])
+                new = float(self._render_loss(qn, sn, lv, target)[0])
+                if new < err:
+                    gain = (err - new) / max(err, 1e-12)
+                    qb, sb, err, model = qn, sn, new, None
+                    lam, boost = lam / 3.0, min(2.0 * boost, cfg.exact_direct_boost_max)
+                    stall = 0 if gain >= cfg.rel_tol else stall + 1
+                else:
+                    lam, boost = lam * 4.0, 1.0
+                    stall += 1
+                n_it += 1
+                if b == 0:
+                    zb = float(np.exp(float(sb[0, 2])))
+                    history.append((self.dcfg.levels_px[lv], it, err))
+                    poses.append((self.dcfg.levels_px[lv], it, qb[0].numpy().copy(),
+                                  np.array([float(sb[0, 0]) * zb, float(sb[0, 1]) * zb, zb], dtype=np.float32)))
+                if stall >= cfg.lm_patience:
+                    break
+            q[b], s[b], loss[b] = qb[0], sb[0], err
+            n_max = max(n_max, n_it)
+        return q, s, loss, n_max
 
     @torch.no_grad()
     def _levenberg_marquardt(self, q: torch.Tensor, s: torch.Tensor, lv: int, target: Target, lin: CropLinearization, step: float,
@@ -1285,6 +1429,15 @@ class CoarseToFineEstimator:
         new[:, 1] = s[:, 1] + (cv_t - (pv + (cv_p - pv) * k)) / cam.fy
         better = render(new)[0] < loss
         return torch.where(better[:, None], new, s)
+
+    @torch.no_grad()
+    def _render_loss(self, q: torch.Tensor, s: torch.Tensor, lv: int, target: Target) -> torch.Tensor:
+        """(B,) Eq. 1 of G's own image at level ``lv`` for hypotheses ``q`` (B, 4), ``s`` (B, 3) = (x/z, y/z, log z)."""
+        t = _centres(s)
+        window, tgt = self._window(t, lv, target)
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
+            pred = self.G(q, t, lv, window)
+        return eq1_loss(pred.float(), tgt)
 
     def _prune(self, q, s, loss, keep):
         """The ``keep`` lowest-loss hypotheses that are > 20 deg apart (fewer if not enough distinct), and their indices."""

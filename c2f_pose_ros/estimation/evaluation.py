@@ -159,7 +159,8 @@ def evaluate(estimator, product: Product, frames: list[TestFrame], camera: Pinho
 
 
 def summarize(rows: list[dict], diameter_m: float) -> dict:
-    """Means and stds per axis (Table III/IV), BOP recalls, failure rate, iterations and time."""
+    """Means and stds per axis (Table III/IV), BOP recalls, failure rate (all, and of the estimates not flagged
+    ``failed``), the flagged share, iterations and time."""
     a = {k: np.array([r[k] for r in rows], dtype=float) for k in (*AXES, "rot_deg", "adds_mm", "mssd_mm", "mspd_px", "iterations", "time_s")}
     out = {f"{k}_mean": float(a[k].mean()) for k in a}
     out.update({f"{k}_std": float(a[k].std()) for k in AXES})
@@ -168,6 +169,9 @@ def summarize(rows: list[dict], diameter_m: float) -> dict:
     out["mssd_recall"] = float(np.mean([np.mean(a["mssd_mm"] < th * diameter_m * 1000) for th in np.arange(0.05, 0.51, 0.05)]))
     out["mspd_recall"] = float(np.mean([np.mean(a["mspd_px"] < th) for th in np.arange(5, 51, 5)]))
     out["failure_rate_30deg"] = float(np.mean(a["rot_deg"] > 30.0))
+    failed = np.array([bool(r["failed"]) for r in rows])
+    out["rejected_rate"] = float(np.mean(failed))  # flagged failed (low confidence, ambiguous): not published
+    out["published_failure_rate_30deg"] = float(np.mean((a["rot_deg"] > 30.0) & ~failed))  # > 30 deg off and published
     out["n"] = len(rows)
     return out
 

@@ -105,6 +105,9 @@ ESTIMATOR_SPECS = {
                                       "mask lowers the confidence of right poses too).", (0.0, 1.0), read_only=True),
     "exact_hop_deg": ParamSpec("With the exact generator, a result is searched again from itself turned this many degrees both ways "
                                "about each object axis, the lower loss kept (0: off; about 1.5-2x the time).", (0.0, 90.0), read_only=True),
+    "ambiguity_px_frac": ParamSpec("A full estimate whose 180 deg turn about an object axis (not a product symmetry) has the same "
+                                   "labels at 160 px on all but this share of the pixels is flagged ambiguous (0: no check).", (0.0, 1.0), read_only=True),
+    "reject_ambiguous": ParamSpec("An ambiguous estimate (a view the labels cannot tell from its 180 deg turn) is not published.", read_only=True),
     "min_mask_px": ParamSpec("Fewer mask pixels in the 320 px view: no estimate.", (1, 100000), read_only=True),
     "track_iters": ParamSpec("Iterations of a tracking update.", (1, 200), read_only=True),
     "track_max_span_px": ParamSpec("A tracking update runs at 160 px, or at the finest coarser level where the product spans at most "
@@ -213,7 +216,7 @@ class PoseNode(Node):
             response.message = f"no surface_mask with a matching camera_info within {self.cfg.estimate_timeout_s:.1f} s"
             return response
         res, msg = req["result"]
-        response.success = res is not None and res.has_pose and res.confidence >= self.cfg.min_confidence
+        response.success = res is not None and not self._rejection(res)
         response.message = self._describe(res, msg)
         return response
 
@@ -243,31 +246,38 @@ class PoseNode(Node):
         with self._lock:
             est, product, (tris, colors) = self.estimator, self.product, self._mesh
         res = est.estimate(mask, camera, track=self.cfg.mode == "tracking")
-        # The node's own gate: min_confidence (the estimator's failure flag uses its own threshold).
-        ok = res.has_pose and res.confidence >= self.cfg.min_confidence and bool(np.all(np.isfinite(res.T_cam_obj)))
-        if ok:
+        reason = self._rejection(res)
+        if not reason:
             self.pose_pub.publish(pose_stamped(res.T_cam_obj, msg.header))
             self.marker_pub.publish(product_marker(tris, colors, res.T_cam_obj, msg.header, ns=product.name))
             self._diagnose(res, msg.header, DiagnosticStatus.OK, "pose published")
         else:
             if self.cfg.mode == "tracking":
                 est.reset_tracking()
-            reason = res.reason if not res.has_pose else f"confidence {res.confidence:.2f} < {self.cfg.min_confidence}"
             self.get_logger().warning(f"estimate rejected: {reason}", throttle_duration_sec=2.0)
             self._diagnose(res, msg.header, DiagnosticStatus.WARN, f"rejected: {reason}")
         return res
+
+    def _rejection(self, res: EstimateResult) -> str:
+        """Why ``res`` is not published as a pose ("" when it is): no pose, the node's own ``min_confidence`` gate
+        (the estimator's failure flag uses its own threshold), or a view the labels cannot tell from its turn."""
+        if not res.has_pose:
+            return res.reason
+        if not np.all(np.isfinite(res.T_cam_obj)):
+            return "the pose is not finite"
+        if res.confidence < self.cfg.min_confidence:
+            return f"confidence {res.confidence:.2f} < {self.cfg.min_confidence}"
+        if res.ambiguous and self.estimator.cfg.reject_ambiguous:
+            return res.reason
+        return ""
 
     def _describe(self, res: EstimateResult | None, frame: str) -> str:
         if res is None:
             return "the mask could not be used (see /diagnostics)"
         t = res.T_cam_obj[:3, 3]
         q = matrix_to_quat(res.T_cam_obj[:3, :3])
-        if not res.has_pose:
-            state = f"rejected: {res.reason}"
-        elif res.confidence < self.cfg.min_confidence:
-            state = f"rejected: confidence {res.confidence:.2f} < {self.cfg.min_confidence}"
-        else:
-            state = "ok"
+        reason = self._rejection(res)
+        state = f"rejected: {reason}" if reason else "ok"
         return (f"{state}; frame={frame} t=[{t[0]:.4f}, {t[1]:.4f}, {t[2]:.4f}] m q_xyzw=[{q[0]:.4f}, {q[1]:.4f}, {q[2]:.4f}, {q[3]:.4f}] "
                 f"confidence={res.confidence:.3f} loss={res.loss:.4f} time={res.time_s:.2f}s")
 
@@ -277,7 +287,8 @@ class PoseNode(Node):
                   "generator": self.estimator.G.cfg.architecture}
         if res is not None:
             values.update({"loss": f"{res.loss:.5f}", "iou": f"{res.iou:.4f}", "face_iou": f"{res.face_iou:.4f}",
-                           "confidence": f"{res.confidence:.4f}", "iterations": str(sum(res.iterations.values())),
+                           "confidence": f"{res.confidence:.4f}", "ambiguous": str(res.ambiguous).lower(),
+                           "iterations": str(sum(res.iterations.values())),
                            "time_s": f"{res.time_s:.4f}"})
         st.values = [KeyValue(key=k, value=v) for k, v in values.items()]
         arr = DiagnosticArray(status=[st])

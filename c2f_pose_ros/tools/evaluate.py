@@ -87,7 +87,8 @@ def _tracking_row(name: str, G, n: int) -> str:
 def _row(name: str, case: str, method: str, s: dict) -> str:
     """One report table row from :func:`summarize`'s scores."""
     cells = " | ".join(f"{s[k + '_mean']:.2f} ({s[k + '_std']:.2f})" for k in AXES)
-    return (f"| {name} | {case} | {method} | {cells} | {100 * s['failure_rate_30deg']:.0f}% | {s['adds_recall_10pct']:.2f} | "
+    return (f"| {name} | {case} | {method} | {cells} | {100 * s['failure_rate_30deg']:.0f}% | "
+            f"{100 * s['published_failure_rate_30deg']:.0f}% | {100 * s['rejected_rate']:.0f}% | {s['adds_recall_10pct']:.2f} | "
             f"{s['mssd_recall']:.2f} | {s['mspd_recall']:.2f} | {s['iterations_mean']:.0f} | {s['time_s_median']:.2f} |")
 
 
@@ -112,7 +113,7 @@ def main(argv=None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     cmd = " ".join(sys.argv[1:] if argv is None else argv)
     lines = ["# Estimator evaluation", "", f"Command: `c2f_evaluate {cmd}`", ""]
-    lines += ["| product | case | method | Rx | Ry | Rz | tx | ty | tz | fail >30° | ADD-S@10% | MSSD | MSPD | iters | median s |", "|" + "---|" * 15]
+    lines += ["| product | case | method | Rx | Ry | Rz | tx | ty | tz | fail >30° | published >30° | rejected | ADD-S@10% | MSSD | MSPD | iters | median s |", "|" + "---|" * 17]
     table4 = []
     for arg in args.products:
         product = load_product(arg)  # a catalogue name or a product folder
@@ -167,8 +168,8 @@ def main(argv=None) -> int:
         lines += ["", "## One level against coarse to fine (Table IV)", "",
                   "Ours at one level starts there with its first level's beam and the iteration caps of all its levels summed; "
                   "the paper preset at one level runs its own rule there (Table II's thresholds, 150 iterations at most).", "",
-                  "| product | case | method | Rx | Ry | Rz | tx | ty | tz | fail >30° | ADD-S@10% | MSSD | MSPD | iters | median s |",
-                  "|" + "---|" * 15, *table4]
+                  "| product | case | method | Rx | Ry | Rz | tx | ty | tz | fail >30° | published >30° | rejected | ADD-S@10% | MSSD | MSPD | iters | median s |",
+                  "|" + "---|" * 17, *table4]
     if args.tracking_frames:
         lines += ["", "## Tracking mode (warm start from the previous pose; first frame estimated from scratch)", "",
                   "| product | frames | rot deg mean | tx mm | ty mm | tz mm | median s per frame |", "|---|---|---|---|---|---|---|"]
@@ -177,6 +178,8 @@ def main(argv=None) -> int:
                 lines.append(_tracking_row(name, load_generator(name, "learned", args.weights_dir), args.tracking_frames))
                 print(lines[-1], flush=True)
     lines += ["", "Errors: mean (std) per axis, degrees and millimetres, symmetric products scored with their symmetries.",
+              "fail >30°: every estimate more than 30° off; published >30°: those the estimator did not flag failed (what a pose "
+              "node publishes); rejected: the share flagged failed (low confidence, or a view its labels cannot tell from a 180° turn).",
               f"Poses: {args.frames} per product in the picking area, half resting on a stable face, half free.",
               "ICP (Open3D point-to-plane, 20 starts) is given what our method is given plus a **depth** image, which our method does "
               "not use: rendered depth with D435-like noise (1.6 mm at 0.45 m), edge dropout and film holes (estimation/icp.py)."]
