@@ -322,7 +322,7 @@ class EstimatorConfig:
             G's own render at the first of ``exact_direct_levels`` (False: pruned to the beam by the linearised levels'
             Eq. 1, which can rank them unlike the render does).
         exact_direct_levels: with the exact generator, the levels (indices) whose iterations render G itself (the soft
-            rasteriser, Adam's steps on its gradients) instead of its linearised ray-cast crops; the others are
+            rasteriser: ``exact_direct_lm``) instead of its linearised ray-cast crops; the others are
             linearised as a learned decoder's are (in the crops' probabilities: ``PoseDecoder.linear_in_probs``).
             The crops are as exact as the mesh, but the 320 px level warps the 160 px level's crop at twice its size
             (``coarser_crop_from_px``), and warped crops bias depth: rendering G there instead, with its sharp target
@@ -340,6 +340,9 @@ class EstimatorConfig:
             Session 19, six sandwich frames, paired (``docs/eval/exact/s19/``): 3.9 / 1.0 / 1.0 / 1.0 / 0.5 / 0.7 ->
             0.9 / 1.9 / 0.7 / 0.3 / 0.2 / 0.7 deg.
         exact_direct_trust_px: the largest move of one of its steps, in pixels of the level (per parameter).
+        exact_direct_boost_max: the most its step is lengthened, doubling after each kept step (as ``lm_boost_max``): on
+            a sharp render a Gauss-Newton step moves an edge about its own softness, so unboosted the loss fell by a
+            constant ~12% a step (22 iterations from 0.7 deg and 2 mm off to the truth's Eq. 1; boosted 8x, 10).
         seed: random seed of the initial rotations (None: fresh every call).
         bf16: run G under bfloat16 autocast where the CPU computes bf16 natively (ours; the loss
             stays float32; :func:`~c2f_pose_ros.models.precision.use_bf16`).
