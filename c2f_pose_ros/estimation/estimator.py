@@ -337,8 +337,12 @@ class EstimatorConfig:
             J by forward differences, seven renders, and each step checked on one more) instead of Adam's. Adam's first
             steps move every parameter by its rate whatever its gradient: started near a minimum it can end above its
             start, and ten of them stopped short (a sandwich frame 3.2 deg off at Eq. 1 0.021 where the truth has 0.009).
-            Session 19, six sandwich frames, paired (``docs/eval/exact/s19/``): 3.9 / 1.0 / 1.0 / 1.0 / 0.5 / 0.7 ->
-            0.9 / 1.9 / 0.7 / 0.3 / 0.2 / 0.7 deg.
+            Session 19, the same 25 ground-truth frames, one thread, with ``exact_hop_ranked`` (``docs/eval/exact/s19/``),
+            session 18's Adam -> this: sandwich 0.36 / 0.45 / 0.15 deg, 0.19 / 0.21 / 0.81 mm, 2.5 s -> 0.18 / 0.28 /
+            0.08, 0.14 / 0.11 / 0.39, 2.5 s; rice ball 0.40 / 0.32 / 0.18, tz 0.82 -> 0.28 / 0.38 / 0.11, tz 0.81, 2.2 ->
+            3.2 s; cup soup 1.14 / 0.54 / 0.57, 0.27 / 0.67 / 0.89 mm, 4.6 s -> 0.59 / 0.32 / 0.36, 0.13 / 0.35 / 1.29,
+            12.8 s; lunchbox tz 0.50 -> 0.64 mm, 4.1 -> 4.9 s. The cup soup's depth is its 408-triangle generator's: from
+            the truth this drifts 0.3-1.2 mm in depth (``docs/eval/exact/s19/drift_at_truth.py``).
         exact_direct_trust_px: the largest move of one of its steps, in pixels of the level (per parameter).
         exact_direct_boost_max: the most its step is lengthened, doubling after each kept step (as ``lm_boost_max``): on
             a sharp render a Gauss-Newton step moves an edge about its own softness, so unboosted the loss fell by a
@@ -1165,7 +1169,7 @@ class CoarseToFineEstimator:
         for b in range(len(q)):
             qb, sb = q[b : b + 1], s[b : b + 1]
             lam, boost, stall = 1e-3, 1.0, 0
-            model = None  # (residual r (C h w,), J (C h w, 6)) at the pose
+            model = None  # (J^T J (6, 6), J^T r (6,), Eq. 1) at the pose: r = (G - T) sqrt(valid / n_valid), J its slopes
             n_it = 0
             for it in range(iters):
                 if model is None:
@@ -1177,10 +1181,10 @@ class CoarseToFineEstimator:
                     p0 = pred[0]
                     valid = ((tgt[0] < 0.5) | (p0[1:].amax(dim=0) > p0[0])).float()
                     w = (valid / valid.sum().clamp_min(1)).sqrt()
-                    model = (((p0 - tgt) * w).flatten(), ((pred[1:] - p0) * w / h[:, None, None, None]).flatten(1).T)
-                r, J = model
-                JtJ, g = J.T @ J, J.T @ r
-                err = float(r @ r)
+                    r = ((p0 - tgt) * w).flatten()  # (C h w,)
+                    J = ((pred[1:] - p0) * w / h[:, None, None, None]).flatten(1).T  # (C h w, 6)
+                    model = (J.T @ J, J.T @ r, float(r @ r))
+                JtJ, g, err = model
                 d = -torch.linalg.solve(JtJ + torch.diag(lam * torch.diagonal(JtJ) + 1e-9), g) * boost
                 d = d / float((d.abs() / trust).max().clamp_min(1.0))
                 qn, sn = moved(qb, sb, d[None])
