@@ -5,7 +5,8 @@ destination masks from rendered labels (``gt``), corrupted labels (``corrupted``
 shipped segmenter on RGB frames with the held-out appearance (``segmenter``), the
 estimator with our defaults and/or the paper's preset, with the learned decoder and/or the
 exact generator (the soft rasteriser, the reference), then per-axis errors (mean and std),
-BOP recalls, failures, iterations and time, next to the paper's Table III row. Writes
+BOP recalls, failures (all, and those published: not flagged failed), the flagged share, iterations
+and time, next to the paper's Table III row. Writes
 ``report.md``, one CSV per run and the convergence plots (Fig. 7 and Fig. 8 of the paper).
 
 With ``--table4`` each preset also runs at every single level beside its coarse-to-fine run.
