@@ -2,6 +2,7 @@
 
 import pytest
 import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
 from ros_harness import ros_test_node, spin_until, start_node, stop_node
 from sensor_msgs.msg import CameraInfo, Image
@@ -133,7 +134,8 @@ def test_on_demand_service_and_bad_input(ros, tmp_path):
 
 def test_a_product_added_from_a_mesh_is_estimated_without_training(ros, tmp_path):
     """c2f_add_product on a scanned-like mesh (noisy, finely subdivided: decimated by the exact
-    generator), then pose_node with no weights for it: generator auto falls back to exact."""
+    generator), then pose_node with no weights for it: generator auto falls back to exact. A view of one
+    face only, which its 180 deg turn shows alike, is not published: /diagnostics warns that it is ambiguous."""
     import shutil
     import subprocess
 
@@ -156,6 +158,8 @@ def test_a_product_added_from_a_mesh_is_estimated_without_training(ros, tmp_path
     node, domain = ros
     proc = start_node("pose_node", domain, {"product": str(folder), **FAST})
     client = _Client(node)
+    diags = []
+    diag_sub = node.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 10)
     try:
         assert _connected(client, proc), stop_node(proc)
         T = make_transform(rotation_about([0.3, 1.0, 0.2], 0.8), [0.02, -0.01, 0.47])
@@ -166,7 +170,24 @@ def test_a_product_added_from_a_mesh_is_estimated_without_training(ros, tmp_path
         e = per_axis_errors(est, T, S)
         assert rotation_error_deg(est, T, S) < 3.0, e
         assert max(e["tx_mm"], e["ty_mm"]) < 2.0 and e["tz_mm"] < 5.0, e
+        assert p.symmetries == ()
+        one_face = make_transform(rotation_about([1.0, 0.0, 0.0], np.pi), [0.004, -0.003, 0.47])  # +z, 130 x 85 mm, faces the camera
+        mask = LabelRenderer(p).render_labels(one_face, CAM)
+        assert len(np.unique(mask[mask > 0])) == 1
+
+        def ambiguous():
+            for arr in diags:
+                for st in arr.status:
+                    kv = {v.key: v.value for v in st.values}
+                    if kv.get("stamp", "").startswith("301.") and kv.get("ambiguous") == "true" and "ambiguous" in st.message:
+                        return st.level == DiagnosticStatus.WARN
+            return False
+
+        client.send(mask, 301.0)
+        assert spin_until(node, ambiguous, 120, proc), [s.message for a in diags for s in a.status]
+        assert len(client.poses) == 1  # nothing published for it
     finally:
+        node.destroy_subscription(diag_sub)
         client.close()
         out = stop_node(proc)
     assert "generator=exact" in out and "Traceback" not in out, out
