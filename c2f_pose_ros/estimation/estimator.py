@@ -346,7 +346,8 @@ class EstimatorConfig:
         exact_direct_trust_px: the largest move of one of its steps, in pixels of the level (per parameter).
         exact_direct_boost_max: the most its step is lengthened, doubling after each kept step (as ``lm_boost_max``): on
             a sharp render a Gauss-Newton step moves an edge about its own softness, so unboosted the loss fell by a
-            constant ~12% a step (22 iterations from 0.7 deg and 2 mm off to the truth's Eq. 1; boosted 8x, 10).
+            constant ~12% a step (22 iterations from 0.7 deg and 2 mm off to the truth's Eq. 1; boosted 8x, there by the
+            10th and stopped at the 12th).
         seed: random seed of the initial rotations (None: fresh every call).
         bf16: run G under bfloat16 autocast where the CPU computes bf16 natively (ours; the loss
             stays float32; :func:`~c2f_pose_ros.models.precision.use_bf16`).
