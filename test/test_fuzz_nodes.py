@@ -100,7 +100,7 @@ def test_pose_node_survives_fuzz_and_bursts_then_recovers(ros):
 def test_segmentation_node_survives_fuzz(ros, tmp_path):
     node, domain = ros
     torch.manual_seed(0)
-    cfg = SegNetConfig(product="sandwich", num_classes=7, input_px=64, channels=(8, 16))
+    cfg = SegNetConfig(product="sandwich", num_classes=7, input_px=64, architecture="segnet", channels=(8, 16))
     save_checkpoint(tmp_path / "sandwich_segnet.pt", SegNet(cfg).state_dict(), {"segnet": cfg.to_dict()}, half=True)
     pub = node.create_publisher(Image, "image", 10)
     masks = []

@@ -25,7 +25,7 @@ def weights_dir(tmp_path):
     """A small (untrained) SegNet for the sandwich: this test checks the node's I/O, not accuracy."""
     torch.manual_seed(0)
     p = load_product("sandwich")
-    cfg = SegNetConfig(product="sandwich", num_classes=p.num_classes, input_px=64, channels=(8, 16))
+    cfg = SegNetConfig(product="sandwich", num_classes=p.num_classes, input_px=64, architecture="segnet", channels=(8, 16))
     save_checkpoint(tmp_path / "sandwich_segnet.pt", SegNet(cfg).state_dict(), {"segnet": cfg.to_dict()}, half=True)
     return tmp_path
 

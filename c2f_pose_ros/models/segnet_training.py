@@ -23,7 +23,7 @@ from c2f_pose_ros.core.camera import PinholeCamera
 from c2f_pose_ros.core.metrics import class_ious
 from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
 from c2f_pose_ros.models.precision import use_bf16
-from c2f_pose_ros.models.segnet import Segmenter, SegmenterInput, SegNet, SegNetConfig, normalize
+from c2f_pose_ros.models.segnet import LiteSegNet, Segmenter, SegmenterInput, SegNet, SegNetConfig, build_segnet, normalize
 from c2f_pose_ros.models.training import LoopConfig, RunState, resumed_config, run_budgeted
 from c2f_pose_ros.products import SHIPPED, Product, load_product
 from c2f_pose_ros.rendering.rgb import RGBConfig, RGBSynthesizer, SyntheticFrame
@@ -41,7 +41,7 @@ class SegTrainConfig:
     """
 
     batch: int = 16
-    lr: float = 2e-3
+    lr: float = 1e-3
     lr_final: float = 5e-5
     lr_schedule: str = "cosine"
     weight_decay: float = 1e-4
@@ -152,7 +152,7 @@ def silhouette_iou(pred: np.ndarray, gt: np.ndarray) -> float:
 
 
 @torch.inference_mode()
-def evaluate_segmenter(net: SegNet, product: Product, rgb: np.ndarray, labels: np.ndarray, refine: bool = True) -> dict:
+def evaluate_segmenter(net: SegNet | LiteSegNet, product: Product, rgb: np.ndarray, labels: np.ndarray, refine: bool = True) -> dict:
     """Mean surface IoU, per-class IoU and silhouette IoU of ``net`` on camera frames ``(rgb, labels)``.
 
     Args:
@@ -183,8 +183,8 @@ def recorded_iou(path: str | Path) -> float | None:
     return None
 
 
-def load_segmenter(path: str | Path, device: str = "cpu", product: Product | None = None) -> SegNet:
-    """Load a trained SegNet (eval mode) from ``<stem>.pt`` + ``<stem>.yaml``.
+def load_segmenter(path: str | Path, device: str = "cpu", product: Product | None = None) -> SegNet | LiteSegNet:
+    """Load a trained segmenter network (eval mode) from ``<stem>.pt`` + ``<stem>.yaml``.
 
     Args:
         product: check that the weights are this product's, with its current surface classes
@@ -194,7 +194,7 @@ def load_segmenter(path: str | Path, device: str = "cpu", product: Product | Non
         ValueError: weights of another product, or trained before its surface classes changed.
     """
     weights, config, _ = load_checkpoint(path, device)
-    net = SegNet(SegNetConfig.from_dict(config["segnet"]))
+    net = build_segnet(SegNetConfig.from_dict(config["segnet"]))
     product = product or load_product(net.cfg.product)
     if net.cfg.product != product.name:
         raise ValueError(f"{path} was trained for {net.cfg.product!r}, not {product.name!r}")
@@ -202,7 +202,7 @@ def load_segmenter(path: str | Path, device: str = "cpu", product: Product | Non
         raise ValueError(f"{path} has {net.cfg.num_classes} classes, product {product.name!r} has {product.num_classes} "
                          "(its surface classes changed): retrain it with c2f_train_segmenter")
     net.load_state_dict(weights)
-    return net.eval().to(memory_format=torch.channels_last)
+    return net.eval().to(device)
 
 
 def train_segmenter(
@@ -230,12 +230,13 @@ def train_segmenter(
         state.commands.append(command)
     torch.manual_seed(train.seed + state.step)
     rng = np.random.default_rng([train.seed, state.step])
-    net = SegNet(net_cfg).to(memory_format=torch.channels_last)
+    net = build_segnet(net_cfg, imagenet=resume is None)
     opt = torch.optim.AdamW(net.parameters(), lr=train.lr, weight_decay=train.weight_decay)
     if resume is not None:
         net.load_state_dict(weights)
         if "optimizer" in extra:
             opt.load_state_dict(extra["optimizer"])
+    bf16 = use_bf16(train.bf16 and net.bf16_pays)
     cam = default_camera()
     synth = synthesizer(product, RGBConfig.training(look_prob=train.look_prob))
 
@@ -254,7 +255,7 @@ def train_segmenter(
         x = normalize(np.stack([pool[i].rgb for i in idx])).contiguous(memory_format=torch.channels_last)
         y = torch.from_numpy(np.stack([pool[i].labels for i in idx]).astype(np.int64))
         net.train()
-        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=use_bf16(train.bf16)):
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=bf16):
             logits = net(x)
         loss = seg_loss(logits, y, train.dice_weight, train.fg_weight)
         opt.zero_grad(set_to_none=True)

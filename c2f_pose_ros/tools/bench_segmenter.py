@@ -59,6 +59,7 @@ def bench_product(path: Path, frames: int, seed: int, repeats: int = 20) -> dict
         "net_ms": median_ms(lambda: seg.segment_input(square), repeats),
         "frame_ms": median_ms(lambda: seg.segment(rgb[0]), repeats),
         "input_px": S,
+        "architecture": net.cfg.architecture,
     }
 
 
@@ -72,7 +73,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
     print(f"held-out backgrounds/lights/distractors, {args.frames} frames of 640x480 per product, batch 1, {args.threads} threads")
-    print(f"{'product':<10} {'surface IoU':>11} {'silhouette':>10} {'1st pass':>8} {'unseen tex':>10} {'net ms':>7} {'fps':>5} {'frame ms':>8}  per class")
+    print(f"{'product':<10} {'surface IoU':>11} {'silhouette':>10} {'1st pass':>8} {'unseen tex':>10} {'net ms':>7} {'fps':>5} {'frame ms':>8} {'network':>12}  per class")
     for name in args.products:
         path = weights_path(name, "segnet", args.weights_dir)
         if not path.is_file():
@@ -81,7 +82,7 @@ def main(argv=None) -> int:
         r = bench_product(path, args.frames, args.seed)
         classes = " ".join(f"{k}={v:.2f}" if v is not None else f"{k}=-" for k, v in r["per_class"].items())
         print(f"{name:<10} {r['surface_iou']:>11.3f} {r['silhouette_iou']:>10.3f} {r['first_pass_surface_iou']:>8.3f} {r['unseen_textures_surface_iou']:>10.3f} "
-              f"{r['net_ms']:>7.1f} {1000 / r['net_ms']:>5.0f} {r['frame_ms']:>8.1f}  {classes}")
+              f"{r['net_ms']:>7.1f} {1000 / r['net_ms']:>5.0f} {r['frame_ms']:>8.1f} {r['architecture'] + ' ' + str(r['input_px']) + ' px':>12}  {classes}")
     return 0
 
 

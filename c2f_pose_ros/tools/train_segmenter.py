@@ -16,7 +16,7 @@ import sys
 from pathlib import Path
 
 from c2f_pose_ros.models.checkpoint import load_checkpoint
-from c2f_pose_ros.models.segnet import SegNetConfig
+from c2f_pose_ros.models.segnet import ARCHITECTURES, SegNetConfig
 from c2f_pose_ros.models.segnet_training import SegTrainConfig, train_segmenter
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.tools.training_cli import export, prepare
@@ -35,7 +35,8 @@ def main(argv=None) -> int:
     ap.add_argument("--eval-every-s", type=float, default=300.0)
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--input-px", type=int, default=SegNetConfig.input_px, help="network input side (new runs only)")
-    ap.add_argument("--channels", type=int, nargs="+", default=list(SegNetConfig.channels), help="encoder channels per stage (new runs only)")
+    ap.add_argument("--architecture", choices=ARCHITECTURES, default=SegNetConfig.architecture, help="network (new runs only; lite0 starts from ImageNet weights)")
+    ap.add_argument("--channels", type=int, nargs="+", default=[], help="segnet: encoder channels per stage; lite0: decoder channels (new runs only; default: the architecture's)")
     args = ap.parse_args(argv)
     out = prepare(args)
     if args.export is not None:
@@ -47,7 +48,8 @@ def main(argv=None) -> int:
     net_cfg = None
     if args.resume is None:
         p = load_product(product)
-        net_cfg = SegNetConfig(product=p.name, num_classes=p.num_classes, input_px=args.input_px, channels=tuple(args.channels))
+        net_cfg = SegNetConfig(product=p.name, num_classes=p.num_classes, architecture=args.architecture, input_px=args.input_px,
+                              channels=tuple(args.channels))
     path = train_segmenter(product, out.with_suffix(".pt"), args.budget_min * 60, resume=args.resume, train=train, net_cfg=net_cfg,
                            progress=sys.stderr.isatty(), log=lambda m: print(m, flush=True),
                            command="c2f_train_segmenter " + " ".join(sys.argv[1:] if argv is None else argv))
