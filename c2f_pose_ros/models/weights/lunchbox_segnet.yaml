@@ -1,50 +1,51 @@
 segnet:
   product: lunchbox
   num_classes: 6
+  architecture: lite0
   input_px: 96
-  channels: [16, 32, 64, 96]
+  channels: [96, 64, 48, 32, 16]
   convs_per_stage: 2
   roi_margin: 0.2
-train: {batch: 16, lr: 0.002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
-  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: false, full_view_prob: 0.3, look_prob: 0.8,
-  seed: 0, eval_every_s: 300.0, checkpoint_every_s: 120.0, eval_frames: 32}
-step: 2286
-train_time_s: 1431.7
-commands: [c2f_train_segmenter --product lunchbox --out /work/main/runs/seg/lunchbox_segnet --input-px
-    96 --budget-min 24 --eval-every-s 300 --threads 1]
+train: {batch: 16, lr: 0.001, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
+  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
+  seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0, eval_frames: 32}
+step: 3804
+train_time_s: 2688.6
+commands: [c2f_train_segmenter --product lunchbox --out runs/s20/lunchbox_lite --architecture lite0 --budget-min
+    45 --seed 0 --threads 1 --eval-every-s 600]
 history:
-- step: 484
-  train_time_s: 300.2
+- step: 779
+  train_time_s: 599.5
   eval:
-    mean_surface_iou: 0.31984668823620693
-    per_class: {lid: 0.513073836889286, lid_rim: 0.23951372815677865, long_side: 0.3382210885716448, short_side: 0.027372699943585346,
-      bottom: 0.4810520876197403}
-    silhouette_iou: 0.5869106816894316
-- step: 963
-  train_time_s: 600.1
+    mean_surface_iou: 0.5012393971062268
+    per_class: {lid: 0.5634030515894024, lid_rim: 0.3577549075312964, long_side: 0.4359307171273005, short_side: 0.33074134705332087,
+      bottom: 0.8183669622298134}
+    silhouette_iou: 0.7089329092739973
+- step: 1585
+  train_time_s: 1199.7
   eval:
-    mean_surface_iou: 0.4000110988262013
-    per_class: {lid: 0.5425008864424552, lid_rim: 0.2572817001792618, long_side: 0.42908019979529627,
-      short_side: 0.06107326681595948, bottom: 0.7101194408980339}
-    silhouette_iou: 0.6965720604496867
-- step: 1430
-  train_time_s: 900.3
+    mean_surface_iou: 0.5864987460543704
+    per_class: {lid: 0.6599410564497846, lid_rim: 0.4357934320497227, long_side: 0.5825523772140719, short_side: 0.46777234050794714,
+      bottom: 0.7864345240503257}
+    silhouette_iou: 0.7701752775212218
+- step: 2476
+  train_time_s: 1799.5
   eval:
-    mean_surface_iou: 0.4464429021049091
-    per_class: {lid: 0.6184986287334443, lid_rim: 0.32460866347221357, long_side: 0.4982246326144717,
-      short_side: 0.1554400655524251, bottom: 0.635442520151991}
-    silhouette_iou: 0.6811416932150416
-- step: 1914
-  train_time_s: 1200.8
+    mean_surface_iou: 0.5622011652225322
+    per_class: {lid: 0.6381537705119538, lid_rim: 0.43458178966440414, long_side: 0.5819972212573811,
+      short_side: 0.40150826898164504, bottom: 0.7547647756972765}
+    silhouette_iou: 0.7147330028183605
+- step: 3354
+  train_time_s: 2399.7
   eval:
-    mean_surface_iou: 0.47976632799659163
-    per_class: {lid: 0.6872319549639943, lid_rim: 0.34973002130407066, long_side: 0.5788415443434163,
-      short_side: 0.16140029183507446, bottom: 0.6216278275364023}
-    silhouette_iou: 0.7025412401678568
-- step: 2286
-  train_time_s: 1431.7
+    mean_surface_iou: 0.6064281034298376
+    per_class: {lid: 0.7023741444059922, lid_rim: 0.48006450983430615, long_side: 0.6485462669170498,
+      short_side: 0.46589419784819514, bottom: 0.7352613981436443}
+    silhouette_iou: 0.7699380118818058
+- step: 3804
+  train_time_s: 2688.6
   eval:
-    mean_surface_iou: 0.4582511221391896
-    per_class: {lid: 0.5937110523249346, lid_rim: 0.37805930872364546, long_side: 0.5516703293845333,
-      short_side: 0.15599376819420394, bottom: 0.6118211520686309}
-    silhouette_iou: 0.6793042379856401
+    mean_surface_iou: 0.5988296634952562
+    per_class: {lid: 0.6383019502412319, lid_rim: 0.4689438611105022, long_side: 0.6592736192435512, short_side: 0.47437225491008533,
+      bottom: 0.7532566319709105}
+    silhouette_iou: 0.7438134961654508
