@@ -37,7 +37,9 @@ class SegTrainConfig:
     are squares around the product (the second pass). Each surface shows the product's own
     design (:func:`~c2f_pose_ros.rendering.textures.product_look`) with ``look_prob``, else a
     random texture of its appearance. ``bf16``: autocast where the CPU has bf16 instructions
-    (:func:`~c2f_pose_ros.models.precision.use_bf16`; emulated, it made steps 2.4x slower).
+    (:func:`~c2f_pose_ros.models.precision.use_bf16`; emulated, it made steps 2.4x slower) and
+    the network gains from it (``bf16_pays``: SegNet does, lite0 does not). ``lr`` 1e-3 is
+    lite0's (an ImageNet-trained encoder); SegNet from scratch was trained at 2e-3.
     """
 
     batch: int = 16

@@ -1,4 +1,4 @@
-"""Train the SegNet surface segmenter of a product (``c2f_train_segmenter``).
+"""Train the surface segmenter of a product (``c2f_train_segmenter``; lite0 by default, or SegNet).
 
 Synthetic frames with the training appearance (a pool refreshed every step), a progress bar,
 held-out evaluation (appearance families, backgrounds and lighting never used in training) every
