@@ -1,4 +1,4 @@
-"""segmentation_node: camera RGB -> surface labels (SegNet).
+"""segmentation_node: camera RGB -> surface labels (the segmenter network: lite0 or SegNet).
 
 Subscribes ``image`` (sensor_msgs/Image: rgb8, bgr8, rgba8 or bgra8; anything else is rejected
 with a throttled warning); publishes ``surface_mask`` (mono8 class ids at the image's size,
