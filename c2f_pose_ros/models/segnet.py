@@ -40,6 +40,10 @@ MEAN = np.array([0.485, 0.456, 0.406], np.float32) * 255
 STD = np.array([0.229, 0.224, 0.225], np.float32) * 255
 
 
+ARCHITECTURES = ("segnet", "lite0")
+DEFAULT_CHANNELS = {"segnet": (16, 32, 64, 96), "lite0": (96, 64, 48, 32, 16)}
+
+
 @dataclass(frozen=True)
 class SegNetConfig:
     """What shapes a segmenter; saved beside its weights.
@@ -90,10 +94,6 @@ class SegNetConfig:
     def from_dict(cls, d: dict) -> SegNetConfig:
         """The config saved by :meth:`to_dict` (saved before ``architecture`` existed: a SegNet)."""
         return cls(**{"architecture": "segnet", **{k: tuple(v) if isinstance(v, list) else v for k, v in d.items()}})
-
-
-ARCHITECTURES = ("segnet", "lite0")
-DEFAULT_CHANNELS = {"segnet": (16, 32, 64, 96), "lite0": (96, 64, 48, 32, 16)}
 
 
 def _stage(cin: int, cout: int, n: int) -> nn.Sequential:
