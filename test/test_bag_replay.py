@@ -3,6 +3,7 @@
 from pathlib import Path
 
 import pytest
+from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped
 from ros_harness import ros_test_node, spin_until, start_node, stop_node
 from sensor_msgs.msg import Image
@@ -59,31 +60,54 @@ def test_replay_publishes_the_recorded_frames_and_pauses(ros):
     assert "Traceback" not in out, out
 
 
-@pytest.mark.parametrize("name", [n for n in SHIPPED if (WEIGHTS_DIR / f"{n}_crop.pt").is_file()])
-def test_bag_through_pose_node_matches_ground_truth(ros, name):
-    """Replay a shipped bag's ground-truth masks into pose_node; every published pose is right."""
+def _check(name, msg, gt):
+    T, T_gt = transform_from_pose(msg.pose), transform_from_pose(gt.pose)
+    e = per_axis_errors(T, T_gt, load_product(name).symmetry_transforms())
+    assert msg.header.frame_id == gt.header.frame_id
+    assert rotation_error_deg(T, T_gt, load_product(name).symmetry_transforms()) < 15.0, (name, e)
+    assert e["tx_mm"] < 10 and e["ty_mm"] < 10 and e["tz_mm"] < 40, (name, e)
+
+
+@pytest.mark.parametrize("name", [n for n in SHIPPED if (WEIGHTS_DIR / f"{n}_crop.pt").is_file() and (WEIGHTS_DIR / f"{n}_segnet.pt").is_file()])
+def test_bag_through_the_nodes_matches_ground_truth(ros, name):
+    """Replay a shipped bag into two pipelines at once, each at its default confidence gate: pose_node on
+    the bag's ground-truth masks, and segmentation_node -> a second pose_node on its RGB (the deployed
+    path, the shipped segmenter weights). Every published pose is right; the ground-truth path publishes
+    every frame; the RGB path answers every frame (a pose, or a rejection on /diagnostics) and publishes
+    at least one."""
     node, domain = ros
     truth = _truth(BAGS / name)
-    poses = []
-    sub = node.create_subscription(PoseStamped, "pose", poses.append, 10)
-    # The bags are 320x240 (small to ship): their masks are upsampled 4/3 into the 320 px view; the
-    # default confidence gate holds (confidence 0.84-0.95 on these frames, session 8).
-    pose_proc = start_node("pose_node", domain, {"product": name, "estimator.codebook_size": 300},
-                           remaps={"surface_mask": "ground_truth/surface_mask", "camera_info": "camera/color/camera_info"})
-    replay = None
+    poses, rgb_poses, rgb_answers = [], [], {}
+    subs = [node.create_subscription(PoseStamped, "pose", poses.append, 10),
+            node.create_subscription(PoseStamped, "rgb/pose", rgb_poses.append, 10)]
+
+    def on_diag(msg):
+        for st in msg.status:
+            if st.name == "c2f_pose_ros: pose_node_rgb":
+                rgb_answers[round(float({kv.key: kv.value for kv in st.values}["stamp"]), 6)] = st.message
+
+    subs.append(node.create_subscription(DiagnosticArray, "/diagnostics", on_diag, 10))
+    # The bags are 320x240 (small to ship): their masks are upsampled 4/3 into the 320 px view.
+    info = {"camera_info": "camera/color/camera_info"}
+    procs = [start_node("pose_node", domain, {"product": name, "estimator.codebook_size": 300},
+                        remaps={"surface_mask": "ground_truth/surface_mask", **info}),
+             start_node("pose_node", domain, {"product": name, "estimator.codebook_size": 300},
+                        remaps={"__node": "pose_node_rgb", "surface_mask": "surface_mask", "pose": "rgb/pose", **info}),
+             start_node("segmentation_node", domain, {"product": name}, remaps={"image": "camera/color/image_raw"})]
     try:
-        assert spin_until(node, lambda: sub.get_publisher_count() > 0, 60, pose_proc), stop_node(pose_proc)
-        replay = start_node("frame_replay", domain, {"bag_path": str(BAGS / name), "rate_hz": 0.5, "start_delay_s": 5.0})
-        assert spin_until(node, lambda: len(poses) >= len(truth), 180, pose_proc), stop_node(pose_proc)
-        S = load_product(name).symmetry_transforms()
+        up = lambda: subs[0].get_publisher_count() > 0 and subs[1].get_publisher_count() > 0 and node.count_publishers("surface_mask") > 0  # noqa: E731
+        assert spin_until(node, up, 60, procs[0]), [stop_node(p) for p in procs]
+        procs.append(start_node("frame_replay", domain, {"bag_path": str(BAGS / name), "rate_hz": 0.5, "start_delay_s": 5.0}))
+        done = lambda: len(poses) >= len(truth) and len(rgb_answers) >= len(truth)  # noqa: E731
+        assert spin_until(node, done, 180, procs[0]), [stop_node(p) for p in procs]
         for msg in poses:
-            gt = truth[stamp_seconds(msg.header)]
-            assert msg.header.frame_id == gt.header.frame_id
-            T, T_gt = transform_from_pose(msg.pose), transform_from_pose(gt.pose)
-            e = per_axis_errors(T, T_gt, S)
-            assert rotation_error_deg(T, T_gt, S) < 15.0, (name, e)
-            assert e["tx_mm"] < 10 and e["ty_mm"] < 10 and e["tz_mm"] < 40, (name, e)
+            _check(name, msg, truth[stamp_seconds(msg.header)])
+        for msg in rgb_poses:
+            _check(name, msg, truth[stamp_seconds(msg.header)])
+        assert rgb_poses, rgb_answers
+        assert set(rgb_answers) == {round(k, 6) for k in truth}
     finally:
-        node.destroy_subscription(sub)
-        out = stop_node(pose_proc) + (stop_node(replay) if replay else "")
+        for sub in subs:
+            node.destroy_subscription(sub)
+        out = "".join(stop_node(p) for p in procs)
     assert "Traceback" not in out, out

@@ -282,7 +282,7 @@ class PoseNode(Node):
                 f"confidence={res.confidence:.3f} loss={res.loss:.4f} time={res.time_s:.2f}s")
 
     def _diagnose(self, res: EstimateResult | None, header, level, message: str) -> None:
-        st = DiagnosticStatus(level=level, name="c2f_pose_ros: pose_node", message=message, hardware_id=self.product.name)
+        st = DiagnosticStatus(level=level, name=f"c2f_pose_ros: {self.get_name()}", message=message, hardware_id=self.product.name)
         values = {"frame_id": header.frame_id, "stamp": f"{stamp_seconds(header):.6f}", "dropped_frames": str(self._worker.slot.dropped),
                   "generator": self.estimator.G.cfg.architecture}
         if res is not None:
@@ -290,6 +290,10 @@ class PoseNode(Node):
                            "confidence": f"{res.confidence:.4f}", "ambiguous": str(res.ambiguous).lower(),
                            "iterations": str(sum(res.iterations.values())),
                            "time_s": f"{res.time_s:.4f}"})
+            if res.has_pose and np.all(np.isfinite(res.T_cam_obj)):
+                # The estimate itself, published or not (a rejected one can be inspected: c2f_demo scores it).
+                t, q = res.T_cam_obj[:3, 3], matrix_to_quat(res.T_cam_obj[:3, :3])
+                values.update({"t_m": " ".join(f"{v:.5f}" for v in t), "q_xyzw": " ".join(f"{v:.6f}" for v in q)})
         st.values = [KeyValue(key=k, value=v) for k, v in values.items()]
         arr = DiagnosticArray(status=[st])
         arr.header.stamp = self.get_clock().now().to_msg()

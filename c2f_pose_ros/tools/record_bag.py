@@ -13,6 +13,11 @@ With ``--cell`` every frame is instead a product placed on the grasp cell's tabl
 face in turn, front face down included), seen by the cell's calibrated camera: replayed through
 pose_node (``c2f_demo --poses-bag``) it gives ``c2f_bench_grasp --poses-bag`` its input.
 
+``--appearance product`` (the default) prints every surface with the product's own design (as a
+real SKU looks) in scenes the segmenter never trained on (held-out backgrounds, lights and
+distractor textures); ``random`` gives each surface a random texture of any family (an unknown
+product's look: the segmenter's hardest case, see ``c2f_bench_segmenter``'s unseen textures).
+
 Example:
     c2f_record_bag --products sandwich riceball --frames 3 --camera 320x240 --out test/data/ci_bag
     c2f_record_bag --cell --frames 12 --out runs/cell_bag
@@ -42,6 +47,12 @@ GT_MASK_TOPIC = "/ground_truth/surface_mask"
 GT_PRODUCT_TOPIC = "/ground_truth/product"
 FRAME_ID = "camera_color_optical_frame"
 
+# What the recorded products and scenes look like (``--appearance``).
+APPEARANCES = {
+    "product": RGBConfig.heldout(look_prob=1.0, max_distractors=1),
+    "random": RGBConfig(max_distractors=1),
+}
+
 
 def camera_info_msg(camera: PinholeCamera, header: Header) -> CameraInfo:
     """A rectified CameraInfo (zero distortion) of ``camera``."""
@@ -67,14 +78,17 @@ def sequence_poses(product, n: int, rng: np.random.Generator, area: PickingArea)
 
 
 def record(out: Path, products: list[str], frames: int, camera: PinholeCamera, rate_hz: float = 5.0, seed: int = 0, storage: str = "sqlite3",
-           cell=None) -> int:
+           cell=None, appearance: str = "product") -> int:
     """Write the bag; returns the number of frames.
 
     Args:
+        appearance: a key of :data:`APPEARANCES`.
         cell: a :class:`~c2f_pose_ros.grasping.cell.CellConfig`: instead of drifting sequences,
             each frame is a product placed on the cell's table (``cell_placements``) seen by the
             cell's calibrated camera, so the grasp benchmark can replay the estimates in the cell.
     """
+    if appearance not in APPEARANCES:
+        raise ValueError(f"appearance {appearance!r}: choose one of {sorted(APPEARANCES)}")
     rng = np.random.default_rng(seed)
     area = PickingArea()
     t_ns = 1_000_000_000
@@ -85,7 +99,7 @@ def record(out: Path, products: list[str], frames: int, camera: PinholeCamera, r
         for name in products:
             product = load_product(name)
             others = tuple(load_product(n) for n in SHIPPED if n != product.name)
-            synth = RGBSynthesizer(product, RGBConfig(max_distractors=1), distractors=others)
+            synth = RGBSynthesizer(product, APPEARANCES[appearance], distractors=others)
             if cell is None:
                 poses = sequence_poses(product, frames, rng, area)
             else:
@@ -117,6 +131,8 @@ def main(argv=None) -> int:
     ap.add_argument("--storage", choices=("sqlite3", "mcap"), default="sqlite3")
     ap.add_argument("--cell", action="store_true",
                     help="placements on the grasp cell's table seen by its camera (CellConfig defaults, as c2f_bench_grasp) instead of drifting sequences")
+    ap.add_argument("--appearance", choices=sorted(APPEARANCES), default="product",
+                    help="product: its own design in held-out scenes (as deployed); random: random surface textures")
     args = ap.parse_args(argv)
     try:
         w, h = (int(v) for v in args.camera.lower().split("x"))
@@ -126,7 +142,7 @@ def main(argv=None) -> int:
             from c2f_pose_ros.grasping.cell import CellConfig
 
             cell = CellConfig()
-        n = record(args.out, args.products, args.frames, camera, args.rate_hz, args.seed, args.storage, cell)
+        n = record(args.out, args.products, args.frames, camera, args.rate_hz, args.seed, args.storage, cell, args.appearance)
     except (ValueError, KeyError, FileExistsError) as exc:
         ap.exit(2, f"c2f_record_bag: error: {exc}\n")
     print(f"wrote {n} frames to {args.out}")
