@@ -35,6 +35,7 @@ setup(
             "segmentation_node = c2f_pose_ros.nodes.segmentation_node:main",
             "grasp_node = c2f_pose_ros.nodes.grasp_node:main",
             "c2f_bench_grasp = c2f_pose_ros.tools.bench_grasp:main",
+            "c2f_bench_nodes = c2f_pose_ros.tools.bench_nodes:main",
             "c2f_demo = c2f_pose_ros.tools.demo:main",
             "c2f_record_bag = c2f_pose_ros.tools.record_bag:main",
             "c2f_bench_render = c2f_pose_ros.tools.bench_render:main",

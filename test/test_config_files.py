@@ -29,3 +29,23 @@ def test_readme_lists_every_parameter():
     for node, params in node_parameters().items():
         for name in params:
             assert f"`{name}`" in readme, f"README does not list {node} parameter {name}"
+
+
+def test_launch_file_starts_installed_nodes_with_their_config():
+    """launch/c2f_pose.launch.py cannot run here (no launch): its executables are this package's
+    console scripts, each config it loads exists, and its camera topics are the demo's."""
+    import ast
+    import re
+
+    from c2f_pose_ros.tools import demo
+
+    root = CONFIG.parent
+    text = (root / "launch" / "c2f_pose.launch.py").read_text()
+    ast.parse(text)
+    scripts = set(re.findall(r'"(\w+) = c2f_pose_ros\.', (root / "setup.py").read_text()))
+    executables = set(re.findall(r'executable="(\w+)"', text))
+    assert executables == {"frame_replay", "segmentation_node", "pose_node", "grasp_node"}
+    assert executables <= scripts
+    for name in re.findall(r'_config\("(\w+)"\)', text):
+        assert (CONFIG / f"{name}.yaml").is_file(), name
+    assert f'"/{demo.IMAGE_TOPIC}"' in text and f'"/{demo.INFO_TOPIC}"' in text

@@ -46,12 +46,13 @@ def _key(header) -> float:
 
 
 def _listen(node, mask_topic: str):
-    """Subscriptions recording arrival times (``time.monotonic()``): poses, diagnostics, images, masks (keyed by stamp)."""
+    """Subscriptions recording arrival times (``time.monotonic()``): poses, diagnostics, images, masks (keyed by
+    stamp), and ``answered_t``, when pose_node last answered."""
     from diagnostic_msgs.msg import DiagnosticArray
     from geometry_msgs.msg import PoseStamped
     from sensor_msgs.msg import Image
 
-    seen = {"pose": {}, "diag": {}, "image": {}, "mask": {}}
+    seen = {"pose": {}, "diag": {}, "image": {}, "mask": {}, "answered_t": 0.0}
 
     def on_pose(m):
         seen["pose"][_key(m.header)] = (time.monotonic(), m)
@@ -62,6 +63,7 @@ def _listen(node, mask_topic: str):
                 values = {kv.key: kv.value for kv in st.values}
                 if "stamp" in values:
                     seen["diag"][round(float(values["stamp"]), 6)] = (st.level, st.message, values)
+                    seen["answered_t"] = time.monotonic()
 
     def on_image(m, kind):
         seen[kind].setdefault(_key(m.header), time.monotonic())
@@ -146,7 +148,7 @@ def run_bag(bag: Path, out: Path, masks: str = "segmenter", mode: str = "continu
             if not spin_until(node, ready, 90.0, procs[0]):
                 raise RuntimeError("pose_node did not come up")
             procs.append(start_node("frame_replay", domain, {"bag_path": str(bag), "rate_hz": rate_hz, "start_delay_s": 3.0}))
-            spin_until(node, lambda: len(seen["diag"]) >= len(frames), timeout_s, procs[0])
+            spin_until(node, lambda: len(seen["diag"]) >= len(frames) or _quiet(seen, max(frames)), timeout_s, procs[0])
         finally:
             outputs = [stop_node(p) for p in procs]
         if len(seen["diag"]) < len(frames):
@@ -168,6 +170,14 @@ def run_bag(bag: Path, out: Path, masks: str = "segmenter", mode: str = "continu
             cv2.imwrite(str(out / "overlays" / f"{product.name}_{row['stamp']:.3f}.png"), cv2.cvtColor(over, cv2.COLOR_RGB2BGR))
         log(_row_text(row))
     return rows
+
+
+def _quiet(seen: dict, last_stamp: float, quiet_s: float = 8.0) -> bool:
+    """The last frame's image came and nothing was answered for ``quiet_s``: the nodes dropped the frames they
+    had no time for (tracking at camera rate), so no more answers will come."""
+    if last_stamp not in seen["image"]:
+        return False
+    return time.monotonic() - max(seen["image"][last_stamp], seen["answered_t"]) > quiet_s
 
 
 def _score(product, frames: dict, seen: dict) -> list[dict]:
