@@ -8,8 +8,9 @@ frame_replay -> segmentation_node -> pose_node, all real processes on one ROS do
 * **continuous**, replayed slower than the estimator (``--rate-hz``), so every frame is estimated:
   the image-to-pose latency (median, p95) next to its parts, the segmentation (image to mask, through
   DDS) and the estimator's own time (from /diagnostics); what is left is transport and pairing.
-* **tracking**, replayed at camera rate (``--tracking-rate-hz``): poses published per second,
-  the tracking update's own time, and how many frames the nodes dropped to stay on the newest.
+* **tracking**, replayed at camera rate (``--tracking-rate-hz``): poses published per second after
+  the first (a full estimate from nothing), the tracking update's own time, and how many frames
+  pose_node answered (published or rejected): the others were dropped to stay on the newest.
 
 Example: ``c2f_bench_nodes --products sandwich lunchbox --frames 12``
 """
@@ -24,7 +25,7 @@ import numpy as np
 
 from c2f_pose_ros.products import SHIPPED
 
-HEADER = (f"{'product':10s} {'mode':10s} {'frames':>6s} {'poses':>5s} {'latency med':>11s} {'p95':>6s} {'seg med':>7s} "
+HEADER = (f"{'product':10s} {'mode':10s} {'frames':>6s} {'answered':>8s} {'poses':>5s} {'latency med':>11s} {'p95':>6s} {'seg med':>7s} "
           f"{'est. med':>8s} {'overhead':>8s} {'poses/s':>7s}")
 
 
@@ -38,11 +39,12 @@ def summary_row(product: str, mode: str, rows: list[dict]) -> dict:
     pub = [r for r in rows if r["published"]]
     lat = [r["latency_s"] for r in pub if "latency_s" in r]
     arrivals = sorted(r["arrival_s"] for r in pub)
-    out = {"product": product, "mode": mode, "frames": len(rows), "poses": len(pub),
+    out = {"product": product, "mode": mode, "frames": len(rows), "answered": sum(1 for r in rows if "rot_deg" in r), "poses": len(pub),
            "latency_med": float(np.median(lat)) if lat else float("nan"),
            "latency_p95": float(np.percentile(lat, 95)) if lat else float("nan"),
            "seg_med": _median(rows, "seg_s"), "est_med": _median(rows, "estimator_s"),
-           "rate_hz": (len(arrivals) - 1) / (arrivals[-1] - arrivals[0]) if len(arrivals) > 2 else float("nan")}
+           # after the first pose (a full estimate from nothing): the steady rate
+           "rate_hz": (len(arrivals) - 2) / (arrivals[-1] - arrivals[1]) if mode == "tracking" and len(arrivals) > 3 else float("nan")}
     out["overhead"] = out["latency_med"] - out["seg_med"] - out["est_med"]
     return out
 
@@ -51,7 +53,7 @@ def format_row(s: dict) -> str:
     def f(k, fmt):
         return format(s[k], fmt) if np.isfinite(s[k]) else format("-", ">" + fmt.split(".")[0])
 
-    return (f"{s['product']:10s} {s['mode']:10s} {s['frames']:6d} {s['poses']:5d} {f('latency_med', '10.3f')}s {f('latency_p95', '5.2f')}s "
+    return (f"{s['product']:10s} {s['mode']:10s} {s['frames']:6d} {s['answered']:8d} {s['poses']:5d} {f('latency_med', '10.3f')}s {f('latency_p95', '5.2f')}s "
             f"{f('seg_med', '6.3f')}s {f('est_med', '7.3f')}s {f('overhead', '+7.3f')}s {f('rate_hz', '7.1f')}")
 
 
