@@ -148,7 +148,9 @@ def run_bag(bag: Path, out: Path, masks: str = "segmenter", mode: str = "continu
             if not spin_until(node, ready, 90.0, procs[0]):
                 raise RuntimeError("pose_node did not come up")
             procs.append(start_node("frame_replay", domain, {"bag_path": str(bag), "rate_hz": rate_hz, "start_delay_s": 3.0}))
-            spin_until(node, lambda: len(seen["diag"]) >= len(frames) or _quiet(seen, max(frames)), timeout_s, procs[0])
+            # Tracking at camera rate drops frames by design: stop once the answers stop; otherwise wait for every frame.
+            quiet_s = 8.0 if mode == "tracking" else np.inf
+            spin_until(node, lambda: len(seen["diag"]) >= len(frames) or _quiet(seen, max(frames), quiet_s), timeout_s, procs[0])
         finally:
             outputs = [stop_node(p) for p in procs]
         if len(seen["diag"]) < len(frames):
@@ -172,7 +174,7 @@ def run_bag(bag: Path, out: Path, masks: str = "segmenter", mode: str = "continu
     return rows
 
 
-def _quiet(seen: dict, last_stamp: float, quiet_s: float = 8.0) -> bool:
+def _quiet(seen: dict, last_stamp: float, quiet_s: float) -> bool:
     """The last frame's image came and nothing was answered for ``quiet_s``: the nodes dropped the frames they
     had no time for (tracking at camera rate), so no more answers will come."""
     if last_stamp not in seen["image"]:
