@@ -66,8 +66,8 @@ def test_bench_nodes_summary_from_demo_rows():
     tracking rate after the first pose (the acquisition), rejected frames answered but not counted as poses."""
     from c2f_pose_ros.tools.bench_nodes import format_row, summary_row
 
-    rows = [{"published": True, "rot_deg": 1.0, "latency_s": 2.0, "seg_s": 0.05, "estimator_s": 1.9, "arrival_s": 10.0}]
-    rows += [{"published": True, "rot_deg": 1.0, "latency_s": 0.25, "seg_s": 0.05, "estimator_s": 0.15, "arrival_s": 12.0 + 0.2 * k}
+    rows = [{"published": True, "rot_deg": 1.0, "trans_mm": 2.0, "latency_s": 2.0, "seg_s": 0.05, "estimator_s": 1.9, "arrival_s": 10.0}]
+    rows += [{"published": True, "rot_deg": 1.0, "trans_mm": 2.0, "latency_s": 0.25, "seg_s": 0.05, "estimator_s": 0.15, "arrival_s": 12.0 + 0.2 * k}
              for k in range(6)]
     rows += [{"published": False, "rot_deg": 30.0, "seg_s": 0.05, "estimator_s": 0.2}, {"published": False}]
     s = summary_row("lunchbox", "tracking", rows)
@@ -75,4 +75,5 @@ def test_bench_nodes_summary_from_demo_rows():
     assert s["latency_med"] == 0.25 and abs(s["overhead"] - 0.05) < 1e-12
     assert abs(s["rate_hz"] - 5.0) < 1e-9  # 5 intervals of 0.2 s after the first pose
     assert np.isnan(summary_row("lunchbox", "continuous", rows)["rate_hz"])
+    assert (s["rot_med"], s["trans_med"]) == (1.0, 2.0)  # the rejected 30 deg estimate is not a published pose
     assert format_row(s).split()[:5] == ["lunchbox", "tracking", "9", "8", "7"]

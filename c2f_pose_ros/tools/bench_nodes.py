@@ -12,6 +12,8 @@ frame_replay -> segmentation_node -> pose_node, all real processes on one ROS do
   the first (a full estimate from nothing), the tracking update's own time, and how many frames
   pose_node answered (published or rejected): the others were dropped to stay on the newest.
 
+Both also print the median rotation (deg) and translation (mm) error of the published poses.
+
 Example: ``c2f_bench_nodes --products sandwich lunchbox --frames 12``
 """
 
@@ -26,7 +28,7 @@ import numpy as np
 from c2f_pose_ros.products import SHIPPED
 
 HEADER = (f"{'product':10s} {'mode':10s} {'frames':>6s} {'answered':>8s} {'poses':>5s} {'latency med':>11s} {'p95':>6s} {'seg med':>7s} "
-          f"{'est. med':>8s} {'overhead':>8s} {'poses/s':>7s}")
+          f"{'est. med':>8s} {'overhead':>8s} {'poses/s':>7s} {'rot med':>7s} {'mm med':>6s}")
 
 
 def _median(rows: list[dict], key: str) -> float:
@@ -46,6 +48,7 @@ def summary_row(product: str, mode: str, rows: list[dict]) -> dict:
            # after the first pose (a full estimate from nothing): the steady rate
            "rate_hz": (len(arrivals) - 2) / (arrivals[-1] - arrivals[1]) if mode == "tracking" and len(arrivals) > 3 else float("nan")}
     out["overhead"] = out["latency_med"] - out["seg_med"] - out["est_med"]
+    out["rot_med"], out["trans_med"] = _median(rows, "rot_deg"), _median(rows, "trans_mm")
     return out
 
 
@@ -54,7 +57,7 @@ def format_row(s: dict) -> str:
         return format(s[k], fmt) if np.isfinite(s[k]) else format("-", ">" + fmt.split(".")[0])
 
     return (f"{s['product']:10s} {s['mode']:10s} {s['frames']:6d} {s['answered']:8d} {s['poses']:5d} {f('latency_med', '10.3f')}s {f('latency_p95', '5.2f')}s "
-            f"{f('seg_med', '6.3f')}s {f('est_med', '7.3f')}s {f('overhead', '+7.3f')}s {f('rate_hz', '7.1f')}")
+            f"{f('seg_med', '6.3f')}s {f('est_med', '7.3f')}s {f('overhead', '+7.3f')}s {f('rate_hz', '7.1f')} {f('rot_med', '7.2f')} {f('trans_med', '6.1f')}")
 
 
 def main(argv=None) -> int:
