@@ -6,13 +6,14 @@ segnet:
   channels: [96, 64, 48, 32, 16]
   convs_per_stage: 2
   roi_margin: 0.2
-train: {batch: 16, lr: 0.001, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
+train: {batch: 16, lr: 0.0003, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
   fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
   seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0, eval_frames: 32}
-step: 4981
-train_time_s: 2691.3
+step: 10382
+train_time_s: 5682.0
 commands: [c2f_train_segmenter --product riceball --out runs/s20/riceball_lite --architecture lite0 --budget-min
-    45 --seed 0 --threads 1 --eval-every-s 600]
+    45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/riceball_lite.pt
+    --out runs/s21/riceball_r --budget-min 50 --lr 3e-4 --threads 1 --eval-every-s 600]
 history:
 - step: 1140
   train_time_s: 599.8
@@ -49,3 +50,38 @@ history:
     per_class: {front: 0.6276984688337435, back: 0.8768509675192822, bottom: 0.7482460434002284, left: 0.5293427885420738,
       right: 0.5788748564867968}
     silhouette_iou: 0.7838624892157677
+- step: 6213
+  train_time_s: 3291.1
+  eval:
+    mean_surface_iou: 0.6413045779875957
+    per_class: {front: 0.5606579153713458, back: 0.865644895071917, bottom: 0.6058416446163241, left: 0.5253178842825973,
+      right: 0.6490605505957939}
+    silhouette_iou: 0.7507109160543748
+- step: 7346
+  train_time_s: 3890.8
+  eval:
+    mean_surface_iou: 0.6758637812695528
+    per_class: {front: 0.615980198019802, back: 0.9152014426820771, bottom: 0.7334009620733662, left: 0.5841498674805237,
+      right: 0.5305864360919946}
+    silhouette_iou: 0.7778342782332152
+- step: 8332
+  train_time_s: 4490.3
+  eval:
+    mean_surface_iou: 0.6928980021391967
+    per_class: {front: 0.6565774034029, back: 0.9060596734482311, bottom: 0.7116062108559499, left: 0.5517939757361555,
+      right: 0.6384527472527473}
+    silhouette_iou: 0.8155835828534116
+- step: 9567
+  train_time_s: 5090.2
+  eval:
+    mean_surface_iou: 0.6900477062861116
+    per_class: {front: 0.647330731232613, back: 0.8611685171395344, bottom: 0.7767422156322813, left: 0.587783050033035,
+      right: 0.5772140173930942}
+    silhouette_iou: 0.7787627416728701
+- step: 10382
+  train_time_s: 5682.0
+  eval:
+    mean_surface_iou: 0.7049768927811921
+    per_class: {front: 0.6649807097568292, back: 0.9196864676857022, bottom: 0.7036509119181056, left: 0.6066275500615982,
+      right: 0.629938824483726}
+    silhouette_iou: 0.8211815281553513

@@ -6,13 +6,14 @@ segnet:
   channels: [96, 64, 48, 32, 16]
   convs_per_stage: 2
   roi_margin: 0.2
-train: {batch: 16, lr: 0.001, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
+train: {batch: 16, lr: 0.0003, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
   fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
   seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0, eval_frames: 32}
-step: 3772
-train_time_s: 2687.7
+step: 8054
+train_time_s: 5376.5
 commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite --architecture lite0 --budget-min
-    45 --seed 0 --threads 1 --eval-every-s 600]
+    45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/sandwich_lite.pt
+    --out runs/s21/sandwich_r --budget-min 45 --lr 3e-4 --threads 1 --eval-every-s 600]
 history:
 - step: 771
   train_time_s: 599.9
@@ -49,3 +50,38 @@ history:
     per_class: {front: 0.5627685446337692, back: 0.49244409270290795, bottom: 0.5397296538446111, left: 0.5845099801039728,
       right: 0.685998889351659, flap: 0.3557489250184464}
     silhouette_iou: 0.6670100115234197
+- step: 4784
+  train_time_s: 3287.7
+  eval:
+    mean_surface_iou: 0.4694019401064242
+    per_class: {front: 0.535828293324761, back: 0.39123573237420634, bottom: 0.4060764130845959, left: 0.5513995907883854,
+      right: 0.6317402762461918, flap: 0.3001313348204048}
+    silhouette_iou: 0.5819084033849701
+- step: 5913
+  train_time_s: 3887.7
+  eval:
+    mean_surface_iou: 0.46743658732584353
+    per_class: {front: 0.5451763858891289, back: 0.41486467134469424, bottom: 0.4381130146879097, left: 0.4341400608311097,
+      right: 0.6564920578688854, flap: 0.31583333333333335}
+    silhouette_iou: 0.6069620887149996
+- step: 6803
+  train_time_s: 4487.1
+  eval:
+    mean_surface_iou: 0.5112048379845548
+    per_class: {front: 0.5472635617845848, back: 0.5404053698341669, bottom: 0.5296835723791217, left: 0.46130663733230926,
+      right: 0.686638627713377, flap: 0.3019312588637691}
+    silhouette_iou: 0.6241989077206931
+- step: 7643
+  train_time_s: 5086.9
+  eval:
+    mean_surface_iou: 0.48842611180687195
+    per_class: {front: 0.49450459652706846, back: 0.49761021755944707, bottom: 0.4159274084001956, left: 0.6151269132708557,
+      right: 0.6281104511157489, flap: 0.2792770839679155}
+    silhouette_iou: 0.576205588869048
+- step: 8054
+  train_time_s: 5376.5
+  eval:
+    mean_surface_iou: 0.5163165386327168
+    per_class: {front: 0.5013926609200592, back: 0.4877924170522986, bottom: 0.42717097469853904, left: 0.5731143358316058,
+      right: 0.7375539699131937, flap: 0.3708748733806046}
+    silhouette_iou: 0.5958050649815125
