@@ -117,3 +117,34 @@ def test_bag_through_the_nodes_matches_ground_truth(ros, name):
             node.destroy_subscription(sub)
         out = "".join(stop_node(p) for p in procs)
     assert "Traceback" not in out, out
+
+
+def test_bag_on_demand_answers_with_the_next_frames_pose(ros):
+    """pose_node in on_demand mode on a looping bag: nothing is published until ~/estimate, which answers
+    with the pose of the next mask; the pose it publishes is that frame's, within the ground-truth bars."""
+    node, domain = ros
+    name = "lunchbox"
+    truth = _truth(BAGS / name)
+    poses = []
+    sub = node.create_subscription(PoseStamped, "pose", poses.append, 10)
+    cli = node.create_client(Trigger, "/pose_node/estimate")
+    procs = [start_node("pose_node", domain, {"product": name, "mode": "on_demand", "estimator.codebook_size": 300},
+                        remaps={"surface_mask": "ground_truth/surface_mask", "camera_info": "camera/color/camera_info"})]
+    try:
+        assert cli.wait_for_service(timeout_sec=60), stop_node(procs[0])
+        procs.append(start_node("frame_replay", domain, {"bag_path": str(BAGS / name), "rate_hz": 2.0, "loop": True, "start_delay_s": 1.0}))
+        spin_until(node, lambda: False, 4.0)
+        assert poses == []  # masks arrive, but nobody asked
+        for k in range(2):
+            fut = cli.call_async(Trigger.Request())
+            assert spin_until(node, fut.done, 90, procs[0]), [stop_node(p) for p in procs]
+            assert fut.result().success and "q_xyzw" in fut.result().message, fut.result().message
+            assert spin_until(node, lambda k=k: len(poses) > k, 10, procs[0])
+        assert len(poses) == 2
+        for msg in poses:
+            _check(name, msg, truth[stamp_seconds(msg.header)])
+    finally:
+        node.destroy_subscription(sub)
+        node.destroy_client(cli)
+        out = "".join(stop_node(p) for p in procs)
+    assert "Traceback" not in out, out
