@@ -6,13 +6,14 @@ segnet:
   channels: [96, 64, 48, 32, 16]
   convs_per_stage: 2
   roi_margin: 0.2
-train: {batch: 16, lr: 0.001, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
+train: {batch: 16, lr: 0.0003, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
   fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
   seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0, eval_frames: 32}
-step: 4861
-train_time_s: 2692.2
+step: 9547
+train_time_s: 5086.6
 commands: [c2f_train_segmenter --product cupsoup --out runs/s20/cupsoup_lite --architecture lite0 --budget-min
-    45 --seed 0 --threads 1 --eval-every-s 600]
+    45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/cupsoup_lite.pt
+    --out runs/s21/cupsoup_r --budget-min 40 --lr 3e-4 --threads 1 --eval-every-s 600]
 history:
 - step: 1128
   train_time_s: 599.8
@@ -49,3 +50,31 @@ history:
     per_class: {lid: 0.6607960141359134, bottom: 0.786279711041446, label: 0.6702975125995773, side: 0.4782590731804059,
       back_panel: 0.6865986834595335, lid_mark: 0.6217662801070473}
     silhouette_iou: 0.6971570186760238
+- step: 5786
+  train_time_s: 3292.1
+  eval:
+    mean_surface_iou: 0.7332568614923173
+    per_class: {lid: 0.7909648180651245, bottom: 0.878494072881604, label: 0.6942876901798064, side: 0.6219677340242901,
+      back_panel: 0.722883892745685, lid_mark: 0.6909429610573937}
+    silhouette_iou: 0.7976642871997645
+- step: 6890
+  train_time_s: 3891.9
+  eval:
+    mean_surface_iou: 0.7533171517622484
+    per_class: {lid: 0.7410262460997928, bottom: 0.906845812486939, label: 0.80309306379644, side: 0.6788154087006025,
+      back_panel: 0.7094850396906167, lid_mark: 0.6806373397990995}
+    silhouette_iou: 0.8216883651898127
+- step: 8262
+  train_time_s: 4491.7
+  eval:
+    mean_surface_iou: 0.7423527594942397
+    per_class: {lid: 0.7950786396197012, bottom: 0.8364446921147952, label: 0.8057661705513433, side: 0.6643418501003641,
+      back_panel: 0.6611705475141598, lid_mark: 0.6913146570650742}
+    silhouette_iou: 0.8145640252745256
+- step: 9547
+  train_time_s: 5086.6
+  eval:
+    mean_surface_iou: 0.7452297587879152
+    per_class: {lid: 0.8089558206170454, bottom: 0.8103589778182513, label: 0.758563033667738, side: 0.7106049064770817,
+      back_panel: 0.6826581171670068, lid_mark: 0.700237696980368}
+    silhouette_iou: 0.8331853633319098
