@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 import rclpy
 import torch
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
 from ros_harness import ros_test_node, spin_until, start_node, stop_node
 from sensor_msgs.msg import CameraInfo, Image
@@ -62,6 +63,8 @@ def test_pose_node_survives_fuzz_and_bursts_then_recovers(ros):
     info_pub = node.create_publisher(CameraInfo, "camera_info", 10)
     poses = []
     sub = node.create_subscription(PoseStamped, "pose", poses.append, 10)
+    statuses = []
+    dsub = node.create_subscription(DiagnosticArray, "/diagnostics", lambda m: statuses.extend(m.status), 50)
     proc = start_node("pose_node", domain, {"product": "sandwich", "estimator.codebook_size": 200, "mask_reliability": "reliable", "qos_depth": 5})
     rng = np.random.default_rng(0)
     try:
@@ -80,6 +83,13 @@ def test_pose_node_survives_fuzz_and_bursts_then_recovers(ros):
             spin_until(node, lambda: False, 0.01)
         spin_until(node, lambda: False, 2.0)
         assert poses == [], "a pose was published for bad input"
+        # Masks whose camera_info never comes: each waits until the next replaces it, which says so on /diagnostics.
+        for sec in (30, 31):
+            empty.header.stamp = _stamp(sec)
+            mask_pub.publish(empty)
+        unmatched = lambda: any("no camera_info" in st.message and st.level == DiagnosticStatus.WARN  # noqa: E731
+                                and {kv.key: kv.value for kv in st.values}["stamp"] == "30.000000" for st in statuses)
+        assert spin_until(node, unmatched, 10, proc), [st.message for st in statuses[-5:]]
         # The next good frame gives a correct pose.
         p = load_product("sandwich")
         T = make_transform(rotation_about([0.3, 1.0, 0.2], 0.9), [0.015, -0.01, 0.45])
@@ -92,6 +102,7 @@ def test_pose_node_survives_fuzz_and_bursts_then_recovers(ros):
         for e in (mask_pub, info_pub):
             node.destroy_publisher(e)
         node.destroy_subscription(sub)
+        node.destroy_subscription(dsub)
         out = stop_node(proc)
     assert "Traceback" not in out, out
     assert "frame dropped" in out

@@ -72,7 +72,8 @@ def test_bench_nodes_summary_from_demo_rows():
     rows += [{"published": False, "rot_deg": 30.0, "seg_s": 0.05, "estimator_s": 0.2}, {"published": False}]
     s = summary_row("lunchbox", "tracking", rows)
     assert (s["frames"], s["answered"], s["poses"]) == (9, 8, 7)
-    assert s["latency_med"] == 0.25 and abs(s["overhead"] - 0.05) < 1e-12
+    assert s["latency_med"] == 0.25 and np.isnan(s["overhead"])
+    assert abs(summary_row("lunchbox", "continuous", rows)["overhead"] - 0.05) < 1e-12
     assert abs(s["rate_hz"] - 5.0) < 1e-9  # 5 intervals of 0.2 s after the first pose
     assert np.isnan(summary_row("lunchbox", "continuous", rows)["rate_hz"])
     assert (s["rot_med"], s["trans_med"]) == (1.0, 2.0)  # the rejected 30 deg estimate is not a published pose

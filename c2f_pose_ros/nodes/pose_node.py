@@ -201,7 +201,11 @@ class PoseNode(Node):
             return
         info = self._match_info(stamp_seconds(msg.header))
         if info is None:
-            self._pending_mask = msg  # wait for its camera_info (only the newest mask waits)
+            old, self._pending_mask = self._pending_mask, msg  # wait for its camera_info (only the newest mask waits)
+            if old is not None:
+                reason = f"no camera_info within stamp_tolerance_s ({self.cfg.stamp_tolerance_s} s) of this mask before the next one"
+                self.get_logger().warning(f"mask dropped: {reason}", throttle_duration_sec=2.0)
+                self._diagnose(None, old.header, DiagnosticStatus.WARN, f"rejected: {reason}")
             return
         self._worker.put((msg, info))
 

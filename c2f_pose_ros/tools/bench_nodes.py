@@ -47,7 +47,8 @@ def summary_row(product: str, mode: str, rows: list[dict]) -> dict:
            "seg_med": _median(rows, "seg_s"), "est_med": _median(rows, "estimator_s"),
            # after the first pose (a full estimate from nothing): the steady rate
            "rate_hz": (len(arrivals) - 2) / (arrivals[-1] - arrivals[1]) if mode == "tracking" and len(arrivals) > 3 else float("nan")}
-    out["overhead"] = out["latency_med"] - out["seg_med"] - out["est_med"]
+    # (in tracking a busy node's latency counts from its previous pose, so the parts do not add up)
+    out["overhead"] = out["latency_med"] - out["seg_med"] - out["est_med"] if mode == "continuous" else float("nan")
     out["rot_med"], out["trans_med"] = _median(rows, "rot_deg"), _median(rows, "trans_mm")
     return out
 

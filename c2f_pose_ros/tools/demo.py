@@ -147,7 +147,8 @@ def run_bag(bag: Path, out: Path, masks: str = "segmenter", mode: str = "continu
             ready = lambda: node.count_publishers("pose") > 0 and (masks == "ground_truth" or node.count_publishers(mask_topic) > 0)  # noqa: E731
             if not spin_until(node, ready, 90.0, procs[0]):
                 raise RuntimeError("pose_node did not come up")
-            procs.append(start_node("frame_replay", domain, {"bag_path": str(bag), "rate_hz": rate_hz, "start_delay_s": 3.0}))
+            # (5 s: DDS discovery between the new replay and the nodes, under load; the tests wait as long)
+            procs.append(start_node("frame_replay", domain, {"bag_path": str(bag), "rate_hz": rate_hz, "start_delay_s": 5.0}))
             # Tracking at camera rate drops frames by design: stop once the answers stop; otherwise wait for every frame.
             quiet_s = 8.0 if mode == "tracking" else np.inf
             spin_until(node, lambda: len(seen["diag"]) >= len(frames) or _quiet(seen, max(frames), quiet_s), timeout_s, procs[0])
