@@ -55,7 +55,7 @@ def summary_row(product: str, mode: str, rows: list[dict]) -> dict:
 
 def format_row(s: dict) -> str:
     def f(k, fmt):
-        return format(s[k], fmt) if np.isfinite(s[k]) else format("-", ">" + fmt.split(".")[0])
+        return format(s[k], fmt) if np.isfinite(s[k]) else format("-", ">" + fmt.split(".")[0].lstrip("+"))
 
     return (f"{s['product']:10s} {s['mode']:10s} {s['frames']:6d} {s['answered']:8d} {s['poses']:5d} {f('latency_med', '10.3f')}s {f('latency_p95', '5.2f')}s "
             f"{f('seg_med', '6.3f')}s {f('est_med', '7.3f')}s {f('overhead', '+7.3f')}s {f('rate_hz', '7.1f')} {f('rot_med', '7.2f')} {f('trans_med', '6.1f')}")
