@@ -48,4 +48,4 @@ def test_launch_file_starts_installed_nodes_with_their_config():
     assert executables <= scripts
     for name in re.findall(r'_config\("(\w+)"\)', text):
         assert (CONFIG / f"{name}.yaml").is_file(), name
-    assert f'"/{demo.IMAGE_TOPIC}"' in text and f'"/{demo.INFO_TOPIC}"' in text
+    assert f'"{demo.IMAGE_TOPIC}"' in text and f'"{demo.INFO_TOPIC}"' in text

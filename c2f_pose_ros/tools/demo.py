@@ -32,10 +32,10 @@ from pathlib import Path
 
 import numpy as np
 
+from c2f_pose_ros.tools.record_bag import GT_MASK_TOPIC, GT_PRODUCT_TOPIC, IMAGE_TOPIC, INFO_TOPIC
+from c2f_pose_ros.tools.record_bag import GT_POSE_TOPIC as TRUTH_TOPIC
+
 RATE_HZ = 0.5
-IMAGE_TOPIC = "camera/color/image_raw"
-INFO_TOPIC = "camera/color/camera_info"
-TRUTH_TOPIC = "ground_truth/pose"
 
 
 def _key(header) -> float:
@@ -82,16 +82,16 @@ def read_frames(bag: Path):
 
     frames, product_name, info = {}, None, None
     for topic, _, m in read_bag(bag):
-        if topic == "/ground_truth/product":
+        if topic == GT_PRODUCT_TOPIC:
             product_name = m.data
-        elif topic == "/" + INFO_TOPIC:
+        elif topic == INFO_TOPIC:
             info = info or m
             frames.setdefault(_key(m.header), {})[topic] = m
-        elif topic in ("/" + TRUTH_TOPIC, "/" + IMAGE_TOPIC):
+        elif topic in (TRUTH_TOPIC, IMAGE_TOPIC):
             frames.setdefault(_key(m.header), {})[topic] = m
     if product_name is None or info is None:
-        raise ValueError(f"{bag}: needs /ground_truth/product and /{INFO_TOPIC}")
-    frames = {k: f for k, f in frames.items() if "/" + TRUTH_TOPIC in f}
+        raise ValueError(f"{bag}: needs {GT_PRODUCT_TOPIC} and {INFO_TOPIC}")
+    frames = {k: f for k, f in frames.items() if TRUTH_TOPIC in f}
     return load_product(product_name), info, frames
 
 
@@ -132,7 +132,7 @@ def run_bag(bag: Path, out: Path, masks: str = "segmenter", mode: str = "continu
 
     product, info, frames = read_frames(bag)
     camera = camera_from_info(info)
-    mask_topic = "ground_truth/surface_mask" if masks == "ground_truth" else "surface_mask"
+    mask_topic = GT_MASK_TOPIC if masks == "ground_truth" else "surface_mask"
     rclpy.init(domain_id=domain)
     node = Node("c2f_demo")
     seen, _ = _listen(node, mask_topic)
@@ -159,6 +159,9 @@ def run_bag(bag: Path, out: Path, masks: str = "segmenter", mode: str = "continu
             for text in outputs:
                 log("\n".join("    " + line for line in text.strip().splitlines()[-8:]))
         rows = _score(product, frames, seen)
+        if masks == "ground_truth":  # the replay's own masks: no segmentation time to show
+            for row in rows:
+                row.pop("seg_s", None)
         if grasp:
             grasp_in_sim(node, domain, product, info, frames, rows, log)
     finally:
@@ -167,7 +170,7 @@ def run_bag(bag: Path, out: Path, masks: str = "segmenter", mode: str = "continu
     renderer = LabelRenderer(product)
     (out / "overlays").mkdir(parents=True, exist_ok=True)
     for row in rows:
-        img = frames[row["stamp"]].get("/" + IMAGE_TOPIC)
+        img = frames[row["stamp"]].get(IMAGE_TOPIC)
         if img is not None:
             over = _overlay(image_to_rgb(img), product, renderer, row["_T_est"], row["_T_gt"], camera)
             cv2.imwrite(str(out / "overlays" / f"{product.name}_{row['stamp']:.3f}.png"), cv2.cvtColor(over, cv2.COLOR_RGB2BGR))
@@ -191,14 +194,14 @@ def _score(product, frames: dict, seen: dict) -> list[dict]:
 
     rows, prev_pose_t = [], -np.inf
     for stamp, f in sorted(frames.items()):
-        T_gt = transform_from_pose(f["/" + TRUTH_TOPIC].pose)
+        T_gt = transform_from_pose(f[TRUTH_TOPIC].pose)
         got, diag = seen["pose"].get(stamp), seen["diag"].get(stamp)
         values = diag[2] if diag else {}
         T_est = transform_from_pose(got[1].pose) if got else None
         if T_est is None and "t_m" in values:  # rejected: the estimate as /diagnostics gave it
             T_est = make_transform(quat_to_matrix(np.array(values["q_xyzw"].split(), float)), np.array(values["t_m"].split(), float))
         row = {"product": product.name, "stamp": stamp, "published": got is not None, "_T_gt": T_gt, "_T_est": T_est,
-               "_gt_msg": f["/" + TRUTH_TOPIC], "_pose_msg": got[1] if got else None,
+               "_gt_msg": f[TRUTH_TOPIC], "_pose_msg": got[1] if got else None,
                "status": diag[1] if diag else "no answer from pose_node"}
         if T_est is not None:
             row.update(rot_deg=rotation_error_deg(T_est, T_gt, product.symmetry_transforms()),
@@ -248,7 +251,7 @@ def grasp_in_sim(node, domain: int, product, info, frames: dict, rows: list[dict
             return
         for row in todo:
             for _ in range(3):  # the node keeps the latest of each; resent in case discovery lost the first
-                info_pub.publish(frames[row["stamp"]]["/" + INFO_TOPIC])
+                info_pub.publish(frames[row["stamp"]][INFO_TOPIC])
                 truth_pub.publish(row["_gt_msg"])
                 pose_pub.publish(row["_pose_msg"])
                 spin_until(node, lambda: False, 0.1)
@@ -312,11 +315,11 @@ def convergence(bag: Path, out: Path) -> None:
     from c2f_pose_ros.tools.evaluate import convergence_plot
 
     first = {}
-    for topic, _, m in read_bag(bag, ["/ground_truth/product", "/camera/color/camera_info", "/ground_truth/surface_mask"]):
+    for topic, _, m in read_bag(bag, [GT_PRODUCT_TOPIC, INFO_TOPIC, GT_MASK_TOPIC]):
         first.setdefault(topic, m)
-    name = first["/ground_truth/product"].data
+    name = first[GT_PRODUCT_TOPIC].data
     est = CoarseToFineEstimator(load_generator(name), EstimatorConfig())
-    res = est.estimate(mask_from_image(first["/ground_truth/surface_mask"]), camera_from_info(first["/camera/color/camera_info"]))
+    res = est.estimate(mask_from_image(first[GT_MASK_TOPIC]), camera_from_info(first[INFO_TOPIC]))
     convergence_plot(res, out / f"convergence_{name}.png", f"{name}, first frame")
 
 
@@ -333,8 +336,8 @@ def write_poses_bag(path: Path, rows: list[dict]) -> None:
     with BagWriter(path) as bag:
         for i, r in enumerate(rows):
             t_ns = (i + 1) * 1_000_000_000
-            bag.write("/ground_truth/product", String(data=r["product"]), t_ns)
-            bag.write("/ground_truth/pose", r["_gt_msg"], t_ns)
+            bag.write(GT_PRODUCT_TOPIC, String(data=r["product"]), t_ns)
+            bag.write(TRUTH_TOPIC, r["_gt_msg"], t_ns)
             if r["_pose_msg"] is not None:
                 bag.write("/pose_node/pose", r["_pose_msg"], t_ns)
 
