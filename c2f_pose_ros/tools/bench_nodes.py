@@ -54,17 +54,18 @@ def summary_row(product: str, mode: str, rows: list[dict]) -> dict:
 
 
 def format_row(s: dict) -> str:
+    from c2f_pose_ros.tools.demo import format_cell
+
     def f(k, fmt):
-        return format(s[k], fmt) if np.isfinite(s[k]) else format("-", ">" + fmt.split(".")[0].lstrip("+"))
+        return format_cell(s[k], fmt)
 
     return (f"{s['product']:10s} {s['mode']:10s} {s['frames']:6d} {s['answered']:8d} {s['poses']:5d} {f('latency_med', '10.3f')}s {f('latency_p95', '5.2f')}s "
             f"{f('seg_med', '6.3f')}s {f('est_med', '7.3f')}s {f('overhead', '+7.3f')}s {f('rate_hz', '7.1f')} {f('rot_med', '7.2f')} {f('trans_med', '6.1f')}")
 
 
 def main(argv=None) -> int:
-    from c2f_pose_ros.core.camera import PinholeCamera
     from c2f_pose_ros.tools.demo import run_bag
-    from c2f_pose_ros.tools.record_bag import record
+    from c2f_pose_ros.tools.record_bag import d435_mode, record
 
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--products", nargs="+", default=list(SHIPPED))
@@ -77,9 +78,9 @@ def main(argv=None) -> int:
     ap.add_argument("--domain-id", type=int, default=78)
     ap.add_argument("--out", type=Path, default=None, help="also write the table here")
     args = ap.parse_args(argv)
-    w, h = (int(v) for v in args.camera.lower().split("x"))
-    camera = PinholeCamera.realsense_d435_color(w, h)
+    camera = d435_mode(args.camera)
     results = []
+    print(HEADER, flush=True)
     with tempfile.TemporaryDirectory(prefix="c2f_bench_nodes_") as tmp:
         for name in args.products:
             for mode, frames, rate in (("continuous", args.frames, args.rate_hz), ("tracking", args.tracking_frames, args.tracking_rate_hz)):
@@ -88,7 +89,7 @@ def main(argv=None) -> int:
                 rows = run_bag(bag, Path(tmp) / "report", masks="segmenter", mode=mode, domain=args.domain_id,
                                timeout_s=frames / rate + 90, log=lambda m: None, rate_hz=rate, grasp=False)
                 results.append(summary_row(name, mode, rows))
-                print(format_row(results[-1]) if len(results) > 1 else HEADER + "\n" + format_row(results[-1]), flush=True)
+                print(format_row(results[-1]), flush=True)
     lines = [f"c2f_bench_nodes: {args.camera} frames, continuous at {args.rate_hz} Hz, tracking at {args.tracking_rate_hz} Hz; "
              "latency = image arrival to pose arrival at a listener; overhead = latency - segmentation - estimator (medians)",
              HEADER, *map(format_row, results)]

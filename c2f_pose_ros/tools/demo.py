@@ -271,9 +271,16 @@ def grasp_in_sim(node, domain: int, product, info, frames: dict, rows: list[dict
         log(text)
 
 
+def format_cell(value, fmt: str) -> str:
+    """``value`` formatted with ``fmt`` (e.g. ``"+7.3f"``), or "-" at the same width when it is missing or not finite."""
+    if value is not None and np.isfinite(value):
+        return format(value, fmt)
+    return format("-", ">" + fmt.split(".")[0].lstrip("+"))
+
+
 def _row_text(r: dict) -> str:
     def f(k, fmt):
-        return format(r[k], fmt) if k in r and np.isfinite(r[k]) else format("-", ">" + fmt.split(".")[0])
+        return format_cell(r.get(k), fmt)
 
     text = (f"{r['product']:10s} {r['stamp']:8.3f} {f('rot_deg', '8.2f')} {f('trans_mm', '9.2f')} {f('confidence', '6.3f')} "
             f"{f('seg_s', '6.2f')} {f('estimator_s', '7.2f')} {f('latency_s', '8.2f')}  {r['status']}")

@@ -54,6 +54,15 @@ APPEARANCES = {
 }
 
 
+def d435_mode(text: str) -> PinholeCamera:
+    """The RealSense D435 colour camera of a ``"WxH"`` mode (e.g. ``"640x480"``; ValueError otherwise)."""
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise ValueError(f"camera {text!r}: expected WxH, e.g. 640x480") from None
+    return PinholeCamera.realsense_d435_color(w, h)
+
+
 def camera_info_msg(camera: PinholeCamera, header: Header) -> CameraInfo:
     """A rectified CameraInfo (zero distortion) of ``camera``."""
     m = CameraInfo(header=header, width=camera.width, height=camera.height, distortion_model="plumb_bob")
@@ -135,8 +144,7 @@ def main(argv=None) -> int:
                     help="product: its own design in held-out scenes (as deployed); random: random surface textures")
     args = ap.parse_args(argv)
     try:
-        w, h = (int(v) for v in args.camera.lower().split("x"))
-        camera = PinholeCamera.realsense_d435_color(w, h)
+        camera = d435_mode(args.camera)
         cell = None
         if args.cell:
             from c2f_pose_ros.grasping.cell import CellConfig
