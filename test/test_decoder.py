@@ -10,6 +10,7 @@ from c2f_pose_ros.models.decoder import DecoderConfig, PoseDecoder, downsample_l
 from c2f_pose_ros.models.decoder_training import (
     DecoderData,
     TrainConfig,
+    crop_sides,
     decoder_config_for,
     iou_scores,
     level_loss,
@@ -294,6 +295,17 @@ def test_checkpoint_roundtrip_resume_and_export(tmp_path, monkeypatch):
     save_checkpoint(tmp_path / "half.pt", w, c, half=True)
     half = load_decoder(tmp_path / "half.pt")
     torch.testing.assert_close(half(q, t, 3), again(q, t, 3), atol=2e-3, rtol=0)
+
+
+def test_crop_sides_from_the_finest_and_the_default_per_product():
+    """``--crop-top-px``: the sides halve per level from the finest; the default follows the product's size."""
+    assert crop_sides(192) == (12, 24, 48, 96, 192)
+    for bad in (0, 200, -64):
+        with pytest.raises(ValueError, match="multiple of 32"):
+            crop_sides(bad)
+    assert decoder_config_for(load_product("lunchbox")).crop_px == (16, 32, 64, 128, 256)
+    assert decoder_config_for(load_product("riceball")).crop_px == (8, 16, 32, 64, 128)
+    assert decoder_config_for(load_product("lunchbox"), crop_px=crop_sides(192)).crop_px == (12, 24, 48, 96, 192)
 
 
 def test_config_validation():

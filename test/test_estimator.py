@@ -338,8 +338,8 @@ def test_the_window_around_the_product_gives_the_full_images_loss_and_gradients(
                 torch.testing.assert_close(a, b, atol=1e-4, rtol=5e-3)
 
 
-@pytest.mark.parametrize("turns", [1, 36])
-def test_codebook_scores_are_eq1_of_each_crop(decoder, scene, native_camera, turns):
+@pytest.mark.parametrize("turns,ignore_bg_prob", [(1, 0.0), (36, 0.0), (36, 0.95)])
+def test_codebook_scores_are_eq1_of_each_crop(decoder, scene, native_camera, turns, ignore_bg_prob):
     """The codebook's one matrix product gives each entry's Eq. 1 against the mask's crop view, and the
     starts it picks for a rendered mask include one near the truth, with random rotations scored as
     they are and with viewing directions scored at 36 turns about the ray (the crop view turned)."""
@@ -348,7 +348,8 @@ def test_codebook_scores_are_eq1_of_each_crop(decoder, scene, native_camera, tur
 
     p, T_gt = scene
     # float32: under bf16 autocast (where the CPU has it) the codebook's crops are rounded to ~3 digits.
-    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=300, codebook_depths=5, codebook_turns=turns, bf16=False))
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=300, codebook_depths=5, codebook_turns=turns, bf16=False,
+                                                         eq1_ignore_bg_prob=ignore_bg_prob))
     cb = est._codebook
     target = est.prepare_target(LabelRenderer(p).render_labels(T_gt, native_camera), native_camera)
     view = crop_view(torch.from_numpy(one_hot(target, p.num_classes)), torch.tensor(T_gt[:3, 3]), decoder.cfg.level_camera(4),
@@ -357,7 +358,7 @@ def test_codebook_scores_are_eq1_of_each_crop(decoder, scene, native_camera, tur
     near, far = decoder.cfg.distance_range_m
     with torch.no_grad():
         crops = decoder.crops(cb.R_allo, torch.full((len(cb.R_allo),), (near + far) / 2), est.cfg.codebook_level)
-    torch.testing.assert_close(est._codebook_losses(binary), eq1_loss(crops, binary), atol=2e-3, rtol=2e-3)
+    torch.testing.assert_close(est._codebook_losses(binary), eq1_loss(crops, binary, ignore_bg_prob), atol=2e-3, rtol=2e-3)
     q, t = est._codebook_starts(T_gt[:3, 3], target, 5)
     starts = quat_to_matrix(torch.tensor(q, dtype=torch.float64)).numpy()
     errs = [rotation_error_deg(make_transform(R, T_gt[:3, 3]), T_gt) for R in starts]

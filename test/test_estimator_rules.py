@@ -21,6 +21,23 @@ def test_eq1_ignores_background_background_pixels():
     assert eq1_loss(torch.cat([pred, pred2]), target).shape == (2,)
 
 
+def test_eq1_counts_a_soft_outline_outside_the_target_only_when_asked():
+    """The paper's rule leaves out a target-background pixel wherever G's argmax is background, however much
+    product probability G puts there; ``ignore_bg_prob`` counts it while G's background is below that."""
+    target = torch.zeros(2, 1, 2)
+    target[0, 0, 0] = 1.0  # background
+    target[1, 0, 1] = 1.0  # product
+    pred = torch.zeros(1, 2, 1, 2)
+    pred[0, :, 0, 0] = torch.tensor([0.6, 0.4])  # G's soft outline outside the target: argmax background
+    pred[0, :, 0, 1] = torch.tensor([0.4, 0.6])  # and inside it
+    inside = 2 * 0.4**2
+    assert eq1_loss(pred, target).item() == pytest.approx(inside)  # paper: only the inside pixel
+    assert eq1_loss(pred, target, 0.95).item() == pytest.approx((inside + inside) / 2)
+    assert eq1_loss(pred, target, 0.5).item() == pytest.approx(inside)  # 0.6 >= 0.5: left out again
+    with pytest.raises(ValueError, match="eq1_ignore_bg_prob"):
+        EstimatorConfig(eq1_ignore_bg_prob=1.0)
+
+
 @pytest.mark.parametrize(
     "level,loss,eta_q,eta_t",
     [(0, 0.5, 0.01, 1e-4), (1, 0.1, 0.01, 1e-4), (2, 0.5, 0.03, 5e-4), (2, 0.1, 0.005, 1e-4), (4, 0.2, 0.03, 5e-4), (4, 0.19, 0.005, 1e-4)],

@@ -62,6 +62,10 @@ BLUR_ROUGHNESS_PX = (0.15, 0.35)
 # taken at is within this many trust steps of the new one; beyond, it is linearised afresh.
 CHORD_REACH_STEPS = 2.0
 
+# Eq. 1 leaves out a pixel whose target is background where G says background with at least this probability
+# (EstimatorConfig.eq1_ignore_bg_prob; 0, the default: wherever G's argmax is background, the paper's rule).
+EQ1_IGNORE_BG_PROB = 0.0
+
 # The paper's Table I (update rates) and Table II (thresholds), per level 20/40/80/160/320.
 PAPER_ETA_Q = ((0.01, 0.01), (0.01, 0.01), (0.03, 0.005), (0.03, 0.005), (0.03, 0.005))  # (loss >= 0.2, < 0.2)
 PAPER_ETA_T = ((1e-4, 1e-4), (1e-4, 1e-4), (5e-4, 1e-4), (5e-4, 1e-4), (5e-4, 1e-4))
@@ -201,6 +205,17 @@ class EstimatorConfig:
             (0.5 px) moved two of 50 searches into other basins. The exact generator's rendered edges are
             sharp, and a blurred target cost it depth (sandwich tz 1.28 -> 1.98 mm, rice ball 1.30
             -> 3.60 mm).
+        eq1_ignore_bg_prob: Eq. 1 leaves out a pixel whose target is background where G's argmax is
+            background too (0, the default: the paper's rule) or, above 0, only where G gives it background
+            with at least this probability. A learned G's outline is soft, and under the paper's rule the
+            part of it outside the target below 50% costs nothing while the part inside costs, so against a
+            hard target Eq. 1's minimum lies where G's silhouette is a little too large: descending it from
+            the true pose, the rice ball decoder drifts 2.6 mm too near (median of 12 poses), 1.0 mm with
+            0.95 (``docs/eval/eq1/``). The estimator keeps the paper's rule: 0.95 helped clean masks
+            (25 ground-truth rice balls, tz 2.72 -> 2.36 mm, rotation 0.73 / 0.70 / 0.34 -> 0.59 / 0.52 /
+            0.26 deg; the sandwich's 1.46 -> 1.54 mm) and cost robustness to the missing chunks of
+            corrupted ones, which the paper's rule lets G cover for free (tz: sandwich 4.79 -> 10.09 mm,
+            cup soup 4.10 -> 5.64, rice ball 6.08 -> 6.54; one more estimate over 30 deg for each).
         linear_trust_px: per level; with a learned crop decoder (or the exact generator), each level's network is replaced by its linearisation
             around each hypothesis (:meth:`~c2f_pose_ros.models.decoder.PoseDecoder.linearize`: one
             forward pass of three poses per hypothesis, the crops' logits and their slopes in the two
@@ -383,6 +398,7 @@ class EstimatorConfig:
     track_max_span_px: float = 90.0
     track_iters: int = 6
     target_blur_px: float = -1.0
+    eq1_ignore_bg_prob: float = EQ1_IGNORE_BG_PROB
     linear_trust_px: tuple[float, ...] = (1.5, 1.5, 1.5, 3.0, 3.0)
     track_trust_px: float = 1.5
     finer_crop_below_px: int = 40
@@ -409,6 +425,8 @@ class EstimatorConfig:
     area: PickingArea = field(default_factory=PickingArea)
 
     def __post_init__(self) -> None:
+        if not 0.0 <= self.eq1_ignore_bg_prob < 1.0:
+            raise ValueError(f"eq1_ignore_bg_prob must be in [0, 1), got {self.eq1_ignore_bg_prob}")
         if self.preset not in ("ours", "paper"):
             raise ValueError(f"preset must be 'ours' or 'paper', got {self.preset!r}")
         if self.num_starts < 1:
@@ -517,19 +535,35 @@ class Target(NamedTuple):
     box: tuple[int, int, int, int] | None
 
 
-def eq1_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
-    """Eq. 1 averaged over valid pixels, per hypothesis.
+def g_counts(pred: torch.Tensor, ignore_bg_prob: float = EQ1_IGNORE_BG_PROB) -> torch.Tensor:
+    """(B, N, N) bool: the pixels of G's class probabilities ``pred`` (B, C, N, N) that Eq. 1 counts whatever the
+    target: G's argmax is a product class, or its background probability is below ``ignore_bg_prob``."""
+    counts = pred[:, 1:].amax(dim=1) > pred[:, 0]  # argmax != 0, 5x cheaper
+    if ignore_bg_prob > 0:
+        counts |= pred[:, 0] < ignore_bg_prob
+    return counts
+
+
+def eq1_valid(pred: torch.Tensor, target: torch.Tensor, ignore_bg_prob: float = EQ1_IGNORE_BG_PROB) -> torch.Tensor:
+    """(B, N, N) bool: Eq. 1's valid pixels of ``pred`` (B, C, N, N) against ``target`` (C, N, N): all but those where
+    the target is background and G is too (:func:`g_counts`)."""
+    return (target[None, 0] < 0.5) | g_counts(pred, ignore_bg_prob)
+
+
+def eq1_loss(pred: torch.Tensor, target: torch.Tensor, ignore_bg_prob: float = EQ1_IGNORE_BG_PROB) -> torch.Tensor:
+    """Eq. 1 averaged over valid pixels (:func:`eq1_valid`), per hypothesis.
 
     Args:
         pred: (B, C, N, N) class probabilities G(q, t).
         target: (C, N, N) one-hot destination image.
+        ignore_bg_prob: see :attr:`EstimatorConfig.eq1_ignore_bg_prob` (0: the paper's rule).
 
     Returns:
-        (B,) loss: sum over classes of squared errors, summed over the pixels where the target
-        or the argmax prediction is not background, divided by the number of those pixels.
+        (B,) loss: sum over classes of squared errors, summed over the valid pixels, divided by
+        the number of those pixels.
     """
     err = ((pred - target[None]) ** 2).sum(dim=1)  # (B, N, N)
-    valid = (target[None, 0] < 0.5) | (pred[:, 1:].amax(dim=1) > pred[:, 0])  # argmax != 0, 5x cheaper
+    valid = eq1_valid(pred, target, ignore_bg_prob)
     return (err * valid).sum(dim=(1, 2)) / valid.sum(dim=(1, 2)).clamp_min(1)
 
 
@@ -554,6 +588,18 @@ def outline_roughness_px(labels: np.ndarray) -> float:
     smooth = cv2.GaussianBlur(fg.astype(np.float32), (0, 0), 2.0) > 0.5
     length = sum(cv2.arcLength(c, True) for c in cv2.findContours(fg, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)[0])
     return float((smooth != (fg > 0)).sum() / max(length, 1.0))
+
+
+def learned_blur_px(target320: np.ndarray) -> float:
+    """The sigma (px) a learned decoder's 320 px destination image ``target320`` (class ids) is blurred by
+    (``target_blur_px`` negative): ``LEARNED_BLUR_PX`` over the outline's roughness (:func:`roughness_weight`)."""
+    return LEARNED_BLUR_PX[0] + roughness_weight(target320) * (LEARNED_BLUR_PX[1] - LEARNED_BLUR_PX[0])
+
+
+def blurred_onehot(onehot: np.ndarray, sigma_px: float) -> np.ndarray:
+    """(C, N, N) float32 one-hot labels blurred by a Gaussian of ``sigma_px``; the channels stay a partition of unity."""
+    C, H, W = onehot.shape
+    return np.ascontiguousarray(cv2.GaussianBlur(onehot.transpose(1, 2, 0), (0, 0), sigma_px).reshape(H, W, C).transpose(2, 0, 1))
 
 
 def roughness_weight(labels: np.ndarray) -> float:
@@ -709,7 +755,7 @@ class CoarseToFineEstimator:
                     P = self.G.crop_probs(lin.logits)
                 else:
                     P = self.G.crops(R[i : i + 250], d[i : i + 250], cb_level).float()  # (k, C, S, S)
-            A = (P[:, 1:].amax(dim=1) > P[:, 0]).float()  # argmax is a product class: a valid pixel (Eq. 1)
+            A = g_counts(P, self.cfg.eq1_ignore_bg_prob).float()  # a valid pixel (Eq. 1) whatever the target
             n = (P**2).sum(dim=1) + 1.0
             tables.append(torch.cat([m.flatten(1) for m in (n, A * n, A * P[:, 0], P[:, 1:])], dim=1).half())
             fg.append(A.flatten(1).half())
@@ -726,7 +772,7 @@ class CoarseToFineEstimator:
         Scored in the crop camera of a centre on that ray (:func:`~c2f_pose_ros.models.warp.crop_view`),
         where every codebook crop is compared with one view of the mask: for a one-hot target T, Eq. 1's
         sum over its valid pixels is linear in T's channels, ``sum_p [T_fg (|P|^2 + 1) + T_0 A (|P|^2 + 1)
-        - 2 T_0 A P_0 - 2 sum_c>0 T_c P_c]`` (A: G's argmax is not background), so all codebook
+        - 2 T_0 A P_0 - 2 sum_c>0 T_c P_c]`` (A: :func:`g_counts`, G's pixels that count whatever the target), so all codebook
         entries cost one matrix product (sandwich, 1000 entries: 1.1 s -> ms). The crop camera turns
         a change of distance along the ray into a zoom of the mask's view, so with ``codebook_depths``
         > 1 the mask is seen at that many distances and each entry keeps its best (the area's depth is
@@ -827,8 +873,7 @@ class CoarseToFineEstimator:
             box = (int(u.min()), int(v.min()), int(u.max()) + 1, int(v.max()) + 1) if len(u) else None
             sigma = sigma_top if px == top else 0.0
             if sigma > 0 and box is not None:
-                # Channels stay a partition of unity; the box grows by the blur's reach.
-                onehot = np.ascontiguousarray(cv2.GaussianBlur(onehot.transpose(1, 2, 0), (0, 0), sigma).reshape(px, px, -1).transpose(2, 0, 1))
+                onehot = blurred_onehot(onehot, sigma)  # the box grows by the blur's reach
                 r = int(np.ceil(2 * sigma))
                 box = (max(0, box[0] - r), max(0, box[1] - r), min(px, box[2] + r), min(px, box[3] + r))
             out[lv] = Target(torch.from_numpy(onehot), lab, box)
@@ -838,7 +883,7 @@ class CoarseToFineEstimator:
         """The sigma (px) the 320 px target ``target320`` (class ids) is blurred by (``target_blur_px``)."""
         if self._target_blur_px is not None:
             return self._target_blur_px
-        return LEARNED_BLUR_PX[0] + roughness_weight(target320) * (LEARNED_BLUR_PX[1] - LEARNED_BLUR_PX[0])
+        return learned_blur_px(target320)
 
     def _window(self, t: torch.Tensor, lv: int, target: Target) -> tuple[tuple[int, int, int, int], torch.Tensor]:
         """The box of level ``lv`` that holds G's footprint for the centres ``t`` (B, 3) and the target's
@@ -956,7 +1001,7 @@ class CoarseToFineEstimator:
         else:
             with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
                 pred = self.G(q, t, lv, window).float()
-        loss = eq1_loss(pred, tgt)
+        loss = eq1_loss(pred, tgt, self.cfg.eq1_ignore_bg_prob)
         close = (loss[1:] < self.cfg.flip_check_ratio * loss[0]).numpy()
         return (q_flip[close], t_flip[close]) if close.any() else None
 
@@ -984,7 +1029,7 @@ class CoarseToFineEstimator:
         R = quat_to_matrix(torch.tensor(q_flip[k], dtype=torch.float64)).numpy()
         res.ambiguous = True
         res.runner_up = make_transform(R, t_flip[k])
-        res.runner_up_loss = float(eq1_loss(pred[k + 1 : k + 2], tgt)[0])
+        res.runner_up_loss = float(eq1_loss(pred[k + 1 : k + 2], tgt, self.cfg.eq1_ignore_bg_prob)[0])
         if self.cfg.reject_ambiguous:
             res.failed = True
             res.reason = (f"ambiguous: the estimate turned 180 deg shows the same labels on {100 * (1 - float(differ[k])):.1f}% "
@@ -1100,7 +1145,7 @@ class CoarseToFineEstimator:
                 else:
                     with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
                         pred = self.G(q[idx], t, lv, window)
-                run_loss = eq1_loss(pred.float(), tgt)
+                run_loss = eq1_loss(pred.float(), tgt, self.cfg.eq1_ignore_bg_prob)
                 opt.zero_grad(set_to_none=True)
                 run_loss.sum().backward()
                 with torch.no_grad():
@@ -1180,7 +1225,7 @@ class CoarseToFineEstimator:
                     with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
                         pred = self.G(qs, _centres(ss), lv, window).float()
                     p0 = pred[0]
-                    valid = ((tgt[0] < 0.5) | (p0[1:].amax(dim=0) > p0[0])).float()
+                    valid = eq1_valid(p0[None], tgt, self.cfg.eq1_ignore_bg_prob)[0].float()
                     w = (valid / valid.sum().clamp_min(1)).sqrt()
                     r = ((p0 - tgt) * w).flatten()  # (C h w,)
                     J = ((pred[1:] - p0) * w / h[:, None, None, None]).flatten(1).T  # (C h w, 6)
@@ -1269,7 +1314,7 @@ class CoarseToFineEstimator:
                              torch.cat([turn[:n], turn[:n] + h[2], turn[:n].repeat(3)]))
             rays = ray_grid(cam_w, t0.device)
             p0 = sample_crops(P, grid_at_rays(maps[:n], rays))  # (n, C, h, w): G at the pose
-            valid = (tgt[None, 0] < 0.5) | (p0[:, 1:].amax(dim=1) > p0[:, 0])
+            valid = eq1_valid(p0, tgt, self.cfg.eq1_ignore_bg_prob)
             n_valid = valid.sum(dim=(1, 2)).clamp_min(1)
             loss = (((p0 - tgt[None]) ** 2).sum(dim=1) * valid).sum(dim=(1, 2)) / n_valid
             # The six derivatives at the valid pixels only (those of any hypothesis): the crop's derivatives where the
@@ -1420,7 +1465,7 @@ class CoarseToFineEstimator:
             else:
                 with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
                     pred = self.G(q, t, lv, (x0, y0, x1, y1)).float()
-            return eq1_loss(pred, tgt), pred, tgt, (x0, y0)
+            return eq1_loss(pred, tgt, self.cfg.eq1_ignore_bg_prob), pred, tgt, (x0, y0)
 
         loss, pred, tgt, (x0, y0) = render(s)
         h, w = tgt.shape[-2:]
@@ -1445,7 +1490,7 @@ class CoarseToFineEstimator:
         window, tgt = self._window(t, lv, target)
         with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self._bf16):
             pred = self.G(q, t, lv, window)
-        return eq1_loss(pred.float(), tgt)
+        return eq1_loss(pred.float(), tgt, self.cfg.eq1_ignore_bg_prob)
 
     def _prune(self, q, s, loss, keep):
         """The ``keep`` lowest-loss hypotheses that are > 20 deg apart (fewer if not enough distinct), and their indices."""
@@ -1470,7 +1515,7 @@ class CoarseToFineEstimator:
         """The result of hypotheses ``(q, t)`` at level ``lv``: the lowest Eq. 1 wins (G's image, or ``lin``'s)."""
         (x0, y0, x1, y1), tgt = self._window(t, lv, target)
         pred = self.G(q, t, lv, (x0, y0, x1, y1)) if lin is None else self.G.forward_linearized(lin, q, t, lv, (x0, y0, x1, y1))
-        loss = eq1_loss(pred, tgt)
+        loss = eq1_loss(pred, tgt, self.cfg.eq1_ignore_bg_prob)
         order = torch.argsort(loss).tolist()
         b = order[0]
         T = make_transform(quat_to_matrix(q[b].double()).numpy(), t[b].double().numpy())
@@ -1510,7 +1555,7 @@ class CoarseToFineEstimator:
         lv0 = cfg.levels[0]
         with torch.no_grad():
             window, tgt = self._window(t, lv0, targets[lv0])
-            b = int(torch.argmin(eq1_loss(self.G(q, t, lv0, window), tgt)))
+            b = int(torch.argmin(eq1_loss(self.G(q, t, lv0, window), tgt, self.cfg.eq1_ignore_bg_prob)))
         q, t = q[b : b + 1].clone(), t[b : b + 1].clone()
         history, poses, done_iters = [], [], {}
         for lv in cfg.levels:
@@ -1521,7 +1566,7 @@ class CoarseToFineEstimator:
                 q.requires_grad_(True)
                 t.requires_grad_(True)
                 window, tgt = self._window(t, lv, targets[lv])
-                loss = eq1_loss(self.G(q, t, lv, window), tgt)
+                loss = eq1_loss(self.G(q, t, lv, window), tgt, self.cfg.eq1_ignore_bg_prob)
                 gq, gt = torch.autograd.grad(loss.sum(), (q, t))  # Eq. 2
                 with torch.no_grad():
                     q, t, fq, ft = paper_update(q, t, gq, gt, lv, float(loss), frozen_q[None], frozen_t[None])  # Eq. 3

@@ -43,8 +43,14 @@ def crop_sizes_for(diameter_m: float, cfg: DecoderConfig) -> tuple[int, ...]:
     near, far = cfg.distance_range_m
     f_top = cfg.native_camera.square_view(cfg.levels_px[-1]).fx
     need = diameter_m * f_top / ((near + far) / 2) / cfg.fill
-    top = int(32 * max(2, math.ceil(need / 32)))
-    return tuple(top >> k for k in reversed(range(len(cfg.levels_px))))
+    return crop_sides(int(32 * max(2, math.ceil(need / 32))), len(cfg.levels_px))
+
+
+def crop_sides(top_px: int, levels: int = 5) -> tuple[int, ...]:
+    """Crop sides per level from the finest one's ``top_px`` (halved per level; a multiple of ``2 ** levels``)."""
+    if top_px <= 0 or top_px % (1 << levels):
+        raise ValueError(f"the finest crop side must be a positive multiple of {1 << levels}, got {top_px}")
+    return tuple(top_px >> k for k in reversed(range(levels)))
 
 
 def decoder_config_for(product: Product, architecture: str = "crop", **overrides) -> DecoderConfig:
@@ -280,8 +286,12 @@ def train_decoder(
     progress: bool = True,
     device: str = "cpu",
     command: str | None = None,
+    crop_top_px: int | None = None,
 ) -> Path:
     """Train (or resume) a decoder for ``budget_s`` seconds; returns the checkpoint path.
+
+    ``crop_top_px``: the finest crop's side for a new crop decoder (halved per level below it; default:
+    :func:`crop_sizes_for`, from the product's size); a resumed run keeps its checkpoint's.
 
     Writes ``out`` (.pt + .yaml, updated every ``checkpoint_every_s``) and ``out.csv`` (the log);
     ``command`` is recorded in the YAML's ``commands`` (one entry per run) for reproduction.
@@ -294,7 +304,8 @@ def train_decoder(
         train = resumed_config(config.get("train", {}), train)
         state = RunState.from_config(config)
     else:
-        cfg = decoder_config_for(product, architecture)
+        overrides = {} if crop_top_px is None else {"crop_px": crop_sides(crop_top_px)}
+        cfg = decoder_config_for(product, architecture, **overrides)
     if command:
         state.commands.append(command)
     torch.manual_seed(train.seed + state.step)

@@ -21,7 +21,7 @@ import yaml
 
 from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat, quat_to_matrix
 from c2f_pose_ros.core.metrics import per_axis_errors, rotation_error_deg
-from c2f_pose_ros.estimation.estimator import eq1_loss
+from c2f_pose_ros.estimation.estimator import EQ1_IGNORE_BG_PROB, blurred_onehot, eq1_loss, learned_blur_px
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR
 from c2f_pose_ros.models.decoder import PoseDecoder, exact_decoder
 from c2f_pose_ros.models.decoder_training import DecoderData, decoder_config_for, evaluate_decoder, load_decoder
@@ -46,21 +46,39 @@ def fwd_bwd_ms(model: PoseDecoder, level: int, batch: int, repeats: int = 5, bf1
     return float(np.median(times[1:]) * 1000)
 
 
-def truth_drift(model: PoseDecoder, product, n: int = 12, iters: int = 30, seed: int = 4242) -> dict:
-    """Start at the true pose, descend Eq. 1 at 320 px with Adam; median drift (deg, mm)."""
+# Eq. 1 with G's soft outline fully counted (EstimatorConfig.eq1_ignore_bg_prob): where G's own silhouette puts the minimum.
+OUTLINE_IGNORE_BG_PROB = 0.95
+
+
+def truth_drift(model: PoseDecoder, product, n: int = 12, iters: int = 30, seed: int = 4242,
+                ignore_bg_prob: float = EQ1_IGNORE_BG_PROB, estimator_target: bool = True) -> dict:
+    """Start at the true pose, descend Eq. 1 at 320 px with Adam; median drift (deg, mm) and the mean signed
+    drift in depth (``dz_mm``, negative: too near).
+
+    Args:
+        ignore_bg_prob: Eq. 1's background rule (:attr:`~c2f_pose_ros.estimation.estimator.EstimatorConfig.eq1_ignore_bg_prob`;
+            the default: the estimator's, the paper's rule).
+        estimator_target: against the destination image the estimator makes of the rendered (clean) mask: blurred
+            by :func:`~c2f_pose_ros.estimation.estimator.learned_blur_px` for a learned decoder, hard for the exact
+            generator (which renders its 320 px level itself); False: the hard one-hot labels.
+    """
     data = DecoderData(product, model.cfg)
     T = data.poses(n, np.random.default_rng(seed))
     lv = len(model.cfg.levels_px) - 1
     cam = model.cfg.level_camera(lv)
     S = product.symmetry_transforms()
-    rot, dx, dy, dz = [], [], [], []
+    rot, dx, dy, dz, signed = [], [], [], [], []
     for Ti in T:
-        tgt = torch.from_numpy(one_hot(data.renderer.render_labels(Ti, cam), product.num_classes))
+        labels = data.renderer.render_labels(Ti, cam)
+        tgt = one_hot(labels, product.num_classes)
+        if estimator_target and model.cfg.architecture != "exact":
+            tgt = blurred_onehot(tgt, learned_blur_px(labels))
+        tgt = torch.from_numpy(tgt)
         q = torch.tensor(matrix_to_quat(Ti[:3, :3])[None], dtype=torch.float32, requires_grad=True)
         t = torch.tensor(Ti[None, :3, 3], dtype=torch.float32, requires_grad=True)
         opt = torch.optim.Adam([{"params": [q], "lr": 2e-3}, {"params": [t], "lr": 3e-4}])
         for _ in range(iters):
-            loss = eq1_loss(model(q, t, lv), tgt).sum()
+            loss = eq1_loss(model(q, t, lv), tgt, ignore_bg_prob).sum()
             opt.zero_grad()
             loss.backward()
             opt.step()
@@ -70,7 +88,9 @@ def truth_drift(model: PoseDecoder, product, n: int = 12, iters: int = 30, seed:
         dx.append(e["tx_mm"])
         dy.append(e["ty_mm"])
         dz.append(e["tz_mm"])
-    return {"rot_deg": float(np.median(rot)), "tx_mm": float(np.median(dx)), "ty_mm": float(np.median(dy)), "tz_mm": float(np.median(dz))}
+        signed.append(1000 * (T_est[2, 3] - Ti[2, 3]))
+    return {"rot_deg": float(np.median(rot)), "tx_mm": float(np.median(dx)), "ty_mm": float(np.median(dy)), "tz_mm": float(np.median(dz)),
+            "dz_mm": float(np.mean(signed))}
 
 
 def main(argv=None) -> int:
@@ -101,12 +121,20 @@ def main(argv=None) -> int:
             scores = evaluate_decoder(model, product, n=args.poses)
             cells = " | ".join(f"{s['silhouette_iou']:.3f} / {s['face_iou']:.3f}" for s in scores)
             print(f"| {name} | {arch} | {cells} | {trained} |", flush=True)
-            drift_rows.append((name, arch, truth_drift(model, product, n=args.drift_poses)))
-    print("\n## Loss minimum at the truth (Adam from the true pose, 30 iterations at 320 px; medians)\n")
-    print("| product | arch | rotation deg | tx mm | ty mm | tz mm |")
-    print("|---|---|---|---|---|---|")
-    for name, arch, d in drift_rows:
-        print(f"| {name} | {arch} | {d['rot_deg']:.2f} | {d['tx_mm']:.2f} | {d['ty_mm']:.2f} | {d['tz_mm']:.2f} |")
+            drift_rows.append((name, arch, "the estimator's", truth_drift(model, product, n=args.drift_poses)))
+            if arch != "exact":  # hard labels: the exact generator's estimator target already is
+                for rule in (EQ1_IGNORE_BG_PROB, OUTLINE_IGNORE_BG_PROB):
+                    label = "hard, paper's rule" if rule == 0 else f"hard, outline (p_bg < {rule})"
+                    drift_rows.append((name, arch, label, truth_drift(model, product, n=args.drift_poses, ignore_bg_prob=rule,
+                                                                      estimator_target=False)))
+    print("\n## Loss minimum at the truth (Adam from the true pose, 30 iterations at 320 px; medians, signed depth: mean)\n")
+    print("Destination image: the estimator's of the rendered mask (a learned decoder's blurred by 1 px, the exact generator's hard;")
+    print("Eq. 1's paper rule), and hard labels under the paper's rule (a target-background pixel counts where G's argmax is a")
+    print(f"product class) and with G's whole soft outline counted (p(background) < {OUTLINE_IGNORE_BG_PROB}: where G's own silhouette puts the minimum).\n")
+    print("| product | arch | target, Eq. 1 rule | rotation deg | tx mm | ty mm | tz mm | signed depth mm |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name, arch, label, d in drift_rows:
+        print(f"| {name} | {arch} | {label} | {d['rot_deg']:.2f} | {d['tx_mm']:.2f} | {d['ty_mm']:.2f} | {d['tz_mm']:.2f} | {d['dz_mm']:+.2f} |")
     print(f"\n## Forward + backward w.r.t. (q, t), {'bf16' if use_bf16(True) else 'float32 (this CPU has no bf16 instructions)'}, ms (same run, same product config)\n")
     product = load_product(args.products[0])
     print(f"\n{product.name}; the exact generator's cost grows with the visible triangles and the image area")

@@ -32,6 +32,8 @@ def main(argv=None) -> int:
     ap.add_argument("--budget-min", type=float, default=10.0, help="training time of this run, minutes")
     ap.add_argument("--resume", type=Path, default=None, help="checkpoint (.pt) to continue from")
     ap.add_argument("--export", type=Path, default=None, help="write CHECKPOINT's weights as fp16 to OUT and exit")
+    ap.add_argument("--crop-top-px", type=int, default=None,
+                    help="finest crop side of a new crop decoder, a multiple of 32 (default: from the product's size)")
     ap.add_argument("--batch", type=int, default=TrainConfig.batch)
     ap.add_argument("--lr", type=float, default=None, help="default 1e-3 (adamw) or 1e-4 (sgd, the paper)")
     ap.add_argument("--optimizer", choices=("adamw", "sgd"), default="adamw")
@@ -60,7 +62,7 @@ def main(argv=None) -> int:
     path = train_decoder(product, out.with_suffix(".pt"), args.architecture, budget_s=args.budget_min * 60, resume=args.resume,
                          train=train, progress=sys.stderr.isatty(), device=args.device,
                          command="c2f_train_decoder " + " ".join(sys.argv[1:] if argv is None else argv),
-                         log=lambda m: print(m, flush=True))
+                         log=lambda m: print(m, flush=True), crop_top_px=args.crop_top_px)
     print(f"saved {path}")
     return 0
 
