@@ -51,7 +51,7 @@ OUTLINE_IGNORE_BG_PROB = 0.95
 
 
 def truth_drift(model: PoseDecoder, product, n: int = 12, iters: int = 30, seed: int = 4242,
-                ignore_bg_prob: float = EQ1_IGNORE_BG_PROB, estimator_target: bool = True) -> dict:
+                ignore_bg_prob: float = EQ1_IGNORE_BG_PROB, estimator_target: bool = False) -> dict:
     """Start at the true pose, descend Eq. 1 at 320 px with Adam; median drift (deg, mm) and the mean signed
     drift in depth (``dz_mm``, negative: too near).
 
@@ -60,7 +60,7 @@ def truth_drift(model: PoseDecoder, product, n: int = 12, iters: int = 30, seed:
             the default: the estimator's, the paper's rule).
         estimator_target: against the destination image the estimator makes of the rendered (clean) mask: blurred
             by :func:`~c2f_pose_ros.estimation.estimator.learned_blur_px` for a learned decoder, hard for the exact
-            generator (which renders its 320 px level itself); False: the hard one-hot labels.
+            generator (which renders its 320 px level itself); False (the default): the hard one-hot labels.
     """
     data = DecoderData(product, model.cfg)
     T = data.poses(n, np.random.default_rng(seed))
@@ -121,12 +121,11 @@ def main(argv=None) -> int:
             scores = evaluate_decoder(model, product, n=args.poses)
             cells = " | ".join(f"{s['silhouette_iou']:.3f} / {s['face_iou']:.3f}" for s in scores)
             print(f"| {name} | {arch} | {cells} | {trained} |", flush=True)
-            drift_rows.append((name, arch, "the estimator's", truth_drift(model, product, n=args.drift_poses)))
+            drift_rows.append((name, arch, "the estimator's", truth_drift(model, product, n=args.drift_poses, estimator_target=True)))
             if arch != "exact":  # hard labels: the exact generator's estimator target already is
                 for rule in (EQ1_IGNORE_BG_PROB, OUTLINE_IGNORE_BG_PROB):
                     label = "hard, paper's rule" if rule == 0 else f"hard, outline (p_bg < {rule})"
-                    drift_rows.append((name, arch, label, truth_drift(model, product, n=args.drift_poses, ignore_bg_prob=rule,
-                                                                      estimator_target=False)))
+                    drift_rows.append((name, arch, label, truth_drift(model, product, n=args.drift_poses, ignore_bg_prob=rule)))
     print("\n## Loss minimum at the truth (Adam from the true pose, 30 iterations at 320 px; medians, signed depth: mean)\n")
     print("Destination image: the estimator's of the rendered mask (a learned decoder's blurred by 1 px, the exact generator's hard;")
     print("Eq. 1's paper rule), and hard labels under the paper's rule (a target-background pixel counts where G's argmax is a")
