@@ -308,6 +308,15 @@ def test_crop_sides_from_the_finest_and_the_default_per_product():
     assert decoder_config_for(load_product("lunchbox"), crop_px=crop_sides(192)).crop_px == (12, 24, 48, 96, 192)
 
 
+@pytest.mark.parametrize("args", [["--crop-top-px", "200"], ["--crop-top-px", "192", "--resume", "x.pt"]])
+def test_train_decoder_cli_refuses_a_bad_or_ignored_crop_side(tmp_path, args, capsys):
+    from c2f_pose_ros.tools.train_decoder import main
+
+    with pytest.raises(SystemExit) as e:
+        main(["--product", "lunchbox", "--out", str(tmp_path / "d"), *args])
+    assert e.value.code == 2 and "--crop-top-px" in capsys.readouterr().err
+
+
 def test_config_validation():
     with pytest.raises(ValueError, match="architecture"):
         DecoderConfig(product="x", num_classes=3, architecture="gan")

@@ -210,7 +210,7 @@ class EstimatorConfig:
             with at least this probability. A learned G's outline is soft, and under the paper's rule the
             part of it outside the target below 50% costs nothing while the part inside costs, so against a
             hard target Eq. 1's minimum lies where G's silhouette is a little too large: descending it from
-            the true pose, the rice ball decoder drifts 2.6 mm too near (median of 12 poses), 1.0 mm with
+            the true pose, the rice ball decoder drifts 2.75 mm too near (median of 12 poses), 1.0 mm with
             0.95 (``docs/eval/eq1/``). The estimator keeps the paper's rule: 0.95 helped clean masks
             (25 ground-truth rice balls, tz 2.72 -> 2.36 mm, rotation 0.73 / 0.70 / 0.34 -> 0.59 / 0.52 /
             0.26 deg; the sandwich's 1.46 -> 1.54 mm) and cost robustness to the missing chunks of

@@ -20,7 +20,7 @@ from pathlib import Path
 import torch
 
 from c2f_pose_ros.models.checkpoint import load_checkpoint
-from c2f_pose_ros.models.decoder_training import TrainConfig, train_decoder
+from c2f_pose_ros.models.decoder_training import TrainConfig, crop_sides, train_decoder
 from c2f_pose_ros.tools.training_cli import export, prepare
 
 
@@ -52,6 +52,13 @@ def main(argv=None) -> int:
         return export(args.export, out)
     if not args.product and args.resume is None:
         ap.error("--product is required unless --resume or --export is given")
+    if args.crop_top_px is not None and args.resume is not None:
+        ap.error("--crop-top-px sets up a new decoder; a resumed run keeps its checkpoint's crops")
+    if args.crop_top_px is not None:
+        try:
+            crop_sides(args.crop_top_px)
+        except ValueError as e:
+            ap.error(f"--crop-top-px: {e}")
     lr = args.lr if args.lr is not None else (1e-4 if args.optimizer == "sgd" else 1e-3)
     train = TrainConfig(batch=args.batch, lr=lr, optimizer=args.optimizer, seed=args.seed, bf16=not args.no_bf16,
                         lr_schedule=args.lr_schedule, lr_final=args.lr_final, workers=args.workers,
