@@ -132,6 +132,29 @@ def test_training_and_heldout_appearances_do_not_overlap():
     assert tr.ambient[0] > ho.ambient[1], "held-out lighting must be outside the training range"
 
 
+def test_training_backgrounds_carry_flat_shapes_and_heldout_ones_do_not():
+    from c2f_pose_ros.rendering.textures import background, scatter_shapes
+
+    base = background(np.random.default_rng(1), 96, 128, style="table")
+    img = scatter_shapes(np.random.default_rng(2), base, ("solid", "stripes"), count=(8, 8))
+    assert img.shape == base.shape and img.dtype == np.float32 and 0 <= img.min() and img.max() <= 1
+    changed = np.abs(img - base).max(axis=2) > 1e-3
+    assert 0.05 < changed.mean() < 1.0, "shapes cover part of the background, not none or all"
+    # Hard edges: the changed region has sharp steps a blurred background never has.
+    assert np.abs(np.diff(img, axis=1)).max() > 0.2
+    np.testing.assert_array_equal(img, scatter_shapes(np.random.default_rng(2), base, ("solid", "stripes"), count=(8, 8)))
+
+    assert RGBConfig.training().shapes_prob > 0 and RGBConfig.heldout().shapes_prob == 0
+    cam = PinholeCamera(128, 96, 100.0, 100.0, 63.5, 47.5)
+    held = RGBSynthesizer(load_product("sandwich"), RGBConfig.heldout())
+    # shapes_prob 0 draws nothing from the generator: the held-out frames are the ones every earlier benchmark used.
+    np.testing.assert_array_equal(held._background(np.random.default_rng(3), cam),
+                                  background(np.random.default_rng(3), 96, 128, styles=RGBConfig.heldout().background_styles))
+    train = RGBSynthesizer(load_product("sandwich"), RGBConfig.training(shapes_prob=1.0))
+    assert not np.array_equal(train._background(np.random.default_rng(3), cam),
+                              background(np.random.default_rng(3), 96, 128, styles=RGBConfig.training().background_styles))
+
+
 def test_product_look_is_fixed_and_takes_the_users_photos(tmp_path):
     import cv2
 

@@ -28,6 +28,7 @@ from c2f_pose_ros.rendering.textures import (
     background,
     procedural_texture,
     product_look,
+    scatter_shapes,
 )
 
 
@@ -52,6 +53,10 @@ class RGBConfig:
         noise_std: (low, high) additive sensor noise std (0..1 scale).
         jitter_prob: chance of brightness/contrast/saturation/hue jitter.
         jpeg_prob: chance of JPEG re-compression at quality 40..95.
+        shapes_prob: chance of flat textured shapes (price tags, labels, packaging) drawn over
+            the background (:func:`~c2f_pose_ros.rendering.textures.scatter_shapes`), textured
+            from ``texture_split``'s ``"any"`` families. The training appearance draws them; the
+            held-out one does not (its ``clutter`` background is their unseen counterpart).
         look_prob: chance each surface of the target shows the product's own design
             (:func:`~c2f_pose_ros.rendering.textures.product_look`, printed once across the face)
             instead of a random texture of its appearance.
@@ -73,13 +78,15 @@ class RGBConfig:
     noise_std: tuple[float, float] = (0.0, 0.04)
     jitter_prob: float = 0.8
     jpeg_prob: float = 0.3
+    shapes_prob: float = 0.0
     look_prob: float = 0.0
     look_seed: int = 0
 
     @classmethod
     def training(cls, **overrides) -> RGBConfig:
         """The segmenter's training appearance: training texture families, backgrounds and lights."""
-        return cls(**{"texture_split": "train", "background_styles": BACKGROUND_SPLIT["train"], "ambient": (0.3, 0.65), **overrides})
+        return cls(**{"texture_split": "train", "background_styles": BACKGROUND_SPLIT["train"], "ambient": (0.3, 0.65),
+                      "shapes_prob": 0.5, **overrides})
 
     @classmethod
     def heldout(cls, **overrides) -> RGBConfig:
@@ -148,9 +155,14 @@ class RGBSynthesizer:
         return procedural_texture(rng, styles=appearance_styles(appearance, self.config.texture_split))
 
     def _background(self, rng: np.random.Generator, camera: PinholeCamera) -> np.ndarray:
-        if len(self._images) and rng.random() < self.config.image_prob:
-            return self._images.sample(rng, camera.height, camera.width)
-        return background(rng, camera.height, camera.width, styles=self.config.background_styles)
+        cfg = self.config
+        if len(self._images) and rng.random() < cfg.image_prob:
+            img = self._images.sample(rng, camera.height, camera.width)
+        else:
+            img = background(rng, camera.height, camera.width, styles=cfg.background_styles)
+        if cfg.shapes_prob > 0 and rng.random() < cfg.shapes_prob:  # no draw at 0: held-out frames stay as they were
+            img = scatter_shapes(rng, img, appearance_styles("any", cfg.texture_split))
+        return img
 
     def _shade_product(self, product: Product, T_cam_obj: np.ndarray, camera: PinholeCamera, rng: np.random.Generator, light) -> _Layer:
         cfg = self.config

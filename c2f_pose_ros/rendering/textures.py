@@ -172,6 +172,43 @@ def background(rng: np.random.Generator, height: int, width: int, style: str | N
     return np.clip(img, 0, 1).astype(np.float32)
 
 
+def scatter_shapes(rng: np.random.Generator, img: np.ndarray, styles: tuple[str, ...], count=(3, 15)) -> np.ndarray:
+    """``img`` (H, W, 3) float32 with flat textured shapes drawn over it: store clutter (price tags,
+    shelf labels, other packaging) with the straight edges and flat print a product face has.
+
+    Each shape is a rotated convex polygon of 3-7 corners or an ellipse, up to 70% of the image side,
+    filled with a procedural texture of ``styles`` shaded by a random factor, with hard edges.
+    Without such clutter in training a segmenter takes any flat, sharp-edged patch of colour for
+    a product face (measured on the held-out ``clutter`` backgrounds, which stay held out).
+    """
+    h, w = img.shape[:2]
+    out = img.copy()
+    for _ in range(int(rng.integers(count[0], count[1] + 1))):
+        r = rng.uniform(0.08, 0.7) * min(h, w) / 2
+        cx, cy = rng.uniform(0, w), rng.uniform(0, h)
+        mask = np.zeros((h, w), np.uint8)
+        if rng.random() < 0.7:
+            ang = np.sort(rng.uniform(0, 2 * np.pi, int(rng.integers(3, 8))))
+            rad = r * rng.uniform(0.5, 1.0, len(ang))
+            pts = np.column_stack([cx + rad * np.cos(ang), cy + rng.uniform(0.3, 1.0) * rad * np.sin(ang)])
+            rot = rng.uniform(0, np.pi)
+            c, s = np.cos(rot), np.sin(rot)
+            pts = (pts - [cx, cy]) @ np.array([[c, s], [-s, c]]) + [cx, cy]
+            cv2.fillConvexPoly(mask, np.round(pts).astype(np.int32), 1)
+        else:
+            axes = (max(int(r), 1), max(int(r * rng.uniform(0.3, 1.0)), 1))
+            cv2.ellipse(mask, (int(cx), int(cy)), axes, float(rng.uniform(0, 180)), 0, 360, 1, -1)
+        sel = mask.astype(bool)
+        if not sel.any():
+            continue
+        ys, xs = np.nonzero(sel)
+        y0, x0 = ys.min(), xs.min()
+        tex = procedural_texture(rng, size=64, styles=styles)
+        tex = cv2.resize(tex, (int(xs.max() - x0 + 1), int(ys.max() - y0 + 1)), interpolation=cv2.INTER_LINEAR)
+        out[ys, xs] = tex[ys - y0, xs - x0] * rng.uniform(0.4, 1.1)
+    return np.clip(out, 0, 1).astype(np.float32)
+
+
 class ImageBank:
     """Image files (PNG/JPEG) used as textures and backgrounds: a user's photos of real packaging.
 
