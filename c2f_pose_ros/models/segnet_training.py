@@ -40,6 +40,9 @@ class SegTrainConfig:
     (:func:`~c2f_pose_ros.models.precision.use_bf16`; emulated, it made steps 2.4x slower) and
     the network gains from it (``bf16_pays``: SegNet does, lite0 does not). ``lr`` 1e-3 is
     lite0's (an ImageNet-trained encoder); SegNet from scratch was trained at 2e-3.
+    ``shapes_prob``: the chance of flat textured shapes over a frame's background
+    (:attr:`~c2f_pose_ros.rendering.rgb.RGBConfig.shapes_prob`); checkpoints saved before it
+    existed resume with the default (what session 23's fine-tuning of the shipped weights ran).
     """
 
     batch: int = 16
@@ -54,6 +57,7 @@ class SegTrainConfig:
     bf16: bool = True
     full_view_prob: float = 0.3
     look_prob: float = 0.8
+    shapes_prob: float = 0.5
     seed: int = 0
     eval_every_s: float = 300.0
     checkpoint_every_s: float = 120.0
@@ -240,7 +244,7 @@ def train_segmenter(
             opt.load_state_dict(extra["optimizer"])
     bf16 = use_bf16(train.bf16 and net.bf16_pays)
     cam = default_camera()
-    synth = synthesizer(product, RGBConfig.training(look_prob=train.look_prob))
+    synth = synthesizer(product, RGBConfig.training(look_prob=train.look_prob, shapes_prob=train.shapes_prob))
 
     def view() -> SyntheticFrame:
         return training_view(synth, cam, net_cfg.input_px, rng, train.full_view_prob)

@@ -32,6 +32,8 @@ def main(argv=None) -> int:
     ap.add_argument("--batch", type=int, default=SegTrainConfig.batch)
     ap.add_argument("--lr", type=float, default=SegTrainConfig.lr)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--shapes-prob", type=float, default=SegTrainConfig.shapes_prob,
+                    help="chance of flat textured shapes over a training background (new runs; a resume keeps the checkpoint's)")
     ap.add_argument("--eval-every-s", type=float, default=300.0)
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--input-px", type=int, default=SegNetConfig.input_px, help="network input side (new runs only)")
@@ -43,8 +45,10 @@ def main(argv=None) -> int:
         return export(args.export, out)
     if not args.product and args.resume is None:
         ap.error("--product is required unless --resume or --export is given")
+    if not 0.0 <= args.shapes_prob <= 1.0:
+        ap.error(f"--shapes-prob must be in [0, 1], got {args.shapes_prob}")
     product = args.product or load_checkpoint(args.resume)[1]["segnet"]["product"]
-    train = SegTrainConfig(batch=args.batch, lr=args.lr, seed=args.seed, eval_every_s=args.eval_every_s)
+    train = SegTrainConfig(batch=args.batch, lr=args.lr, seed=args.seed, eval_every_s=args.eval_every_s, shapes_prob=args.shapes_prob)
     net_cfg = None
     if args.resume is None:
         p = load_product(product)

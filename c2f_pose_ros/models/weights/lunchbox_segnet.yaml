@@ -6,14 +6,16 @@ segnet:
   channels: [96, 64, 48, 32, 16]
   convs_per_stage: 2
   roi_margin: 0.2
-train: {batch: 16, lr: 0.0003, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
-  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
-  seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0, eval_frames: 32}
-step: 9012
-train_time_s: 5083.2
-commands: [c2f_train_segmenter --product lunchbox --out runs/s20/lunchbox_lite --architecture lite0 --budget-min
-    45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/lunchbox_lite.pt
-    --out runs/s21/lunchbox_r --budget-min 40 --lr 3e-4 --threads 1 --eval-every-s 600]
+train: {batch: 16, lr: 0.00015, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5, fg_weight: 5.0,
+  pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8, seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0,
+  eval_frames: 32, shapes_prob: 0.5}
+step: 13489
+train_time_s: 9263.5
+commands: [c2f_train_segmenter --product lunchbox --out runs/s20/lunchbox_lite --architecture lite0 --budget-min 45 --seed
+    0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/lunchbox_lite.pt --out runs/s21/lunchbox_r --budget-min
+    40 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume c2f_pose_ros/models/weights/lunchbox_segnet.pt
+    --out runs/s23/lunchbox_sh --budget-min 35 --lr 2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s23/lunchbox_sh.pt
+    --out runs/s23/lunchbox_sh2 --budget-min 35 --lr 1.5e-4 --threads 1 --eval-every-s 600]
 history:
 - step: 779
   train_time_s: 599.5
@@ -33,15 +35,15 @@ history:
   train_time_s: 1799.5
   eval:
     mean_surface_iou: 0.5622011652225322
-    per_class: {lid: 0.6381537705119538, lid_rim: 0.43458178966440414, long_side: 0.5819972212573811,
-      short_side: 0.40150826898164504, bottom: 0.7547647756972765}
+    per_class: {lid: 0.6381537705119538, lid_rim: 0.43458178966440414, long_side: 0.5819972212573811, short_side: 0.40150826898164504,
+      bottom: 0.7547647756972765}
     silhouette_iou: 0.7147330028183605
 - step: 3354
   train_time_s: 2399.7
   eval:
     mean_surface_iou: 0.6064281034298376
-    per_class: {lid: 0.7023741444059922, lid_rim: 0.48006450983430615, long_side: 0.6485462669170498,
-      short_side: 0.46589419784819514, bottom: 0.7352613981436443}
+    per_class: {lid: 0.7023741444059922, lid_rim: 0.48006450983430615, long_side: 0.6485462669170498, short_side: 0.46589419784819514,
+      bottom: 0.7352613981436443}
     silhouette_iou: 0.7699380118818058
 - step: 3804
   train_time_s: 2688.6
@@ -61,15 +63,15 @@ history:
   train_time_s: 3888.6
   eval:
     mean_surface_iou: 0.5945357788250073
-    per_class: {lid: 0.5922496668132633, lid_rim: 0.43493978527406957, long_side: 0.5864516472270817,
-      short_side: 0.5501647816642948, bottom: 0.8088730131463274}
+    per_class: {lid: 0.5922496668132633, lid_rim: 0.43493978527406957, long_side: 0.5864516472270817, short_side: 0.5501647816642948,
+      bottom: 0.8088730131463274}
     silhouette_iou: 0.733685410325694
 - step: 7603
   train_time_s: 4488.3
   eval:
     mean_surface_iou: 0.6226468359475545
-    per_class: {lid: 0.6498895086536234, lid_rim: 0.46825239837800414, long_side: 0.6554107239029975,
-      short_side: 0.5278509008829734, bottom: 0.811830647920174}
+    per_class: {lid: 0.6498895086536234, lid_rim: 0.46825239837800414, long_side: 0.6554107239029975, short_side: 0.5278509008829734,
+      bottom: 0.811830647920174}
     silhouette_iou: 0.7821803725842957
 - step: 9012
   train_time_s: 5083.2
@@ -78,3 +80,59 @@ history:
     per_class: {lid: 0.6923296512110113, lid_rim: 0.4711670229677136, long_side: 0.6756846011131725, short_side: 0.553617819833367,
       bottom: 0.6810801023576492}
     silhouette_iou: 0.7414176317200483
+- step: 9644
+  train_time_s: 5682.9
+  eval:
+    mean_surface_iou: 0.6442604299216304
+    per_class: {lid: 0.638031417077736, lid_rim: 0.5026752290227349, long_side: 0.7045418918361454, short_side: 0.4933791255170085,
+      bottom: 0.8826744861545271}
+    silhouette_iou: 0.7918659257446623
+- step: 10248
+  train_time_s: 6282.0
+  eval:
+    mean_surface_iou: 0.6828165197309419
+    per_class: {lid: 0.794087639317586, lid_rim: 0.5121036561959262, long_side: 0.7152565644092032, short_side: 0.5268708150057434,
+      bottom: 0.8657639237262504}
+    silhouette_iou: 0.8529498899889265
+- step: 10907
+  train_time_s: 6881.1
+  eval:
+    mean_surface_iou: 0.6804361892089524
+    per_class: {lid: 0.8070755608053971, lid_rim: 0.5051370777713807, long_side: 0.7089122812713048, short_side: 0.5207108580124941,
+      bottom: 0.8603451681841855}
+    silhouette_iou: 0.8545888088595531
+- step: 11224
+  train_time_s: 7173.1
+  eval:
+    mean_surface_iou: 0.6733566213221629
+    per_class: {lid: 0.7419806271168533, lid_rim: 0.5093823864260245, long_side: 0.7172848233898048, short_side: 0.5177922605526215,
+      bottom: 0.8803430091255101}
+    silhouette_iou: 0.8349119223730512
+- step: 11915
+  train_time_s: 7772.8
+  eval:
+    mean_surface_iou: 0.7005092543913601
+    per_class: {lid: 0.827055075627493, lid_rim: 0.5163933418568056, long_side: 0.7401983031789839, short_side: 0.5478559176672384,
+      bottom: 0.8710436336262799}
+    silhouette_iou: 0.8652831494729485
+- step: 12570
+  train_time_s: 8372.6
+  eval:
+    mean_surface_iou: 0.6810452947706647
+    per_class: {lid: 0.7634135724903705, lid_rim: 0.520828405166296, long_side: 0.6918864822904458, short_side: 0.5582856318848394,
+      bottom: 0.8708123820213717}
+    silhouette_iou: 0.8228367423673698
+- step: 13181
+  train_time_s: 8971.8
+  eval:
+    mean_surface_iou: 0.6668008924818967
+    per_class: {lid: 0.7770520693478438, lid_rim: 0.500685419105837, long_side: 0.6873228162625488, short_side: 0.4965225364239151,
+      bottom: 0.872421621269339}
+    silhouette_iou: 0.8154522111269615
+- step: 13489
+  train_time_s: 9263.5
+  eval:
+    mean_surface_iou: 0.6374845581608728
+    per_class: {lid: 0.7392622788864508, lid_rim: 0.502841077592854, long_side: 0.6598594475457518, short_side: 0.4825586263487828,
+      bottom: 0.8029013604305244}
+    silhouette_iou: 0.8085127927538251

@@ -6,14 +6,15 @@ segnet:
   channels: [96, 64, 48, 32, 16]
   convs_per_stage: 2
   roi_margin: 0.2
-train: {batch: 16, lr: 0.0003, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
-  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
-  seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0, eval_frames: 32}
-step: 8054
-train_time_s: 5376.5
-commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite --architecture lite0 --budget-min
-    45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/sandwich_lite.pt
-    --out runs/s21/sandwich_r --budget-min 45 --lr 3e-4 --threads 1 --eval-every-s 600]
+train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5, fg_weight: 5.0,
+  pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8, seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0,
+  eval_frames: 32, shapes_prob: 0.5}
+step: 10257
+train_time_s: 7466.4
+commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite --architecture lite0 --budget-min 45 --seed
+    0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/sandwich_lite.pt --out runs/s21/sandwich_r --budget-min
+    45 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume c2f_pose_ros/models/weights/sandwich_segnet.pt
+    --out runs/s23/sandwich_sh --budget-min 35 --lr 2e-4 --threads 1 --eval-every-s 600]
 history:
 - step: 771
   train_time_s: 599.9
@@ -85,3 +86,31 @@ history:
     per_class: {front: 0.5013926609200592, back: 0.4877924170522986, bottom: 0.42717097469853904, left: 0.5731143358316058,
       right: 0.7375539699131937, flap: 0.3708748733806046}
     silhouette_iou: 0.5958050649815125
+- step: 8682
+  train_time_s: 5975.9
+  eval:
+    mean_surface_iou: 0.550265031608685
+    per_class: {front: 0.5543537637932918, back: 0.5555763333084001, bottom: 0.5322838249758967, left: 0.5454545454545454,
+      right: 0.7015568529329997, flap: 0.4123648691869763}
+    silhouette_iou: 0.6425357037811693
+- step: 9291
+  train_time_s: 6575.2
+  eval:
+    mean_surface_iou: 0.5367911376915507
+    per_class: {front: 0.6186283296222039, back: 0.5303367095537914, bottom: 0.5958130954118113, left: 0.5361181607822647,
+      right: 0.5651811301670674, flap: 0.3746694006121661}
+    silhouette_iou: 0.6541112405071596
+- step: 9945
+  train_time_s: 7175.3
+  eval:
+    mean_surface_iou: 0.5454274992370748
+    per_class: {front: 0.657575401718435, back: 0.5858892482282753, bottom: 0.5190255947225857, left: 0.5185942002378653,
+      right: 0.5501173581056322, flap: 0.4413631924096554}
+    silhouette_iou: 0.6288971010869928
+- step: 10257
+  train_time_s: 7466.4
+  eval:
+    mean_surface_iou: 0.5764857464097769
+    per_class: {front: 0.6697375932597098, back: 0.6288854351687388, bottom: 0.5175690311114403, left: 0.5462816925966728,
+      right: 0.6511638755422867, flap: 0.4452768507798134}
+    silhouette_iou: 0.6690602285606497
