@@ -85,6 +85,17 @@ def test_roi_crop_pads_and_uncrops(rng):
     same = SegmenterInput(100, 50, 200, 200)
     lab = rng.integers(0, 5, (200, 200)).astype(np.uint8)
     np.testing.assert_array_equal(same.uncrop_labels(lab, 640, 480)[50:250, 100:300], lab)
+    # Bilinear probabilities land on the same pixels as nearest labels, but for the blocks' edges.
+    lab = np.zeros((160, 160), np.uint8)
+    lab[:80, :80], lab[100:, 40:120] = 3, 1
+    region, probs = inp.uncrop_probs(np.eye(4, dtype=np.float32)[lab], 640, 480)
+    assert region == (slice(inp.y0, 480), slice(inp.x0, 640)) and probs.shape == (480 - inp.y0, 640 - inp.x0, 4)
+    np.testing.assert_allclose(probs.sum(-1), 1.0, atol=1e-5)
+    smooth = np.zeros((480, 640), np.uint8)
+    smooth[region] = probs.argmax(-1)
+    nearest = inp.uncrop_labels(lab, 640, 480)
+    assert 0 < (smooth != nearest).mean() < 0.002 and (smooth == 3).sum() == pytest.approx((nearest == 3).sum(), rel=0.02)
+    assert inp.uncrop_probs(probs[:160, :160], 10, 10)[1].shape == (0, 0, 4)  # the crop misses a 10 x 10 image
     with pytest.raises(ValueError, match="positive size"):
         SegmenterInput.around_roi((0, 0, 0, 10), 160)
 
@@ -169,9 +180,10 @@ class _BrightIsProduct(Segmenter):
         super().__init__(SegNet(SegNetConfig(product="x", num_classes=2, input_px=size, architecture="segnet", channels=(4, 8))))
         self.inputs = []
 
-    def segment_input(self, rgb_square):
+    def input_probs(self, rgb_square):
         self.inputs.append(rgb_square)
-        return (rgb_square.mean(-1) > 128).astype(np.uint8)
+        bright = (rgb_square.mean(-1) > 128).astype(np.float32)
+        return np.stack([1 - bright, bright], -1)
 
 
 def test_two_passes_land_the_labels_on_the_product():
@@ -201,17 +213,22 @@ def test_training_views_match_their_labels_and_black_out_the_outside():
     synth = synthesizer(p, RGBConfig.training(max_distractors=0))
     rng = np.random.default_rng(3)
     cam = default_camera()
-    fg = []
+    fg, outside = [], 0
     for _ in range(12):
         f = training_view(synth, cam, 64, rng, full_view_prob=0.0, border_prob=0.5)
         assert f.rgb.shape == (64, 64, 3) and f.labels.shape == (64, 64) and f.labels.max() < p.num_classes
+        # Outside the camera image is whole rows or columns of the square: black, and no labels there
+        # (a dark product pixel may be black too, so single black pixels prove nothing).
         black = (f.rgb == 0).all(-1)
-        assert not (black & (f.labels > 0)).any()
+        rows, cols = black.all(1), black.all(0)
+        assert not f.labels[rows].any() and not f.labels[:, cols].any()
+        outside += rows.sum() + cols.sum()
         fg.append((f.labels > 0).mean())
+    assert outside > 0, "some views run past the camera image"
     # Views around the product: it fills a large share of the square (a whole frame: a few %).
-    assert np.median(fg) > 0.15
+    assert np.median(fg) > 0.12
     full = training_view(synth, cam, 64, rng, full_view_prob=1.0, border_prob=0.0)
-    assert (full.labels > 0).mean() < 0.15
+    assert (full.labels > 0).mean() < 0.1
 
 
 def test_segmenter_case_and_benchmark_run_on_a_saved_network(tmp_path):

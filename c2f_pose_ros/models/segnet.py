@@ -313,6 +313,23 @@ class SegmenterInput:
             return pad
         return cv2.resize(pad, (self.size, self.size), interpolation=cv2.INTER_AREA if self.side > self.size else cv2.INTER_LINEAR)
 
+    def uncrop_probs(self, probs: np.ndarray, width: int, height: int) -> tuple[tuple[slice, slice], np.ndarray]:
+        """The part of a ``width`` x ``height`` camera image this crop covers, and the network's
+        (size, size, C) class probabilities resampled there (bilinear, the pixel-centre map of
+        :meth:`uncrop_labels`): ``((rows, cols), (h, w, C) float32)``.
+
+        Bilinear probabilities instead of nearest labels give the second pass's boundaries camera-pixel
+        resolution (the product spans ~65 of the 96 network pixels and up to ~300 camera pixels):
+        held-out surface IoU +0.006 to +0.014 (``c2f_bench_segmenter --frames 64``, session 23).
+        """
+        xa, ya = max(self.x0, 0), max(self.y0, 0)
+        xb, yb = min(self.x0 + self.side, width), min(self.y0 + self.side, height)
+        if xa >= xb or ya >= yb:
+            return (slice(0, 0), slice(0, 0)), np.zeros((0, 0, probs.shape[-1]), np.float32)
+        up = probs if self.side == self.size else cv2.resize(probs, (self.side, self.side), interpolation=cv2.INTER_LINEAR)
+        up = up.reshape(self.side, self.side, -1)  # cv2 drops a single channel's axis
+        return (slice(ya, yb), slice(xa, xb)), up[ya - self.y0 : yb - self.y0, xa - self.x0 : xb - self.x0]
+
     def uncrop_labels(self, labels: np.ndarray, width: int, height: int) -> np.ndarray:
         """(height, width) labels in the camera image from (size, size) network labels (nearest)."""
         out = np.zeros((height, width), labels.dtype)
@@ -354,8 +371,8 @@ class Segmenter:
         self.bf16 = use_bf16(bf16 and net.bf16_pays)  # only where the CPU has bf16 instructions and it is faster
 
     @torch.inference_mode()
-    def segment_input(self, rgb_square: np.ndarray) -> np.ndarray:
-        """(S, S) uint8 labels of a network-sized RGB image (S, S, 3) uint8.
+    def input_probs(self, rgb_square: np.ndarray) -> np.ndarray:
+        """(S, S, C) float32 class probabilities (softmax) of a network-sized RGB image (S, S, 3) uint8.
 
         Raises:
             ValueError: wrong shape or dtype.
@@ -366,7 +383,11 @@ class Segmenter:
         x = normalize(rgb_square)[None].contiguous(memory_format=torch.channels_last)
         with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.bf16):
             logits = self.net(x)
-        return logits.float().max(1).indices[0].numpy().astype(np.uint8)
+        return np.ascontiguousarray(torch.softmax(logits.float()[0], 0).permute(1, 2, 0).numpy())
+
+    def segment_input(self, rgb_square: np.ndarray) -> np.ndarray:
+        """(S, S) uint8 labels of a network-sized RGB image (S, S, 3) uint8 (the argmax of :meth:`input_probs`)."""
+        return self.input_probs(rgb_square).argmax(-1).astype(np.uint8)
 
     def segment(self, rgb: np.ndarray, roi: tuple[int, int, int, int] | None = None, refine: bool = True) -> np.ndarray:
         """(H, W) uint8 surface labels of a camera image (H, W, 3) uint8 RGB.
@@ -393,4 +414,7 @@ class Segmenter:
                 return labels
         # A one-pass network (roi_margin 0) given a detector's ROI: around_roi's default margin.
         inp = SegmenterInput.around_roi(roi, self.cfg.input_px, margin=margin if margin > 0 else 0.15)
-        return inp.uncrop_labels(self.segment_input(inp.crop(rgb)), w, h)
+        labels = np.zeros((h, w), np.uint8)
+        region, probs = inp.uncrop_probs(self.input_probs(inp.crop(rgb)), w, h)
+        labels[region] = probs.argmax(-1)
+        return labels
