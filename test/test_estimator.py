@@ -6,7 +6,7 @@ import torch
 
 from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat, quat_to_matrix, rotation_about
 from c2f_pose_ros.core.metrics import per_axis_errors, rotation_error_deg
-from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig, _flipped, pose_confidence
+from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig, _flipped, pose_confidence, silhouette_rejection
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR
 from c2f_pose_ros.models.decoder_training import load_decoder
 from c2f_pose_ros.products import load_product
@@ -26,6 +26,21 @@ def scene():
     p = load_product("sandwich")
     T = make_transform(rotation_about([0.3, 1.0, 0.2], 0.9), [0.015, -0.01, 0.45])
     return p, T
+
+
+def test_an_outline_no_view_casts_is_flagged(decoder, scene, native_camera):
+    """The silhouette gate: a result whose outline misses the mask's on more than a quarter of their union
+    is flagged, whatever its faces' confidence (an occluded or mis-segmented mask fitted at a wrong depth)."""
+    assert silhouette_rejection(0.9, 0.75) == ""
+    assert "silhouette IoU 0.70 < 0.75" in silhouette_rejection(0.7, 0.75)
+    p, T = scene
+    mask = LabelRenderer(p).render_labels(T, native_camera)
+    start = make_transform(T[:3, :3], T[:3, 3])
+    cfg = dict(track_levels=(3,), track_iters=3, codebook_size=0)
+    res = CoarseToFineEstimator(decoder, EstimatorConfig(**cfg)).estimate(mask, native_camera, init=start)
+    assert not res.failed and 0.9 < res.iou < 1.0 and res.confidence > 0.7, (res.iou, res.reason)
+    strict = CoarseToFineEstimator(decoder, EstimatorConfig(**cfg, silhouette_min=0.999)).estimate(mask, native_camera, init=start)
+    assert strict.failed and strict.reason.startswith("silhouette IoU") and strict.confidence > 0.7, strict.reason
 
 
 def test_converges_from_a_nearby_pose(decoder, scene, native_camera):

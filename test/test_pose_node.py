@@ -4,6 +4,8 @@ import pytest
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
+from rclpy.parameter import Parameter
+from rclpy.parameter_client import AsyncParameterClient
 from ros_harness import ros_test_node, spin_until, start_node, stop_node
 from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import Header
@@ -124,6 +126,19 @@ def test_on_demand_service_and_bad_input(ros, tmp_path):
         res = future.result()
         assert res.success, res.message
         assert "q_xyzw" in res.message and len(client.poses) == 1
+        # The silhouette gate is a run-time parameter: held above what this estimate's outline reaches (~0.98),
+        # the same mask is answered as rejected, with the reason, and nothing is published.
+        params = AsyncParameterClient(node, "/pose_node")
+        assert params.wait_for_services(timeout_sec=30)
+        done = params.set_parameters([Parameter("min_silhouette_iou", value=0.999)])
+        assert spin_until(node, done.done, 30, proc) and all(r.successful for r in done.result().results)
+        future = cli.call_async(Trigger.Request())
+        spin_until(node, lambda: False, 0.5)
+        client.send(mask, 203.0)
+        assert spin_until(node, future.done, 90, proc), stop_node(proc)
+        res = future.result()
+        assert not res.success and "silhouette IoU" in res.message and "< 0.999" in res.message, res.message
+        assert len(client.poses) == 1
         assert proc.poll() is None
     finally:
         node.destroy_client(cli)

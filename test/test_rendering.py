@@ -155,6 +155,24 @@ def test_training_backgrounds_carry_flat_shapes_and_heldout_ones_do_not():
                               background(np.random.default_rng(3), 96, 128, styles=RGBConfig.training().background_styles))
 
 
+def test_training_frames_get_a_camera_response_curve_and_heldout_ones_do_not():
+    """gamma > 1 darkens the shaded faces against the lit ones (the held-out lights' contrast); with
+    gamma_prob 0 (held out) the post-processing draws what it always did, so held-out frames are unchanged."""
+    from c2f_pose_ros.rendering.rgb import RGBConfig, RGBSynthesizer
+
+    assert RGBConfig.training().gamma_prob > 0 and RGBConfig.heldout().gamma_prob == 0
+    plain = dict(jitter_prob=0.0, blur_prob=0.0, noise_std=(0.0, 0.0), jpeg_prob=0.0)
+    img = np.zeros((4, 4, 3), np.float32)
+    img[:, :2], img[:, 2:] = 0.2, 0.8  # a shaded and a lit face
+    out = RGBSynthesizer._post(img, np.random.default_rng(0), RGBConfig(**plain, gamma_prob=1.0, gamma=(2.0, 2.0)))
+    assert out[0, 0, 0] == round(0.04 * 255) and out[0, 3, 0] == round(0.64 * 255)  # lit / shaded 4 -> 16
+    np.testing.assert_array_equal(RGBSynthesizer._post(img, np.random.default_rng(0), RGBConfig(**plain)), np.round(img * 255))
+    a, b = np.random.default_rng(1), np.random.default_rng(1)
+    RGBSynthesizer._post(img, a, RGBConfig.heldout())
+    RGBSynthesizer._post(img, b, RGBConfig.heldout(gamma=(3.0, 3.0)))  # the range is not drawn at gamma_prob 0
+    assert a.random() == b.random()
+
+
 def test_product_look_is_fixed_and_takes_the_users_photos(tmp_path):
     import cv2
 

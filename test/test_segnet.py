@@ -254,10 +254,11 @@ def test_segmenter_case_and_benchmark_run_on_a_saved_network(tmp_path):
     assert len(row.split()) >= 8 and "no weights" in out.stdout  # sandwich has none there
 
 
-def test_train_cli_refuses_a_shapes_probability_outside_0_1(tmp_path, capsys):
+@pytest.mark.parametrize("flag", ["--shapes-prob", "--gamma-prob"])
+def test_train_cli_refuses_a_probability_outside_0_1(tmp_path, capsys, flag):
     from c2f_pose_ros.tools import train_segmenter
 
     with pytest.raises(SystemExit):
-        train_segmenter.main(["--product", "sandwich", "--out", str(tmp_path / "s"), "--shapes-prob", "1.5"])
-    assert "--shapes-prob must be in [0, 1], got 1.5" in capsys.readouterr().err
+        train_segmenter.main(["--product", "sandwich", "--out", str(tmp_path / "s"), flag, "1.5"])
+    assert f"{flag} must be in [0, 1], got 1.5" in capsys.readouterr().err
     assert not (tmp_path / "s.pt").exists()

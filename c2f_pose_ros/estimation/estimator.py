@@ -66,6 +66,18 @@ CHORD_REACH_STEPS = 2.0
 # (EstimatorConfig.eq1_ignore_bg_prob; 0, the default: wherever G's argmax is background, the paper's rule).
 EQ1_IGNORE_BG_PROB = 0.0
 
+# A result whose silhouette IoU is below this is flagged (EstimatorConfig.silhouette_min) and not published
+# (pose_node's min_silhouette_iou). Measured in session 24: see silhouette_rejection.
+SILHOUETTE_MIN = 0.75
+
+
+def silhouette_rejection(iou: float, minimum: float) -> str:
+    """Why a result with silhouette IoU ``iou`` is not trusted ("" when ``iou >= minimum``)."""
+    if iou >= minimum:
+        return ""
+    return f"silhouette IoU {iou:.2f} < {minimum}: no view of the product casts the mask's outline (occluded or mis-segmented)"
+
+
 # The paper's Table I (update rates) and Table II (thresholds), per level 20/40/80/160/320.
 PAPER_ETA_Q = ((0.01, 0.01), (0.01, 0.01), (0.03, 0.005), (0.03, 0.005), (0.03, 0.005))  # (loss >= 0.2, < 0.2)
 PAPER_ETA_T = ((1e-4, 1e-4), (1e-4, 1e-4), (5e-4, 1e-4), (5e-4, 1e-4), (5e-4, 1e-4))
@@ -128,6 +140,10 @@ class EstimatorConfig:
         patience: ... for this many iterations (ours; early exit).
         min_mask_px: fewer foreground pixels in the 320 px view than this: no estimate.
         confidence_min: results with a lower confidence are flagged as failures.
+        silhouette_min: results whose silhouette IoU (``iou``: argmax G against the mask at the finest level)
+            is lower are flagged as failures too: no view of the product casts that outline, so the mask is
+            occluded or mis-segmented, and a fit that matches its faces (the confidence) has bought that
+            with a wrong depth (see :data:`SILHOUETTE_MIN`).
         retry_face_iou: a full estimate is also doubted, and retried as a flagged one is, when its
             mean IoU over every face class (``face_iou``, slivers included) is below this: a pose
             15-20 deg off can keep the big faces' IoU, the confidence, at 0.76-0.79 while only the
@@ -385,6 +401,7 @@ class EstimatorConfig:
     patience: int = 3
     min_mask_px: int = 150
     confidence_min: float = 0.6
+    silhouette_min: float = SILHOUETTE_MIN
     retry_face_iou: float = 0.6
     retries: int = 1
     flip_retry: bool = True
@@ -1528,15 +1545,16 @@ class CoarseToFineEstimator:
             if np.degrees(geodesic_angle(T[:3, :3], Ti[:3, :3])) > 30.0 and float(loss[i]) <= self.cfg.runner_up_ratio * float(loss[b]):
                 runner, runner_loss = Ti, float(loss[i])
                 break
-        failed = confidence < self.cfg.confidence_min
+        reason = (f"confidence {confidence:.2f} < {self.cfg.confidence_min}" if confidence < self.cfg.confidence_min
+                  else silhouette_rejection(sil, self.cfg.silhouette_min))
         return EstimateResult(
             T_cam_obj=T,
             loss=float(loss[b]),
             iou=sil,
             face_iou=face,
             confidence=confidence,
-            failed=failed,
-            reason=f"confidence {confidence:.2f} < {self.cfg.confidence_min}" if failed else "",
+            failed=bool(reason),
+            reason=reason,
             runner_up=runner,
             runner_up_loss=runner_loss,
             iterations=done_iters,

@@ -31,7 +31,7 @@ from std_srvs.srv import Trigger
 from visualization_msgs.msg import Marker
 
 from c2f_pose_ros.core.geometry import matrix_to_quat
-from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimateResult, EstimatorConfig
+from c2f_pose_ros.estimation.estimator import SILHOUETTE_MIN, CoarseToFineEstimator, EstimateResult, EstimatorConfig, silhouette_rejection
 from c2f_pose_ros.models.decoder_training import GENERATORS, load_generator
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import camera_from_info, mask_from_image, pose_stamped, product_marker, stamp_seconds
@@ -40,7 +40,7 @@ from c2f_pose_ros.ros.params import ParamSpec, declare_from_config
 from c2f_pose_ros.ros.runtime import run_node, stream_qos
 
 MODES = ("continuous", "on_demand", "tracking")
-RUNTIME_PARAMS = ("product", "mode", "min_confidence", "stamp_tolerance_s", "estimate_timeout_s")
+RUNTIME_PARAMS = ("product", "mode", "min_confidence", "min_silhouette_iou", "stamp_tolerance_s", "estimate_timeout_s")
 
 
 @dataclass(frozen=True)
@@ -53,6 +53,7 @@ class PoseNodeConfig:
     mode: str = "continuous"
     stamp_tolerance_s: float = 0.02
     min_confidence: float = 0.6
+    min_silhouette_iou: float = SILHOUETTE_MIN
     estimate_timeout_s: float = 30.0
     mask_reliability: str = "best_effort"
     qos_depth: int = 1
@@ -67,6 +68,8 @@ NODE_SPECS = {
     "mode": ParamSpec("When to estimate.", choices=MODES),
     "stamp_tolerance_s": ParamSpec("Most stamp difference between a mask and its camera_info, s.", (0.0, 10.0)),
     "min_confidence": ParamSpec("Estimates below this confidence are not published as poses.", (0.0, 1.0)),
+    "min_silhouette_iou": ParamSpec("Estimates whose outline matches the mask's below this IoU (an occluded or mis-segmented mask) "
+                                    "are not published as poses.", (0.0, 1.0)),
     "estimate_timeout_s": ParamSpec("How long ~/estimate waits for a mask and its estimate, s.", (0.1, 600.0)),
     "mask_reliability": ParamSpec("QoS reliability of the surface_mask and camera_info subscriptions.", read_only=True, choices=("best_effort", "reliable")),
     "qos_depth": ParamSpec("QoS history depth of the subscriptions (1: always the newest).", (1, 100), read_only=True),
@@ -263,14 +266,16 @@ class PoseNode(Node):
         return res
 
     def _rejection(self, res: EstimateResult) -> str:
-        """Why ``res`` is not published as a pose ("" when it is): no pose, the node's own ``min_confidence`` gate
-        (the estimator's failure flag uses its own threshold), or a view the labels cannot tell from its turn."""
+        """Why ``res`` is not published as a pose ("" when it is): no pose, the node's own ``min_confidence`` and
+        ``min_silhouette_iou`` gates (the estimator's failure flag uses its own thresholds), or a view the labels cannot tell from its turn."""
         if not res.has_pose:
             return res.reason
         if not np.all(np.isfinite(res.T_cam_obj)):
             return "the pose is not finite"
         if res.confidence < self.cfg.min_confidence:
             return f"confidence {res.confidence:.2f} < {self.cfg.min_confidence}"
+        if reason := silhouette_rejection(res.iou, self.cfg.min_silhouette_iou):
+            return reason
         if res.ambiguous and self.estimator.cfg.reject_ambiguous:
             return res.reason
         return ""

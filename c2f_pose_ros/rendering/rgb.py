@@ -53,6 +53,11 @@ class RGBConfig:
         noise_std: (low, high) additive sensor noise std (0..1 scale).
         jitter_prob: chance of brightness/contrast/saturation/hue jitter.
         jpeg_prob: chance of JPEG re-compression at quality 40..95.
+        gamma_prob: chance of a camera-response curve ``rgb ** g``, ``g`` drawn from ``gamma``: g > 1
+            darkens the shaded faces against the lit ones (a harder light or a darker exposure than
+            the renderer's training ambient gives), g < 1 lifts them. The training appearance draws it;
+            the held-out one does not (its low ambient is the unseen counterpart).
+        gamma: (low, high) range of ``g``.
         shapes_prob: chance of flat textured shapes (price tags, labels, packaging) drawn over
             the background (:func:`~c2f_pose_ros.rendering.textures.scatter_shapes`), textured
             from ``texture_split``'s ``"any"`` families. The training appearance draws them; the
@@ -78,6 +83,8 @@ class RGBConfig:
     noise_std: tuple[float, float] = (0.0, 0.04)
     jitter_prob: float = 0.8
     jpeg_prob: float = 0.3
+    gamma_prob: float = 0.0
+    gamma: tuple[float, float] = (0.7, 2.0)
     shapes_prob: float = 0.0
     look_prob: float = 0.0
     look_seed: int = 0
@@ -86,7 +93,7 @@ class RGBConfig:
     def training(cls, **overrides) -> RGBConfig:
         """The segmenter's training appearance: training texture families, backgrounds and lights."""
         return cls(**{"texture_split": "train", "background_styles": BACKGROUND_SPLIT["train"], "ambient": (0.3, 0.65),
-                      "shapes_prob": 0.5, **overrides})
+                      "shapes_prob": 0.5, "gamma_prob": 0.5, **overrides})
 
     @classmethod
     def heldout(cls, **overrides) -> RGBConfig:
@@ -225,6 +232,8 @@ class RGBSynthesizer:
 
     @staticmethod
     def _post(rgb: np.ndarray, rng: np.random.Generator, cfg: RGBConfig) -> np.ndarray:
+        if cfg.gamma_prob > 0 and rng.random() < cfg.gamma_prob:  # no draw at 0: held-out frames stay as they were
+            rgb = np.clip(rgb, 0, 1) ** np.float32(rng.uniform(*cfg.gamma))
         if rng.random() < cfg.jitter_prob:
             rgb = (rgb - 0.5) * rng.uniform(0.7, 1.3) + 0.5 + rng.uniform(-0.15, 0.15)
             hsv = cv2.cvtColor(np.clip(rgb, 0, 1).astype(np.float32), cv2.COLOR_RGB2HSV)

@@ -102,6 +102,7 @@ def main(argv=None) -> int:
     ap.add_argument("--generators", nargs="*", default=["learned"], choices=["learned", "exact"],
                     help="G(q, t): the learned crop decoder and/or the exact soft rasteriser, side by side")
     ap.add_argument("--frames", type=int, default=51)
+    ap.add_argument("--seed", type=int, default=2024, help="the test set's poses and appearance (2024: the set every report so far used)")
     ap.add_argument("--weights-dir", type=Path, default=WEIGHTS_DIR)
     ap.add_argument("--out", type=Path, default=Path("eval_report"))
     ap.add_argument("--threads", type=int, default=0)
@@ -140,7 +141,7 @@ def main(argv=None) -> int:
                     continue
                 segmenter = Segmenter(load_segmenter(seg_path, product=product))
             depth_noise = DepthNoise() if "icp" in args.presets else None
-            frames = make_test_set(product, camera, n=args.frames, case=case, segmenter=segmenter, depth_noise=depth_noise)
+            frames = make_test_set(product, camera, n=args.frames, case=case, seed=args.seed, segmenter=segmenter, depth_noise=depth_noise)
             if "icp" in args.presets:
                 rows = evaluate(ICPBaseline(product), product, frames, camera)
                 write_csv(args.out / f"{name}_{case}_icp.csv", rows)

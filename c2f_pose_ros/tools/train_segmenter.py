@@ -34,6 +34,8 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--shapes-prob", type=float, default=SegTrainConfig.shapes_prob,
                     help="chance of flat textured shapes over a training background (new runs; a resume keeps the checkpoint's)")
+    ap.add_argument("--gamma-prob", type=float, default=SegTrainConfig.gamma_prob,
+                    help="chance of a camera-response curve (darker or lighter shaded faces) on a training frame (new runs; a resume keeps the checkpoint's)")
     ap.add_argument("--eval-every-s", type=float, default=300.0)
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--input-px", type=int, default=SegNetConfig.input_px, help="network input side (new runs only)")
@@ -47,8 +49,11 @@ def main(argv=None) -> int:
         ap.error("--product is required unless --resume or --export is given")
     if not 0.0 <= args.shapes_prob <= 1.0:
         ap.error(f"--shapes-prob must be in [0, 1], got {args.shapes_prob}")
+    if not 0.0 <= args.gamma_prob <= 1.0:
+        ap.error(f"--gamma-prob must be in [0, 1], got {args.gamma_prob}")
     product = args.product or load_checkpoint(args.resume)[1]["segnet"]["product"]
-    train = SegTrainConfig(batch=args.batch, lr=args.lr, seed=args.seed, eval_every_s=args.eval_every_s, shapes_prob=args.shapes_prob)
+    train = SegTrainConfig(batch=args.batch, lr=args.lr, seed=args.seed, eval_every_s=args.eval_every_s, shapes_prob=args.shapes_prob,
+                           gamma_prob=args.gamma_prob)
     net_cfg = None
     if args.resume is None:
         p = load_product(product)
