@@ -6,16 +6,19 @@ segnet:
   channels: [96, 64, 48, 32, 16]
   convs_per_stage: 2
   roi_margin: 0.2
-train: {batch: 16, lr: 0.00015, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5, fg_weight: 5.0,
-  pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8, seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0,
-  eval_frames: 32, shapes_prob: 0.5}
-step: 13489
-train_time_s: 9263.5
-commands: [c2f_train_segmenter --product lunchbox --out runs/s20/lunchbox_lite --architecture lite0 --budget-min 45 --seed
-    0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/lunchbox_lite.pt --out runs/s21/lunchbox_r --budget-min
-    40 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume c2f_pose_ros/models/weights/lunchbox_segnet.pt
-    --out runs/s23/lunchbox_sh --budget-min 35 --lr 2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s23/lunchbox_sh.pt
-    --out runs/s23/lunchbox_sh2 --budget-min 35 --lr 1.5e-4 --threads 1 --eval-every-s 600]
+train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
+  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
+  shapes_prob: 0.5, gamma_prob: 0.5, seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0, eval_frames: 32}
+step: 15828
+train_time_s: 11354.5
+commands: [c2f_train_segmenter --product lunchbox --out runs/s20/lunchbox_lite --architecture lite0 --budget-min
+    45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/lunchbox_lite.pt
+    --out runs/s21/lunchbox_r --budget-min 40 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
+    --resume c2f_pose_ros/models/weights/lunchbox_segnet.pt --out runs/s23/lunchbox_sh --budget-min 35
+    --lr 2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s23/lunchbox_sh.pt --out
+    runs/s23/lunchbox_sh2 --budget-min 35 --lr 1.5e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
+    --resume c2f_pose_ros/models/weights/lunchbox_segnet.pt --out runs/s24/lunchbox_g --budget-min 35
+    --lr 2e-4 --threads 1 --eval-every-s 600]
 history:
 - step: 779
   train_time_s: 599.5
@@ -35,15 +38,15 @@ history:
   train_time_s: 1799.5
   eval:
     mean_surface_iou: 0.5622011652225322
-    per_class: {lid: 0.6381537705119538, lid_rim: 0.43458178966440414, long_side: 0.5819972212573811, short_side: 0.40150826898164504,
-      bottom: 0.7547647756972765}
+    per_class: {lid: 0.6381537705119538, lid_rim: 0.43458178966440414, long_side: 0.5819972212573811,
+      short_side: 0.40150826898164504, bottom: 0.7547647756972765}
     silhouette_iou: 0.7147330028183605
 - step: 3354
   train_time_s: 2399.7
   eval:
     mean_surface_iou: 0.6064281034298376
-    per_class: {lid: 0.7023741444059922, lid_rim: 0.48006450983430615, long_side: 0.6485462669170498, short_side: 0.46589419784819514,
-      bottom: 0.7352613981436443}
+    per_class: {lid: 0.7023741444059922, lid_rim: 0.48006450983430615, long_side: 0.6485462669170498,
+      short_side: 0.46589419784819514, bottom: 0.7352613981436443}
     silhouette_iou: 0.7699380118818058
 - step: 3804
   train_time_s: 2688.6
@@ -63,15 +66,15 @@ history:
   train_time_s: 3888.6
   eval:
     mean_surface_iou: 0.5945357788250073
-    per_class: {lid: 0.5922496668132633, lid_rim: 0.43493978527406957, long_side: 0.5864516472270817, short_side: 0.5501647816642948,
-      bottom: 0.8088730131463274}
+    per_class: {lid: 0.5922496668132633, lid_rim: 0.43493978527406957, long_side: 0.5864516472270817,
+      short_side: 0.5501647816642948, bottom: 0.8088730131463274}
     silhouette_iou: 0.733685410325694
 - step: 7603
   train_time_s: 4488.3
   eval:
     mean_surface_iou: 0.6226468359475545
-    per_class: {lid: 0.6498895086536234, lid_rim: 0.46825239837800414, long_side: 0.6554107239029975, short_side: 0.5278509008829734,
-      bottom: 0.811830647920174}
+    per_class: {lid: 0.6498895086536234, lid_rim: 0.46825239837800414, long_side: 0.6554107239029975,
+      short_side: 0.5278509008829734, bottom: 0.811830647920174}
     silhouette_iou: 0.7821803725842957
 - step: 9012
   train_time_s: 5083.2
@@ -136,3 +139,31 @@ history:
     per_class: {lid: 0.7392622788864508, lid_rim: 0.502841077592854, long_side: 0.6598594475457518, short_side: 0.4825586263487828,
       bottom: 0.8029013604305244}
     silhouette_iou: 0.8085127927538251
+- step: 14145
+  train_time_s: 9863.2
+  eval:
+    mean_surface_iou: 0.6749578301761888
+    per_class: {lid: 0.779536582214399, lid_rim: 0.5225840946602506, long_side: 0.732831376118712, short_side: 0.47053628452818136,
+      bottom: 0.8693008133594011}
+    silhouette_iou: 0.8170971882192729
+- step: 14812
+  train_time_s: 10462.8
+  eval:
+    mean_surface_iou: 0.6528562067954382
+    per_class: {lid: 0.6881307854746909, lid_rim: 0.4901143352458001, long_side: 0.7119260289959154, short_side: 0.4898236733493662,
+      bottom: 0.8842862109114186}
+    silhouette_iou: 0.7849442134720629
+- step: 15503
+  train_time_s: 11061.9
+  eval:
+    mean_surface_iou: 0.667442141301757
+    per_class: {lid: 0.6690337683053973, lid_rim: 0.5611241133258328, long_side: 0.6921175669367859, short_side: 0.5246144362127233,
+      bottom: 0.8903208217280457}
+    silhouette_iou: 0.7922514334512627
+- step: 15828
+  train_time_s: 11354.5
+  eval:
+    mean_surface_iou: 0.7026847708960418
+    per_class: {lid: 0.7139862582974263, lid_rim: 0.5877441733868415, long_side: 0.7391677770464433, short_side: 0.5682545269416667,
+      bottom: 0.9042711188078305}
+    silhouette_iou: 0.8205939415458932
