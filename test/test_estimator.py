@@ -35,11 +35,10 @@ def test_an_outline_no_view_casts_is_flagged(decoder, scene, native_camera):
     assert "silhouette IoU 0.70 < 0.75" in silhouette_rejection(0.7, 0.75)
     p, T = scene
     mask = LabelRenderer(p).render_labels(T, native_camera)
-    start = make_transform(T[:3, :3], T[:3, 3])
     cfg = dict(track_levels=(3,), track_iters=3, codebook_size=0)
-    res = CoarseToFineEstimator(decoder, EstimatorConfig(**cfg)).estimate(mask, native_camera, init=start)
+    res = CoarseToFineEstimator(decoder, EstimatorConfig(**cfg)).estimate(mask, native_camera, init=T)
     assert not res.failed and 0.9 < res.iou < 1.0 and res.confidence > 0.7, (res.iou, res.reason)
-    strict = CoarseToFineEstimator(decoder, EstimatorConfig(**cfg, silhouette_min=0.999)).estimate(mask, native_camera, init=start)
+    strict = CoarseToFineEstimator(decoder, EstimatorConfig(**cfg, silhouette_min=0.999)).estimate(mask, native_camera, init=T)
     assert strict.failed and strict.reason.startswith("silhouette IoU") and strict.confidence > 0.7, strict.reason
 
 

@@ -67,7 +67,9 @@ CHORD_REACH_STEPS = 2.0
 EQ1_IGNORE_BG_PROB = 0.0
 
 # A result whose silhouette IoU is below this is flagged (EstimatorConfig.silhouette_min) and not published
-# (pose_node's min_silhouette_iou). Measured in session 24: see silhouette_rejection.
+# (pose_node's min_silhouette_iou). Session 24 (docs/eval/segmenter/s24/README.md): over eight 51-frame sets of the
+# shipped segmenters' masks it turned away the sandwich's 94 and 86 mm depth errors (an occluded mask, one merged
+# with the background) and no estimate within 10 deg and 10 mm; right poses on ground-truth masks score 0.94 at least.
 SILHOUETTE_MIN = 0.75
 
 
