@@ -167,10 +167,12 @@ def test_training_frames_get_a_camera_response_curve_and_heldout_ones_do_not():
     out = RGBSynthesizer._post(img, np.random.default_rng(0), RGBConfig(**plain, gamma_prob=1.0, gamma=(2.0, 2.0)))
     assert out[0, 0, 0] == round(0.04 * 255) and out[0, 3, 0] == round(0.64 * 255)  # lit / shaded 4 -> 16
     np.testing.assert_array_equal(RGBSynthesizer._post(img, np.random.default_rng(0), RGBConfig(**plain)), np.round(img * 255))
-    a, b = np.random.default_rng(1), np.random.default_rng(1)
-    RGBSynthesizer._post(img, a, RGBConfig.heldout())
-    RGBSynthesizer._post(img, b, RGBConfig.heldout(gamma=(3.0, 3.0)))  # the range is not drawn at gamma_prob 0
-    assert a.random() == b.random()
+    # What the post-processing of a held-out frame gave before the curve existed (session 23's code, commit 0f11a3d):
+    # the same pixels, and the same draws taken from the generator.
+    rng = np.random.default_rng(1)
+    held = RGBSynthesizer._post(img, rng, RGBConfig.heldout())
+    assert held[0, 0].tolist() == [8, 6, 6] and held[0, 3].tolist() == [198, 195, 191]
+    assert rng.random() == 0.8612834961776684
 
 
 def test_product_look_is_fixed_and_takes_the_users_photos(tmp_path):
