@@ -239,3 +239,19 @@ def test_cell_recording_and_poses_bag_drive_the_grasp_benchmark(tmp_path):
     assert total[1:3] == ["3", "2"] and total[4] == "2"  # three frames, two plans and placements; no pose: no plan
 
 
+
+
+def test_a_symmetric_twin_of_the_pose_is_regrasped_at_the_station():
+    """A lunchbox lying on its lid, planned from its 180-degree twin (the same shape and labels: what the
+    estimator may return): picked by the bottom, set on a long side at the station, it lands on the
+    *other* long side, where it rests as stably, and the lid re-grasp seals. (The simulator used to
+    know one long side only, toppled the box onto its bottom and lost the re-grasp.)"""
+    p = load_product("lunchbox")
+    S = p.symmetry_transforms()[1]
+    T_true = resting_pose(p, p.class_id("lid"), CELL.picking_area_xy_m, 0.4, 0.0)
+    r = simulate_pick_and_place(p, T_true, CELL, CAM, T_base_obj_est=T_true @ S)
+    assert r.planned and r.regrasps == 1 and r.placed_ok, r.state
+    world = SimWorld(p, resting_pose(p, p.class_id("long_side"), CELL.station_xy_m, 0.0, 0.0) @ S, CELL)
+    before = world.T_base_obj.copy()
+    world.settle(0.0)
+    np.testing.assert_allclose(world.T_base_obj, before, atol=1e-9)  # it stays on that side

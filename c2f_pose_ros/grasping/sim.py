@@ -52,9 +52,10 @@ class SimWorld:
                                    self.cell.seal_normal_tol_deg, (-0.001, self.cell.seal_depth_tol_m))
 
     def settle(self, floor_z_m: float) -> None:
-        """Drop the released product: it comes to rest on the resting face nearest to facing down."""
+        """Drop the released product: it comes to rest on the resting face nearest to facing down
+        (any of them: :attr:`~c2f_pose_ros.products.model.Product.resting_patches`)."""
         R = self.T_base_obj[:3, :3]
-        normals = self.product.resting_normals
+        normals = self.product.resting_patches[1]
         k = int(np.argmin((normals @ R.T)[:, 2]))
         n_base = R @ normals[k]
         # The smallest rotation turning that face's normal straight down.

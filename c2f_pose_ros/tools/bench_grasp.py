@@ -67,9 +67,9 @@ def bag_episodes(path: Path, cell: CellConfig):
 
 
 def resting_class(product, T_base_obj: np.ndarray) -> int:
-    """The resting class whose support normal points most nearly down."""
-    down = (T_base_obj[:3, :3] @ product.resting_normals.T)[2]
-    return product.resting_classes[int(np.argmin(down))]
+    """The resting class whose face points most nearly down."""
+    ids, normals = product.resting_patches
+    return int(ids[int(np.argmin((T_base_obj[:3, :3] @ normals.T)[2]))])
 
 
 def main(argv=None) -> int:
