@@ -175,6 +175,32 @@ def test_training_frames_get_a_camera_response_curve_and_heldout_ones_do_not():
     assert rng.random() == 0.8612834961776684
 
 
+def test_training_frames_shade_the_product_face_by_face_and_heldout_ones_do_not():
+    """With face shading each surface class keeps its light or gets it scaled by the drawn factor, the
+    same for every pixel of the class; the textures drawn before it are unchanged, and with
+    face_shade_prob 0 (held out) nothing is drawn for it."""
+    assert RGBConfig.training().face_shade_prob > 0 and RGBConfig.heldout().face_shade_prob == 0
+    p = load_product("sandwich")
+    cam = PinholeCamera.realsense_d435_color().square_view(96)
+    T = make_transform(np.array([[1.0, 0, 0], [0, 0.6, -0.8], [0, 0.8, 0.6]]), [0.0, 0.0, 0.45])
+    light = (np.array([0.3, -0.4, -0.866]), 0.8, 0.4, 0.0, 20.0)  # no highlight
+    layers = {}
+    for prob in (0.0, 1.0):
+        synth = RGBSynthesizer(p, RGBConfig(texture_split="train", face_shade_prob=prob, face_shade=(0.25, 0.25)))
+        layers[prob] = synth._shade_product(p, T, cam, np.random.default_rng(0), light)
+    plain, shaded = layers[0.0], layers[1.0]
+    np.testing.assert_array_equal(plain.labels, shaded.labels)
+    seen = plain.labels > 0
+    bright = seen & (plain.color.max(-1) > 0.02)
+    ratio = shaded.color.max(-1)[bright] / plain.color.max(-1)[bright]
+    factors = {}
+    for c in np.unique(plain.labels[bright]):
+        r = ratio[plain.labels[bright] == c]
+        np.testing.assert_allclose(r, r[0], rtol=1e-4)  # one factor per class
+        factors[int(c)] = round(float(r[0]), 4)
+    assert set(factors.values()) == {0.25, 1.0}, factors  # some faces darkened, some not
+
+
 def test_product_look_is_fixed_and_takes_the_users_photos(tmp_path):
     import cv2
 

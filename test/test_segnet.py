@@ -112,6 +112,41 @@ def test_wrong_input_is_a_clean_error():
     assert seg.segment(np.zeros((480, 640, 3), np.uint8)).shape == (480, 640)
 
 
+class _RedIsProduct(torch.nn.Module):
+    """A stand-in network that labels red pixels as the product at whatever scale it sees them."""
+
+    bf16_pays = False
+
+    def __init__(self, cfg: SegNetConfig) -> None:
+        super().__init__()
+        self.cfg, self.calls = cfg, 0
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        self.calls += 1
+        red = x[:, :1] - x[:, 1:2]  # normalised red minus green: ~4.3 on pure red, ~0 on grey
+        return torch.cat([torch.zeros_like(red), 10 * (red - 2.0)], 1)
+
+
+def test_the_second_pass_repeats_around_its_own_box_until_it_stays():
+    """A first box three times too big (the product a fifth of the square) is tightened by the next
+    pass; the pass after that finds the same box and stops. One pass leaves the coarse outline."""
+    img = np.full((480, 640, 3), 128, np.uint8)
+    yy, xx = np.mgrid[:480, :640]
+    product = (xx - 300) ** 2 / 45**2 + (yy - 250) ** 2 / 30**2 < 1  # an ellipse, 90 x 60 px
+    img[product] = (255, 0, 0)
+    loose = (165, 160, 270, 180)  # a detector box three times the product's size
+    cfg = SegNetConfig(product="x", num_classes=2, input_px=32, architecture="segnet", channels=(4, 8))
+    ious = {}
+    for passes in (1, 3):
+        net = _RedIsProduct(cfg)
+        labels = Segmenter(net, roi_passes=passes).segment(img, roi=loose)
+        ious[passes] = ((labels > 0) & product).sum() / ((labels > 0) | product).sum()
+        assert net.calls == (1 if passes == 1 else 3)  # loose -> tight -> the same box again: stop
+    assert ious[3] > ious[1] + 0.02 and ious[3] > 0.95
+    with pytest.raises(ValueError, match="at least 1"):
+        Segmenter(_RedIsProduct(cfg), roi_passes=0)
+
+
 @pytest.mark.parametrize("arch", SMALL)
 def test_tiny_training_lowers_the_loss_and_checkpoints_roundtrip(tmp_path, arch):
     from c2f_pose_ros.models.checkpoint import save_checkpoint
@@ -191,7 +226,8 @@ def test_two_passes_land_the_labels_on_the_product():
     img[300:340, 420:500] = 255  # an 80 x 40 px product off-centre
     seg = _BrightIsProduct(64)
     labels = seg.segment(img)
-    assert len(seg.inputs) == 2
+    # The first pass, one around its coarse box, one more around that pass's tighter box, which then stays put.
+    assert len(seg.inputs) == 3
     # The second pass sees the product large: its box with the margin fills most of the input.
     assert (seg.inputs[1].mean(-1) > 128).mean() > 0.2 > 0.05 > (seg.inputs[0].mean(-1) > 128).mean()
     gt = img.mean(-1) > 128
@@ -254,7 +290,7 @@ def test_segmenter_case_and_benchmark_run_on_a_saved_network(tmp_path):
     assert len(row.split()) >= 8 and "no weights" in out.stdout  # sandwich has none there
 
 
-@pytest.mark.parametrize("flag", ["--shapes-prob", "--gamma-prob"])
+@pytest.mark.parametrize("flag", ["--shapes-prob", "--gamma-prob", "--face-shade-prob"])
 def test_train_cli_refuses_a_probability_outside_0_1(tmp_path, capsys, flag):
     from c2f_pose_ros.tools import train_segmenter
 

@@ -355,6 +355,25 @@ def product_box(mask: np.ndarray) -> tuple[int, int, int, int] | None:
     return x, y, w, h
 
 
+def box_iou(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> float:
+    """IoU of two ``(x, y, w, h)`` pixel boxes."""
+    ix = max(0, min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0]))
+    iy = max(0, min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1]))
+    inter = ix * iy
+    return inter / max(a[2] * a[3] + b[2] * b[3] - inter, 1)
+
+
+# Second passes at most per frame, and the box IoU between two passes at which the square stops moving.
+# The first pass sees the product at a fifth of its camera size and often finds it too big (merged with a
+# shadow or a neighbour) or off-centre; the second pass's own labels give a tighter box. Measured
+# (session 25, 48 held-out frames per product, seeds 2024 and 7): one pass around the first box
+# against up to three, mean surface IoU sandwich 0.673 / 0.694 -> 0.690 / 0.684, rice ball
+# 0.677 / 0.668 -> 0.716 / 0.714, cup soup 0.826 / 0.815 -> 0.828 / 0.830, lunchbox 0.741 / 0.774
+# -> 0.745 / 0.776; around the true box (a perfect detector) 0.77-0.88.
+ROI_PASSES = 3
+ROI_CONVERGED_IOU = 0.9
+
+
 class Segmenter:
     """Runs a trained :class:`SegNet` on camera images, in two passes.
 
@@ -362,13 +381,17 @@ class Segmenter:
     (a network trained on whole frames learnt the silhouette but not the faces: held-out surface
     IoU 0.08). So the first pass finds the product in the centred square view, and the second
     segments a square around it (``cfg.roi_margin`` per side) at the full network resolution;
-    the network is trained on both kinds of view.
+    the network is trained on both kinds of view. The second pass is repeated around its own
+    labels' box, up to ``roi_passes`` times, until that box stays put (:data:`ROI_PASSES`).
     """
 
-    def __init__(self, net: SegNet | LiteSegNet, bf16: bool = True) -> None:
+    def __init__(self, net: SegNet | LiteSegNet, bf16: bool = True, roi_passes: int = ROI_PASSES) -> None:
+        if roi_passes < 1:
+            raise ValueError(f"roi_passes must be at least 1, got {roi_passes}")
         self.net = net.eval()
         self.cfg = net.cfg
         self.bf16 = use_bf16(bf16 and net.bf16_pays)  # only where the CPU has bf16 instructions and it is faster
+        self.roi_passes = int(roi_passes)
 
     @torch.inference_mode()
     def input_probs(self, rgb_square: np.ndarray) -> np.ndarray:
@@ -393,9 +416,9 @@ class Segmenter:
         """(H, W) uint8 surface labels of a camera image (H, W, 3) uint8 RGB.
 
         Args:
-            roi: optional detector box ``(x, y, w, h)`` in pixels: one pass around it instead of
-                the two passes (centred view, then around the product found there).
-            refine: run the second pass (False: the first pass's labels, e.g. to measure it).
+            roi: optional detector box ``(x, y, w, h)`` in pixels: the second passes start around it
+                instead of after the first pass (the centred view).
+            refine: run the second passes (False: the first pass's labels, e.g. to measure it).
 
         Raises:
             ValueError: the image is not (H, W, 3) uint8 RGB, or ``roi`` is empty.
@@ -412,6 +435,18 @@ class Segmenter:
             roi = product_box(labels > 0)
             if roi is None:
                 return labels
+        for _ in range(self.roi_passes):
+            labels = self._around(rgb, roi)
+            box = product_box(labels > 0)
+            if box is None or box_iou(box, roi) >= ROI_CONVERGED_IOU:
+                break
+            roi = box
+        return labels
+
+    def _around(self, rgb: np.ndarray, roi: tuple[int, int, int, int]) -> np.ndarray:
+        """(H, W) labels of one pass over the square around ``roi`` (background outside it)."""
+        h, w = rgb.shape[:2]
+        margin = self.cfg.roi_margin
         # A one-pass network (roi_margin 0) given a detector's ROI: around_roi's default margin.
         inp = SegmenterInput.around_roi(roi, self.cfg.input_px, margin=margin if margin > 0 else 0.15)
         labels = np.zeros((h, w), np.uint8)

@@ -45,7 +45,9 @@ class SegTrainConfig:
     existed resume with the default (what session 23's fine-tuning of the shipped weights ran).
     ``gamma_prob``: the chance of a camera-response curve that darkens or lifts the shaded faces
     (:attr:`~c2f_pose_ros.rendering.rgb.RGBConfig.gamma_prob`); likewise resumed with the default
-    when the checkpoint predates it (session 24).
+    when the checkpoint predates it (session 24). ``face_shade_prob``: the chance the product's
+    surfaces are shaded one by one (:attr:`~c2f_pose_ros.rendering.rgb.RGBConfig.face_shade_prob`),
+    resumed the same way (session 25).
     """
 
     batch: int = 16
@@ -62,6 +64,7 @@ class SegTrainConfig:
     look_prob: float = 0.8
     shapes_prob: float = 0.5
     gamma_prob: float = 0.5
+    face_shade_prob: float = 0.5
     seed: int = 0
     eval_every_s: float = 300.0
     checkpoint_every_s: float = 120.0
@@ -248,7 +251,8 @@ def train_segmenter(
             opt.load_state_dict(extra["optimizer"])
     bf16 = use_bf16(train.bf16 and net.bf16_pays)
     cam = default_camera()
-    synth = synthesizer(product, RGBConfig.training(look_prob=train.look_prob, shapes_prob=train.shapes_prob, gamma_prob=train.gamma_prob))
+    synth = synthesizer(product, RGBConfig.training(look_prob=train.look_prob, shapes_prob=train.shapes_prob, gamma_prob=train.gamma_prob,
+                                                           face_shade_prob=train.face_shade_prob))
 
     def view() -> SyntheticFrame:
         return training_view(synth, cam, net_cfg.input_px, rng, train.full_view_prob)

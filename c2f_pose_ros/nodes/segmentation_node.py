@@ -3,9 +3,10 @@
 Subscribes ``image`` (sensor_msgs/Image: rgb8, bgr8, rgba8 or bgra8; anything else is rejected
 with a throttled warning); publishes ``surface_mask`` (mono8 class ids at the image's size,
 0 = background, the same header) and ``surface_mask/color`` (rgb8 overlay for RViz/Foxglove).
-The network sees the centred square crop of the image resized to its input size (the decoder's
-square view); outside that crop the mask is background. Inference runs on a worker thread and
-always takes the newest frame.
+The network first sees the centred square crop of the image resized to its input size (the
+decoder's square view), then squares around the product it found there, up to ``roi_passes`` of
+them (:class:`~c2f_pose_ros.models.segnet.Segmenter`); outside them the mask is background.
+Inference runs on a worker thread and always takes the newest frame.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import Image
 
 from c2f_pose_ros.models.checkpoint import weights_path
-from c2f_pose_ros.models.segnet import Segmenter
+from c2f_pose_ros.models.segnet import ROI_PASSES, Segmenter
 from c2f_pose_ros.models.segnet_training import TARGET_IOU, load_segmenter, recorded_iou
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import image_from_array, image_to_rgb
@@ -40,6 +41,7 @@ class SegmentationNodeConfig:
     image_reliability: str = "best_effort"
     qos_depth: int = 1
     overlay_alpha: float = 0.5
+    roi_passes: int = ROI_PASSES
     torch_threads: int = 0
 
 
@@ -49,6 +51,7 @@ SPECS = {
     "image_reliability": ParamSpec("QoS reliability of the image subscription (sensor data: best_effort).", read_only=True, choices=("best_effort", "reliable")),
     "qos_depth": ParamSpec("QoS history depth of the image subscription (1: the newest).", (1, 100), read_only=True),
     "overlay_alpha": ParamSpec("Opacity of the class colours in surface_mask/color.", (0.0, 1.0)),
+    "roi_passes": ParamSpec("Passes around the product at most per frame, each around the last one's labels, until the box stays put (1: one pass around the first pass's box).", (1, 10)),
     "torch_threads": ParamSpec("CPU threads for inference (0: torch's default).", (0, 256), read_only=True),
 }
 
@@ -88,7 +91,7 @@ class SegmentationNode(Node):
                 f"segmenter weights {path.name} score held-out mean surface IoU {score if score is None else round(score, 3)} "
                 f"(target {TARGET_IOU}): expect wrong face labels, and pose_node to reject many frames (see README)")
         with self._lock:
-            self.product, self.segmenter = p, Segmenter(net)
+            self.product, self.segmenter = p, Segmenter(net, roi_passes=self.cfg.roi_passes)
 
     def _on_params(self, params) -> SetParametersResult:
         for prm in params:
@@ -97,7 +100,9 @@ class SegmentationNode(Node):
                     self._load(prm.value)
                 except (KeyError, FileNotFoundError, ValueError) as exc:
                     return SetParametersResult(successful=False, reason=str(exc))
-        self.cfg = dataclasses.replace(self.cfg, **{p.name: p.value for p in params if p.name in ("product", "overlay_alpha")})
+        self.cfg = dataclasses.replace(self.cfg, **{p.name: p.value for p in params if p.name in ("product", "overlay_alpha", "roi_passes")})
+        with self._lock:
+            self.segmenter.roi_passes = self.cfg.roi_passes
         return SetParametersResult(successful=True)
 
     def _on_image(self, msg: Image) -> None:

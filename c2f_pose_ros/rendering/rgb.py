@@ -58,6 +58,12 @@ class RGBConfig:
             the renderer's training ambient gives), g < 1 lifts them. The training appearance draws it;
             the held-out one does not (its low ambient is the unseen counterpart).
         gamma: (low, high) range of ``g``.
+        face_shade_prob: chance the target's surfaces are shaded one by one: each surface class
+            then, with probability one half, has its diffuse and ambient light scaled by a factor
+            drawn from ``face_shade`` (a face turned from the light, or in a shelf's shadow: the
+            light of one face no longer predicts the others'). The training appearance draws it;
+            the held-out one does not (its low ambient and hard key light are the unseen counterpart).
+        face_shade: (low, high) range of that factor.
         shapes_prob: chance of flat textured shapes (price tags, labels, packaging) drawn over
             the background (:func:`~c2f_pose_ros.rendering.textures.scatter_shapes`), textured
             from ``texture_split``'s ``"any"`` families. The training appearance draws them; the
@@ -85,6 +91,8 @@ class RGBConfig:
     jpeg_prob: float = 0.3
     gamma_prob: float = 0.0
     gamma: tuple[float, float] = (0.7, 2.0)
+    face_shade_prob: float = 0.0
+    face_shade: tuple[float, float] = (0.2, 0.8)
     shapes_prob: float = 0.0
     look_prob: float = 0.0
     look_seed: int = 0
@@ -93,7 +101,7 @@ class RGBConfig:
     def training(cls, **overrides) -> RGBConfig:
         """The segmenter's training appearance: training texture families, backgrounds and lights."""
         return cls(**{"texture_split": "train", "background_styles": BACKGROUND_SPLIT["train"], "ambient": (0.3, 0.65),
-                      "shapes_prob": 0.5, "gamma_prob": 0.5, **overrides})
+                      "shapes_prob": 0.5, "gamma_prob": 0.5, "face_shade_prob": 0.5, **overrides})
 
     @classmethod
     def heldout(cls, **overrides) -> RGBConfig:
@@ -212,7 +220,11 @@ class RGBSynthesizer:
         half = key_dir[None] + view
         half /= np.linalg.norm(half, axis=1, keepdims=True)
         highlight = spec * np.clip(np.sum(n_cam * half, axis=1), 0, None)[:, None] ** shininess
-        color[hits.mask] = albedo * (ambient + key * diffuse) + highlight
+        shade = ambient + key * diffuse
+        if product is self.product and cfg.face_shade_prob > 0 and rng.random() < cfg.face_shade_prob:  # no draw at 0
+            factor = np.where(rng.random(product.num_classes) < 0.5, rng.uniform(*cfg.face_shade, product.num_classes), 1.0)
+            shade = shade * factor[cls, None].astype(np.float32)
+        color[hits.mask] = albedo * shade + highlight
         return _Layer(color, depth, labels)
 
     def _light(self, rng: np.random.Generator):

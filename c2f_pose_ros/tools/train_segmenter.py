@@ -36,6 +36,8 @@ def main(argv=None) -> int:
                     help="chance of flat textured shapes over a training background (new runs; a resume keeps the checkpoint's)")
     ap.add_argument("--gamma-prob", type=float, default=SegTrainConfig.gamma_prob,
                     help="chance of a camera-response curve (darker or lighter shaded faces) on a training frame (new runs; a resume keeps the checkpoint's)")
+    ap.add_argument("--face-shade-prob", type=float, default=SegTrainConfig.face_shade_prob,
+                    help="chance the product's surfaces are shaded one by one on a training frame (new runs; a resume keeps the checkpoint's)")
     ap.add_argument("--eval-every-s", type=float, default=300.0)
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--input-px", type=int, default=SegNetConfig.input_px, help="network input side (new runs only)")
@@ -47,13 +49,12 @@ def main(argv=None) -> int:
         return export(args.export, out)
     if not args.product and args.resume is None:
         ap.error("--product is required unless --resume or --export is given")
-    if not 0.0 <= args.shapes_prob <= 1.0:
-        ap.error(f"--shapes-prob must be in [0, 1], got {args.shapes_prob}")
-    if not 0.0 <= args.gamma_prob <= 1.0:
-        ap.error(f"--gamma-prob must be in [0, 1], got {args.gamma_prob}")
+    for flag in ("shapes_prob", "gamma_prob", "face_shade_prob"):
+        if not 0.0 <= getattr(args, flag) <= 1.0:
+            ap.error(f"--{flag.replace('_', '-')} must be in [0, 1], got {getattr(args, flag)}")
     product = args.product or load_checkpoint(args.resume)[1]["segnet"]["product"]
     train = SegTrainConfig(batch=args.batch, lr=args.lr, seed=args.seed, eval_every_s=args.eval_every_s, shapes_prob=args.shapes_prob,
-                           gamma_prob=args.gamma_prob)
+                           gamma_prob=args.gamma_prob, face_shade_prob=args.face_shade_prob)
     net_cfg = None
     if args.resume is None:
         p = load_product(product)
