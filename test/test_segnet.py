@@ -211,8 +211,9 @@ def test_product_box_takes_the_largest_region():
 class _BrightIsProduct(Segmenter):
     """A segmenter whose 'network' labels bright pixels class 1 (tests the two-pass geometry)."""
 
-    def __init__(self, size: int) -> None:
-        super().__init__(SegNet(SegNetConfig(product="x", num_classes=2, input_px=size, architecture="segnet", channels=(4, 8))))
+    def __init__(self, size: int, roi_passes: int = 1) -> None:
+        super().__init__(SegNet(SegNetConfig(product="x", num_classes=2, input_px=size, architecture="segnet", channels=(4, 8))),
+                         roi_passes=roi_passes)
         self.inputs = []
 
     def input_probs(self, rgb_square):
@@ -226,8 +227,7 @@ def test_two_passes_land_the_labels_on_the_product():
     img[300:340, 420:500] = 255  # an 80 x 40 px product off-centre
     seg = _BrightIsProduct(64)
     labels = seg.segment(img)
-    # The first pass, one around its coarse box, one more around that pass's tighter box, which then stays put.
-    assert len(seg.inputs) == 3
+    assert len(seg.inputs) == 2
     # The second pass sees the product large: its box with the margin fills most of the input.
     assert (seg.inputs[1].mean(-1) > 128).mean() > 0.2 > 0.05 > (seg.inputs[0].mean(-1) > 128).mean()
     gt = img.mean(-1) > 128
@@ -238,6 +238,12 @@ def test_two_passes_land_the_labels_on_the_product():
     # Nothing found in the first pass: no second pass, all background.
     seg.inputs.clear()
     assert seg.segment(np.zeros((480, 640, 3), np.uint8)).max() == 0 and len(seg.inputs) == 1
+    # Up to three passes around the product: one around the first pass's coarse box, one around that
+    # pass's tighter box, which the next would not move, so it stops there.
+    more = _BrightIsProduct(64, roi_passes=3)
+    again = more.segment(img)
+    assert len(more.inputs) == 3
+    assert np.logical_and(again == 1, gt).sum() / np.logical_or(again == 1, gt).sum() >= iou - 0.01
 
 
 def test_training_views_match_their_labels_and_black_out_the_outside():

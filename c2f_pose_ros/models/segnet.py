@@ -365,12 +365,15 @@ def box_iou(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> float
 
 # Second passes at most per frame, and the box IoU between two passes at which the square stops moving.
 # The first pass sees the product at a fifth of its camera size and often finds it too big (merged with a
-# shadow or a neighbour) or off-centre; the second pass's own labels give a tighter box. Measured
-# (session 25, 48 held-out frames per product, seeds 2024 and 7): one pass around the first box
-# against up to three, mean surface IoU sandwich 0.673 / 0.694 -> 0.690 / 0.684, rice ball
-# 0.677 / 0.668 -> 0.716 / 0.714, cup soup 0.826 / 0.815 -> 0.828 / 0.830, lunchbox 0.741 / 0.774
-# -> 0.745 / 0.776; around the true box (a perfect detector) 0.77-0.88.
-ROI_PASSES = 3
+# shadow or a neighbour) or off-centre; the second pass's own labels give a tighter box. Measured (session 25,
+# docs/eval/segmenter/s25, 48 held-out frames per product, seeds 2024 / 7): one pass around the first box
+# against up to three, mean surface IoU sandwich 0.673 / 0.694 -> 0.690 / 0.684, rice ball 0.677 / 0.668
+# -> 0.716 / 0.714, cup soup 0.826 / 0.815 -> 0.828 / 0.830, lunchbox 0.741 / 0.774 -> 0.745 / 0.776;
+# around the true box (a perfect detector) 0.77-0.88. The poses fitted to those masks (case (c), 51 frames
+# per set) were no better: sandwich tz 9.36 / 16.35 -> 10.23 / 17.29 mm, rice ball 5.41 / 7.79 -> 8.20 /
+# 6.40 (an occluded ball whose cleaner mask passed the confidence gate 109 mm off), the rest alike. So
+# one pass stays the default (it is also ~30% faster); segmentation_node's roi_passes turns more on.
+ROI_PASSES = 1
 ROI_CONVERGED_IOU = 0.9
 
 
@@ -381,8 +384,8 @@ class Segmenter:
     (a network trained on whole frames learnt the silhouette but not the faces: held-out surface
     IoU 0.08). So the first pass finds the product in the centred square view, and the second
     segments a square around it (``cfg.roi_margin`` per side) at the full network resolution;
-    the network is trained on both kinds of view. The second pass is repeated around its own
-    labels' box, up to ``roi_passes`` times, until that box stays put (:data:`ROI_PASSES`).
+    the network is trained on both kinds of view. With ``roi_passes`` > 1 the second pass is
+    repeated around its own labels' box until that box stays put (:data:`ROI_PASSES`).
     """
 
     def __init__(self, net: SegNet | LiteSegNet, bf16: bool = True, roi_passes: int = ROI_PASSES) -> None:
