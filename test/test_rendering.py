@@ -179,7 +179,7 @@ def test_training_frames_shade_the_product_face_by_face_and_heldout_ones_do_not(
     """With face shading each surface class keeps its light or gets it scaled by the drawn factor, the
     same for every pixel of the class; the textures drawn before it are unchanged, and with
     face_shade_prob 0 (held out) nothing is drawn for it."""
-    assert RGBConfig.training().face_shade_prob > 0 and RGBConfig.heldout().face_shade_prob == 0
+    assert RGBConfig.heldout().face_shade_prob == 0
     p = load_product("sandwich")
     cam = PinholeCamera.realsense_d435_color().square_view(96)
     T = make_transform(np.array([[1.0, 0, 0], [0, 0.6, -0.8], [0, 0.8, 0.6]]), [0.0, 0.0, 0.45])

@@ -46,8 +46,9 @@ class SegTrainConfig:
     ``gamma_prob``: the chance of a camera-response curve that darkens or lifts the shaded faces
     (:attr:`~c2f_pose_ros.rendering.rgb.RGBConfig.gamma_prob`); likewise resumed with the default
     when the checkpoint predates it (session 24). ``face_shade_prob``: the chance the product's
-    surfaces are shaded one by one (:attr:`~c2f_pose_ros.rendering.rgb.RGBConfig.face_shade_prob`),
-    resumed the same way (session 25).
+    surfaces are shaded one by one (:attr:`~c2f_pose_ros.rendering.rgb.RGBConfig.face_shade_prob`;
+    off unless asked: fine-tuning the sandwich and rice ball with it at 0.5 scored lower, session 25),
+    resumed the same way.
     """
 
     batch: int = 16
@@ -64,7 +65,7 @@ class SegTrainConfig:
     look_prob: float = 0.8
     shapes_prob: float = 0.5
     gamma_prob: float = 0.5
-    face_shade_prob: float = 0.5
+    face_shade_prob: float = 0.0
     seed: int = 0
     eval_every_s: float = 300.0
     checkpoint_every_s: float = 120.0

@@ -61,8 +61,10 @@ class RGBConfig:
         face_shade_prob: chance the target's surfaces are shaded one by one: each surface class
             then, with probability one half, has its diffuse and ambient light scaled by a factor
             drawn from ``face_shade`` (a face turned from the light, or in a shelf's shadow: the
-            light of one face no longer predicts the others'). The training appearance draws it;
-            the held-out one does not (its low ambient and hard key light are the unseen counterpart).
+            light of one face no longer predicts the others'). Training draws it when asked
+            (``c2f_train_segmenter --face-shade-prob``; off by default: two 40-minute fine-tunings
+            with it at 0.5 scored lower, session 25); the held-out appearance never does (its low
+            ambient and hard key light are the unseen counterpart).
         face_shade: (low, high) range of that factor.
         shapes_prob: chance of flat textured shapes (price tags, labels, packaging) drawn over
             the background (:func:`~c2f_pose_ros.rendering.textures.scatter_shapes`), textured
@@ -101,7 +103,7 @@ class RGBConfig:
     def training(cls, **overrides) -> RGBConfig:
         """The segmenter's training appearance: training texture families, backgrounds and lights."""
         return cls(**{"texture_split": "train", "background_styles": BACKGROUND_SPLIT["train"], "ambient": (0.3, 0.65),
-                      "shapes_prob": 0.5, "gamma_prob": 0.5, "face_shade_prob": 0.5, **overrides})
+                      "shapes_prob": 0.5, "gamma_prob": 0.5, **overrides})
 
     @classmethod
     def heldout(cls, **overrides) -> RGBConfig:

@@ -1,0 +1,147 @@
+segnet:
+  product: sandwich
+  num_classes: 7
+  architecture: lite0
+  input_px: 96
+  channels: [96, 64, 48, 32, 16]
+  convs_per_stage: 2
+  roi_margin: 0.2
+train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
+  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
+  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.5, seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0,
+  eval_frames: 32}
+step: 12693
+train_time_s: 9856.6
+commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite --architecture lite0 --budget-min
+    45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/sandwich_lite.pt
+    --out runs/s21/sandwich_r --budget-min 45 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
+    --resume c2f_pose_ros/models/weights/sandwich_segnet.pt --out runs/s23/sandwich_sh --budget-min 35
+    --lr 2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume c2f_pose_ros/models/weights/sandwich_segnet.pt
+    --out runs/s25/sandwich_fs --budget-min 40 --lr 2e-4 --threads 1 --eval-every-s 600]
+history:
+- step: 771
+  train_time_s: 599.9
+  eval:
+    mean_surface_iou: 0.263508459811741
+    per_class: {front: 0.3158409110223506, back: 0.1937066571296053, bottom: 0.14646962150007217, left: 0.27547019020725666,
+      right: 0.523654882279135, flap: 0.12590849673202614}
+    silhouette_iou: 0.3088789146964392
+- step: 1556
+  train_time_s: 1199.4
+  eval:
+    mean_surface_iou: 0.3217825546038339
+    per_class: {front: 0.31968922206225486, back: 0.28204627055825804, bottom: 0.3132566072240078, left: 0.3544757384691003,
+      right: 0.5022852569137437, flap: 0.15894223239563882}
+    silhouette_iou: 0.42741586073500965
+- step: 2425
+  train_time_s: 1798.9
+  eval:
+    mean_surface_iou: 0.44530072923536324
+    per_class: {front: 0.49776746122940013, back: 0.43295009246925237, bottom: 0.456084062233919, left: 0.4129859532552311,
+      right: 0.6360527276953216, flap: 0.2359640785290551}
+    silhouette_iou: 0.5868481447579629
+- step: 3298
+  train_time_s: 2398.8
+  eval:
+    mean_surface_iou: 0.4666533678960414
+    per_class: {front: 0.5444871996230564, back: 0.39788653226410853, bottom: 0.5073549435681527, left: 0.5111851653653118,
+      right: 0.5969936309749022, flap: 0.2420127355807168}
+    silhouette_iou: 0.6318778771134852
+- step: 3772
+  train_time_s: 2687.7
+  eval:
+    mean_surface_iou: 0.5368666809425612
+    per_class: {front: 0.5627685446337692, back: 0.49244409270290795, bottom: 0.5397296538446111, left: 0.5845099801039728,
+      right: 0.685998889351659, flap: 0.3557489250184464}
+    silhouette_iou: 0.6670100115234197
+- step: 4784
+  train_time_s: 3287.7
+  eval:
+    mean_surface_iou: 0.4694019401064242
+    per_class: {front: 0.535828293324761, back: 0.39123573237420634, bottom: 0.4060764130845959, left: 0.5513995907883854,
+      right: 0.6317402762461918, flap: 0.3001313348204048}
+    silhouette_iou: 0.5819084033849701
+- step: 5913
+  train_time_s: 3887.7
+  eval:
+    mean_surface_iou: 0.46743658732584353
+    per_class: {front: 0.5451763858891289, back: 0.41486467134469424, bottom: 0.4381130146879097, left: 0.4341400608311097,
+      right: 0.6564920578688854, flap: 0.31583333333333335}
+    silhouette_iou: 0.6069620887149996
+- step: 6803
+  train_time_s: 4487.1
+  eval:
+    mean_surface_iou: 0.5112048379845548
+    per_class: {front: 0.5472635617845848, back: 0.5404053698341669, bottom: 0.5296835723791217, left: 0.46130663733230926,
+      right: 0.686638627713377, flap: 0.3019312588637691}
+    silhouette_iou: 0.6241989077206931
+- step: 7643
+  train_time_s: 5086.9
+  eval:
+    mean_surface_iou: 0.48842611180687195
+    per_class: {front: 0.49450459652706846, back: 0.49761021755944707, bottom: 0.4159274084001956, left: 0.6151269132708557,
+      right: 0.6281104511157489, flap: 0.2792770839679155}
+    silhouette_iou: 0.576205588869048
+- step: 8054
+  train_time_s: 5376.5
+  eval:
+    mean_surface_iou: 0.5163165386327168
+    per_class: {front: 0.5013926609200592, back: 0.4877924170522986, bottom: 0.42717097469853904, left: 0.5731143358316058,
+      right: 0.7375539699131937, flap: 0.3708748733806046}
+    silhouette_iou: 0.5958050649815125
+- step: 8682
+  train_time_s: 5975.9
+  eval:
+    mean_surface_iou: 0.550265031608685
+    per_class: {front: 0.5543537637932918, back: 0.5555763333084001, bottom: 0.5322838249758967, left: 0.5454545454545454,
+      right: 0.7015568529329997, flap: 0.4123648691869763}
+    silhouette_iou: 0.6425357037811693
+- step: 9291
+  train_time_s: 6575.2
+  eval:
+    mean_surface_iou: 0.5367911376915507
+    per_class: {front: 0.6186283296222039, back: 0.5303367095537914, bottom: 0.5958130954118113, left: 0.5361181607822647,
+      right: 0.5651811301670674, flap: 0.3746694006121661}
+    silhouette_iou: 0.6541112405071596
+- step: 9945
+  train_time_s: 7175.3
+  eval:
+    mean_surface_iou: 0.5454274992370748
+    per_class: {front: 0.657575401718435, back: 0.5858892482282753, bottom: 0.5190255947225857, left: 0.5185942002378653,
+      right: 0.5501173581056322, flap: 0.4413631924096554}
+    silhouette_iou: 0.6288971010869928
+- step: 10257
+  train_time_s: 7466.4
+  eval:
+    mean_surface_iou: 0.5764857464097769
+    per_class: {front: 0.6697375932597098, back: 0.6288854351687388, bottom: 0.5175690311114403, left: 0.5462816925966728,
+      right: 0.6511638755422867, flap: 0.4452768507798134}
+    silhouette_iou: 0.6690602285606497
+- step: 10870
+  train_time_s: 8066.1
+  eval:
+    mean_surface_iou: 0.5984459365353396
+    per_class: {front: 0.6245014771048745, back: 0.6574733203611269, bottom: 0.5708503583065024, left: 0.5978959773999549,
+      right: 0.6167607412083628, flap: 0.5231937448312157}
+    silhouette_iou: 0.6855464724317183
+- step: 11438
+  train_time_s: 8666.2
+  eval:
+    mean_surface_iou: 0.6074130739405318
+    per_class: {front: 0.7302039363271118, back: 0.6499473422292176, bottom: 0.6194390985766732, left: 0.4569184119785867,
+      right: 0.6300805044823179, flap: 0.5578891500492835}
+    silhouette_iou: 0.6843368461688154
+- step: 12052
+  train_time_s: 9265.7
+  eval:
+    mean_surface_iou: 0.5855310421907511
+    per_class: {front: 0.6998020175355897, back: 0.6561782532831297, bottom: 0.44041414899742704, left: 0.6125317498455413,
+      right: 0.6381660368640781, flap: 0.4660940466187409}
+    silhouette_iou: 0.6220493369841745
+- step: 12693
+  train_time_s: 9856.6
+  eval:
+    mean_surface_iou: 0.5987468196662374
+    per_class: {front: 0.7284968503785325, back: 0.648025449758666, bottom: 0.5054546380335297, left: 0.6752545171859491,
+      right: 0.5649870017690883, flap: 0.470262460871659}
+    silhouette_iou: 0.662495255231201
