@@ -9,6 +9,7 @@ from c2f_pose_ros.grasping.faces import (
     analyze_faces,
     cup_contact,
     planar_faces,
+    resting_faces,
     sealing_points,
     suction_faces,
     suction_point,
@@ -131,3 +132,16 @@ def test_cup_contact_on_the_cup_soup_label_bends_the_lip_as_the_curvature_says()
     for q in points:
         assert abs(float((q - centre.origin_obj) @ centre.normal_obj)) < 1e-9
         assert q[1] - y.min() > inset * np.cos(np.radians(8.0)) and y.max() - q[1] > inset * np.cos(np.radians(8.0))
+
+
+def test_resting_faces_are_every_face_a_table_can_meet():
+    """Both of the lunchbox's long sides (one class) are resting faces; the underside of the cup
+    soup's lid flange (lid class, facing down, 79 mm inside the bottom) is not."""
+    box = load_product("lunchbox")
+    sides = [f.normal_obj for f in resting_faces(box) if f.class_id == box.class_id("long_side")]
+    np.testing.assert_allclose(sorted(n[2] for n in sides), [-1.0, 1.0], atol=1e-6)
+    assert len(box.resting_normals) == len(box.resting_classes) == 3  # the samplers' one face per class
+    cup = load_product("cupsoup")
+    faces = resting_faces(cup)
+    assert {f.class_id for f in faces} == set(cup.resting_classes)
+    assert all(f.normal_obj[1] > 0.99 for f in faces if f.class_id == cup.class_id("lid"))  # the lid's top only

@@ -160,17 +160,3 @@ def test_sidecar_labels_checked(tmp_path):
 def test_unknown_product_names_the_known_ones():
     with pytest.raises(KeyError, match="sandwich"):
         load_product("no_such_product")
-
-
-def test_resting_patches_are_every_face_a_table_can_meet():
-    """Both of the lunchbox's long sides (one class) are resting faces; the underside of the cup
-    soup's lid flange (lid class, facing down, 79 mm inside the bottom) is not."""
-    box = load_product("lunchbox")
-    ids, normals = box.resting_patches
-    sides = normals[ids == box.class_id("long_side")]
-    np.testing.assert_allclose(sorted(sides[:, 2]), [-1.0, 1.0], atol=1e-6)
-    assert len(box.resting_normals) == len(box.resting_classes) == 3  # the samplers' one face per class
-    cup = load_product("cupsoup")
-    ids, normals = cup.resting_patches
-    assert sorted(ids) == sorted(cup.resting_classes)
-    np.testing.assert_allclose(normals[ids == cup.class_id("lid")], [[0.0, 1.0, 0.0]], atol=1e-6)

@@ -187,6 +187,27 @@ def planar_faces(product: Product, min_area_m2: float = 1e-5) -> list[Face]:
     return sorted((f for f in _faces_cached(product) if f.area_m2 >= min_area_m2 and not f.curved), key=lambda f: -f.area_m2)
 
 
+def resting_faces(product: Product) -> list[Face]:
+    """The planar patches a released product can come to rest on, largest first.
+
+    Each patch of a resting class at least half the area of the class's largest and on the outside
+    of the product: its plane within 15 mm of the product's extreme point along its normal (a lid rim
+    holds the lunchbox's long sides 3 mm off the table, the flap the sandwich's sides 12 mm; the
+    underside of the cup soup's lid flange, 79 mm in, is no face to rest on). A class may have
+    several (the lunchbox's two long sides), and the product rests as stably on either, so this, not
+    :attr:`~c2f_pose_ros.products.model.Product.resting_normals` (one per class, where the samplers
+    rest products), is where a released product comes to rest.
+    """
+    top = product.mesh.vertices
+    out = []
+    for c in product.resting_classes:
+        patches = [f for f in planar_faces(product) if f.class_id == c]
+        if patches:
+            big = max(f.area_m2 for f in patches)
+            out += [f for f in patches if f.area_m2 >= 0.5 * big and f.origin_obj @ f.normal_obj >= (top @ f.normal_obj).max() - 0.015]
+    return sorted(out, key=lambda f: -f.area_m2)
+
+
 def suction_faces(product: Product, min_area_m2: float = 1e-5) -> list[Face]:
     """Every face a cup may be tried on: the planar patches and the curved classes' patches, largest first."""
     return sorted((f for f in _faces_cached(product) if f.area_m2 >= min_area_m2), key=lambda f: -f.area_m2)

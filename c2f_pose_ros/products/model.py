@@ -227,35 +227,9 @@ class Product:
     @property
     def resting_normals(self) -> np.ndarray:
         """(K, 3) outward support normals of the resting classes, object frame: one per class (its
-        largest patch), the poses the samplers rest the product on."""
+        largest patch), the poses the samplers rest the product on (a released product may come to
+        rest on any of a class's patches: :func:`~c2f_pose_ros.grasping.faces.resting_faces`)."""
         return np.array([self.support_normal(c) for c in self.resting_classes]).reshape(-1, 3)
-
-    @cached_property
-    def resting_patches(self) -> tuple[np.ndarray, np.ndarray]:
-        """``(class ids (K,), outward normals (K, 3))`` of every face the product can rest on, object frame.
-
-        Each planar patch of a resting class at least half the area of the class's largest and on
-        the outside of the product: its plane within 15 mm of the product's extreme point along its
-        normal (a lid rim holds the lunchbox's long sides 3 mm off the table, the flap the sandwich's
-        sides 12 mm; the underside of the cup soup's lid flange, 79 mm in, is no face to rest on). A
-        class may have several (the lunchbox's two long sides), and the product rests as stably on
-        either, so this, not :attr:`resting_normals`, is where a released product comes to rest.
-        """
-        ids, normals = [], []
-        vertices = self.mesh.vertices
-        for c in self.resting_classes:
-            sel = np.nonzero(self.face_labels == c)[0]
-            keys = np.round(self.mesh.face_normals[sel], 4)
-            _, inv = np.unique(keys, axis=0, return_inverse=True)
-            area = np.bincount(inv.ravel(), weights=self.mesh.area_faces[sel])
-            for k in np.nonzero(area >= 0.5 * area.max())[0]:
-                patch = sel[inv.ravel() == k]
-                n = self.mesh.face_normals[patch].mean(axis=0)
-                n /= np.linalg.norm(n)
-                if (self.mesh.triangles_center[patch] @ n).max() >= (vertices @ n).max() - 0.015:
-                    ids.append(c)
-                    normals.append(n)
-        return np.asarray(ids, dtype=int), np.asarray(normals, dtype=np.float64).reshape(-1, 3)
 
     def sample_points(self, n: int = 2000, seed: int = 0) -> np.ndarray:
         """(n, 3) points on the surface (metres, object frame), for ADD/ADD-S; deterministic."""
