@@ -4,6 +4,8 @@ import numpy as np
 import pytest
 import rclpy
 import torch
+from rclpy.parameter import Parameter
+from rclpy.parameter_client import AsyncParameterClient
 from ros_harness import ros_test_node, spin_until, start_node, stop_node
 from sensor_msgs.msg import Image
 from std_msgs.msg import Header
@@ -63,6 +65,17 @@ def test_masks_keep_the_header_and_size_and_bad_images_are_dropped(ros, weights_
             assert m.encoding == "mono8" and (m.width, m.height) == (g.width, g.height) and m.header.frame_id == "cam"
             assert max(m.data) < 7
         assert colors and colors[0].encoding == "rgb8"
+        # roi_passes is a run-time parameter within 1..10: 3 is taken and the next frame is segmented with it, 0 is refused.
+        params = AsyncParameterClient(node, "/segmentation_node")
+        assert params.wait_for_services(timeout_sec=30)
+        for value, ok in ((3, True), (0, False)):
+            done = params.set_parameters([Parameter("roi_passes", value=value)])
+            assert spin_until(node, done.done, 30, proc) and done.result().results[0].successful is ok
+        got = params.get_parameters(["roi_passes"])
+        assert spin_until(node, got.done, 30, proc) and got.result().values[0].integer_value == 3
+        pub.publish(_img("rgb8", sec=4))
+        assert spin_until(node, lambda: len(masks) >= 4, 30, proc), stop_node(proc)
+        assert masks[-1].header.stamp.sec == 4
         assert proc.poll() is None
     finally:
         node.destroy_publisher(pub)
