@@ -198,14 +198,21 @@ def resting_faces(product: Product) -> list[Face]:
     :attr:`~c2f_pose_ros.products.model.Product.resting_normals` (one per class, where the samplers
     rest products), is where a released product comes to rest.
     """
-    top = product.mesh.vertices
+    vertices = product.mesh.vertices
+    planar = planar_faces(product)
     out = []
     for c in product.resting_classes:
-        patches = [f for f in planar_faces(product) if f.class_id == c]
+        patches = [f for f in planar if f.class_id == c]
         if patches:
-            big = max(f.area_m2 for f in patches)
-            out += [f for f in patches if f.area_m2 >= 0.5 * big and f.origin_obj @ f.normal_obj >= (top @ f.normal_obj).max() - 0.015]
+            big = patches[0].area_m2  # largest first
+            out += [f for f in patches if f.area_m2 >= 0.5 * big and f.origin_obj @ f.normal_obj >= (vertices @ f.normal_obj).max() - 0.015]
     return sorted(out, key=lambda f: -f.area_m2)
+
+
+def lowest_resting_face(product: Product, R_base_obj: np.ndarray) -> Face:
+    """Of :func:`resting_faces`, the one whose normal points most nearly down at rotation ``R_base_obj`` (3, 3)."""
+    faces = resting_faces(product)
+    return faces[int(np.argmin([(R_base_obj @ f.normal_obj)[2] for f in faces]))]
 
 
 def suction_faces(product: Product, min_area_m2: float = 1e-5) -> list[Face]:

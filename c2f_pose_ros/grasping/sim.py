@@ -21,7 +21,7 @@ from c2f_pose_ros.core.metrics import rotation_error_deg
 from c2f_pose_ros.grasping.backend import MoveResult, check_move_j, check_move_l
 from c2f_pose_ros.grasping.cell import CellConfig
 from c2f_pose_ros.grasping.executor import PlanExecutor
-from c2f_pose_ros.grasping.faces import cup_contact, resting_faces
+from c2f_pose_ros.grasping.faces import cup_contact, lowest_resting_face
 from c2f_pose_ros.grasping.plan import PlanningError, plan_pick_and_place, resting_pose
 from c2f_pose_ros.grasping.robot import UR5eKinematics
 from c2f_pose_ros.products.model import Product
@@ -53,11 +53,9 @@ class SimWorld:
 
     def settle(self, floor_z_m: float) -> None:
         """Drop the released product: it comes to rest on the resting face nearest to facing down
-        (any of them: :func:`~c2f_pose_ros.grasping.faces.resting_faces`)."""
+        (any of them: :func:`~c2f_pose_ros.grasping.faces.lowest_resting_face`)."""
         R = self.T_base_obj[:3, :3]
-        normals = np.array([f.normal_obj for f in resting_faces(self.product)])
-        k = int(np.argmin((normals @ R.T)[:, 2]))
-        n_base = R @ normals[k]
+        n_base = R @ lowest_resting_face(self.product, R).normal_obj
         # The smallest rotation turning that face's normal straight down.
         axis = np.cross(n_base, [0.0, 0.0, -1.0])
         s, c = np.linalg.norm(axis), float(n_base @ [0.0, 0.0, -1.0])

@@ -25,7 +25,7 @@ from c2f_pose_ros.core.geometry import invert_transform, make_transform, rotatio
 from c2f_pose_ros.core.metrics import rotation_error_deg
 from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig
 from c2f_pose_ros.grasping.cell import CellConfig
-from c2f_pose_ros.grasping.faces import resting_faces
+from c2f_pose_ros.grasping.faces import lowest_resting_face
 from c2f_pose_ros.grasping.sim import EpisodeResult, cell_placements, simulate_pick_and_place
 from c2f_pose_ros.models.decoder_training import load_generator
 from c2f_pose_ros.products import SHIPPED, load_product
@@ -69,9 +69,7 @@ def bag_episodes(path: Path, cell: CellConfig):
 
 def resting_class(product, T_base_obj: np.ndarray) -> int:
     """The resting class whose face points most nearly down."""
-    faces = resting_faces(product)
-    down = (T_base_obj[:3, :3] @ np.array([f.normal_obj for f in faces]).T)[2]
-    return faces[int(np.argmin(down))].class_id
+    return lowest_resting_face(product, T_base_obj[:3, :3]).class_id
 
 
 def main(argv=None) -> int:
