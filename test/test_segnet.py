@@ -147,6 +147,40 @@ def test_the_second_pass_repeats_around_its_own_box_until_it_stays():
         Segmenter(_RedIsProduct(cfg), roi_passes=0)
 
 
+class _Ramp(torch.nn.Module):
+    """A stand-in network whose product-minus-background logit rises 0.5 per column from column 32."""
+
+    bf16_pays = False
+
+    def __init__(self, cfg: SegNetConfig) -> None:
+        super().__init__()
+        self.cfg = cfg
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        z = 0.5 * (torch.arange(x.shape[-1], dtype=torch.float32) - 31.5).expand(x.shape[0], 1, x.shape[-2], -1)
+        return torch.cat([torch.zeros_like(z), z], 1)
+
+
+def test_the_background_weight_moves_a_boundary_in_doubt_by_its_log():
+    """p(background) weighted w: a pixel is the product where its odds beat w, so the ramp's boundary moves
+    by log(w) / 0.5 columns; the probabilities stay a distribution, and w = 1 is the plain softmax."""
+    cfg = SegNetConfig(product="x", num_classes=2, input_px=64, architecture="segnet", channels=(4, 8))
+    img = np.zeros((64, 64, 3), np.uint8)
+    first_product_column = {}
+    for w in (1.0, np.e**4):
+        seg = Segmenter(_Ramp(cfg), background_weight=w)
+        p = seg.input_probs(img)
+        np.testing.assert_allclose(p.sum(-1), 1.0, atol=1e-6)
+        np.testing.assert_allclose(p[..., 0] / p[..., 1], w * np.exp(-0.5 * (np.arange(64) - 31.5))[None].repeat(64, 0), rtol=1e-4)
+        labels = seg.segment_input(img)
+        assert (labels == labels[:1]).all()  # every row alike
+        first_product_column[w] = int(np.argmax(labels[0] > 0))
+    assert first_product_column == {1.0: 32, np.e**4: 40}
+    assert Segmenter(_Ramp(cfg)).background_weight == 3.0  # the shipped weights' calibration (BACKGROUND_WEIGHT)
+    with pytest.raises(ValueError, match="positive"):
+        Segmenter(_Ramp(cfg), background_weight=0.0)
+
+
 @pytest.mark.parametrize("arch", SMALL)
 def test_tiny_training_lowers_the_loss_and_checkpoints_roundtrip(tmp_path, arch):
     from c2f_pose_ros.models.checkpoint import save_checkpoint

@@ -67,10 +67,16 @@ CHORD_REACH_STEPS = 2.0
 EQ1_IGNORE_BG_PROB = 0.0
 
 # A result whose silhouette IoU is below this is flagged (EstimatorConfig.silhouette_min) and not published
-# (pose_node's min_silhouette_iou). Session 24 (docs/eval/segmenter/s24/README.md): over eight 51-frame sets of the
-# shipped segmenters' masks it turned away the sandwich's 94 and 86 mm depth errors (an occluded mask, one merged
-# with the background) and no estimate within 10 deg and 10 mm; right poses on ground-truth masks score 0.94 at least.
-SILHOUETTE_MIN = 0.75
+# (pose_node's min_silhouette_iou). Session 24 (docs/eval/segmenter/s24/README.md) set 0.75: over eight 51-frame sets of
+# the shipped segmenters' masks it turned away the sandwich's 94 and 86 mm depth errors (an occluded mask, one merged
+# with the background) and no estimate within 10 deg and 10 mm, where 0.80 cost as many right estimates as wrong
+# ones. Session 26 (docs/eval/segmenter/s26/README.md) raised it to 0.80: with the segmenter's background weight
+# (models.segnet.BACKGROUND_WEIGHT) the masks are no longer too large and right fits match them better; over twelve
+# sets (four products, seeds 2024 / 7 / 99) the estimates passing the confidence gate within 10 deg and 10 mm are
+# 371, one below 0.80, against 6 of the 44 more than 15 deg or 25 mm off between 0.75 and 0.80. Right poses on
+# ground-truth masks score 0.94 at least; on the corrupted masks 0.80 turns away one more right sandwich estimate
+# of 25 frames (6 of 25 published instead of 7).
+SILHOUETTE_MIN = 0.80
 
 
 def silhouette_rejection(iou: float, minimum: float) -> str:

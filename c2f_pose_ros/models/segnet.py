@@ -24,6 +24,7 @@ camera image (outside the crop: background).
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass
 
 import cv2
@@ -376,6 +377,18 @@ def box_iou(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> float
 ROI_PASSES = 1
 ROI_CONVERGED_IOU = 0.9
 
+# The background's weight against the surface classes when the network's probabilities are turned into labels.
+# Training weights the surface classes' cross-entropy ``fg_weight`` (5) times the background's (``seg_loss``),
+# which moves the network's optimum from the posterior p_c to one proportional to w_c p_c: every boundary pixel
+# in doubt goes to the product, and the masks come out too large (held-out, median mask area / true area: sandwich
+# 1.037, lunchbox 1.029), so the estimator fits them too near (session 26: case (c) sandwich published tz
+# errors of 13-19 mm at rotation errors of 1-2 deg, seed 7). Multiplying p(background) back by a weight undoes
+# that (the Bayes correction would be the full 5; the Dice term pulls the other way). 3 is where the median area
+# ratio on *training-appearance* frames (48 per product, seed 11, not a held-out set) is 1: sandwich / rice ball /
+# cup soup / lunchbox 1.045 / 1.019 / 1.023 / 1.029 at 1 -> 1.008 / 0.996 / 1.004 / 1.003 at 3. Held-out
+# (48 frames, seed 2024) surface IoU 0.673 / 0.677 / 0.826 / 0.741 -> 0.703 / 0.688 / 0.843 / 0.765.
+BACKGROUND_WEIGHT = 3.0
+
 
 class Segmenter:
     """Runs a trained :class:`SegNet` on camera images, in two passes.
@@ -388,17 +401,24 @@ class Segmenter:
     repeated around its own labels' box until that box stays put (:data:`ROI_PASSES`).
     """
 
-    def __init__(self, net: SegNet | LiteSegNet, bf16: bool = True, roi_passes: int = ROI_PASSES) -> None:
+    def __init__(self, net: SegNet | LiteSegNet, bf16: bool = True, roi_passes: int = ROI_PASSES,
+                 background_weight: float = BACKGROUND_WEIGHT) -> None:
+        """``background_weight``: p(background)'s weight against the surface classes' (:data:`BACKGROUND_WEIGHT`;
+        1: the network's softmax as it is)."""
         if roi_passes < 1:
             raise ValueError(f"roi_passes must be at least 1, got {roi_passes}")
+        if not background_weight > 0:
+            raise ValueError(f"background_weight must be positive, got {background_weight}")
         self.net = net.eval()
         self.cfg = net.cfg
         self.bf16 = use_bf16(bf16 and net.bf16_pays)  # only where the CPU has bf16 instructions and it is faster
         self.roi_passes = int(roi_passes)
+        self.background_weight = float(background_weight)
 
     @torch.inference_mode()
     def input_probs(self, rgb_square: np.ndarray) -> np.ndarray:
-        """(S, S, C) float32 class probabilities (softmax) of a network-sized RGB image (S, S, 3) uint8.
+        """(S, S, C) float32 class probabilities of a network-sized RGB image (S, S, 3) uint8: the softmax, with
+        the background's weighted ``background_weight`` (:data:`BACKGROUND_WEIGHT`) and renormalised.
 
         Raises:
             ValueError: wrong shape or dtype.
@@ -409,7 +429,9 @@ class Segmenter:
         x = normalize(rgb_square)[None].contiguous(memory_format=torch.channels_last)
         with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.bf16):
             logits = self.net(x)
-        return np.ascontiguousarray(torch.softmax(logits.float()[0], 0).permute(1, 2, 0).numpy())
+        logits = logits.float()[0]
+        logits[0] += math.log(self.background_weight)  # softmax(z + log w e_0) = w p_0, p_c renormalised
+        return np.ascontiguousarray(torch.softmax(logits, 0).permute(1, 2, 0).numpy())
 
     def segment_input(self, rgb_square: np.ndarray) -> np.ndarray:
         """(S, S) uint8 labels of a network-sized RGB image (S, S, 3) uint8 (the argmax of :meth:`input_probs`)."""

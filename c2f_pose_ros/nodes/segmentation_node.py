@@ -23,7 +23,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import Image
 
 from c2f_pose_ros.models.checkpoint import weights_path
-from c2f_pose_ros.models.segnet import ROI_PASSES, Segmenter
+from c2f_pose_ros.models.segnet import BACKGROUND_WEIGHT, ROI_PASSES, Segmenter
 from c2f_pose_ros.models.segnet_training import TARGET_IOU, load_segmenter, recorded_iou
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import image_from_array, image_to_rgb
@@ -42,6 +42,7 @@ class SegmentationNodeConfig:
     qos_depth: int = 1
     overlay_alpha: float = 0.5
     roi_passes: int = ROI_PASSES
+    background_weight: float = BACKGROUND_WEIGHT
     torch_threads: int = 0
 
 
@@ -52,6 +53,8 @@ SPECS = {
     "qos_depth": ParamSpec("QoS history depth of the image subscription (1: the newest).", (1, 100), read_only=True),
     "overlay_alpha": ParamSpec("Opacity of the class colours in surface_mask/color.", (0.0, 1.0)),
     "roi_passes": ParamSpec("Passes around the product at most per frame, each around the last one's labels, until the box stays put (1: one pass around the first pass's box).", (1, 10)),
+    "background_weight": ParamSpec("Weight of p(background) against the surface classes' before the argmax (1: the network's softmax; the "
+                                   "shipped weights' training favoured the product, 3 undoes it).", (0.1, 20.0)),
     "torch_threads": ParamSpec("CPU threads for inference (0: torch's default).", (0, 256), read_only=True),
 }
 
@@ -91,7 +94,7 @@ class SegmentationNode(Node):
                 f"segmenter weights {path.name} score held-out mean surface IoU {score if score is None else round(score, 3)} "
                 f"(target {TARGET_IOU}): expect wrong face labels, and pose_node to reject many frames (see README)")
         with self._lock:
-            self.product, self.segmenter = p, Segmenter(net, roi_passes=self.cfg.roi_passes)
+            self.product, self.segmenter = p, Segmenter(net, roi_passes=self.cfg.roi_passes, background_weight=self.cfg.background_weight)
 
     def _on_params(self, params) -> SetParametersResult:
         for prm in params:
@@ -100,9 +103,10 @@ class SegmentationNode(Node):
                     self._load(prm.value)
                 except (KeyError, FileNotFoundError, ValueError) as exc:
                     return SetParametersResult(successful=False, reason=str(exc))
-        self.cfg = dataclasses.replace(self.cfg, **{p.name: p.value for p in params if p.name in ("product", "overlay_alpha", "roi_passes")})
+        self.cfg = dataclasses.replace(self.cfg, **{p.name: p.value for p in params if p.name in ("product", "overlay_alpha", "roi_passes", "background_weight")})
         with self._lock:
             self.segmenter.roi_passes = self.cfg.roi_passes
+            self.segmenter.background_weight = self.cfg.background_weight
         return SetParametersResult(successful=True)
 
     def _on_image(self, msg: Image) -> None:

@@ -31,7 +31,7 @@ from c2f_pose_ros.estimation.evaluation import AXES, CASES, PAPER_TABLE3, evalua
 from c2f_pose_ros.estimation.icp import DepthNoise, ICPBaseline
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR, weights_path
 from c2f_pose_ros.models.decoder_training import load_generator
-from c2f_pose_ros.models.segnet import Segmenter
+from c2f_pose_ros.models.segnet import BACKGROUND_WEIGHT, Segmenter
 from c2f_pose_ros.models.segnet_training import load_segmenter
 from c2f_pose_ros.products import SHIPPED, load_product
 
@@ -104,12 +104,16 @@ def main(argv=None) -> int:
     ap.add_argument("--frames", type=int, default=51)
     ap.add_argument("--seed", type=int, default=2024, help="the test set's poses and appearance (2024: the set every report so far used)")
     ap.add_argument("--weights-dir", type=Path, default=WEIGHTS_DIR)
+    ap.add_argument("--background-weight", type=float, default=BACKGROUND_WEIGHT,
+                    help="case segmenter: the segmenter's weight of p(background) (1: the network's softmax as it is)")
     ap.add_argument("--out", type=Path, default=Path("eval_report"))
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--tracking-frames", type=int, default=0, help="also time tracking mode on a drifting sequence of this many frames")
     ap.add_argument("--table4", action="store_true",
                     help="also run each preset at every single level, 20 to 320 px, beside its coarse-to-fine run (the paper's Table IV)")
     args = ap.parse_args(argv)
+    if not args.background_weight > 0:
+        ap.error(f"--background-weight must be positive, got {args.background_weight}")
     if args.threads:
         torch.set_num_threads(args.threads)
     args.out.mkdir(parents=True, exist_ok=True)
@@ -139,7 +143,7 @@ def main(argv=None) -> int:
                 if not seg_path.is_file():
                     print(f"{name}: no segmenter weights at {seg_path}, case 'segmenter' skipped")
                     continue
-                segmenter = Segmenter(load_segmenter(seg_path, product=product))
+                segmenter = Segmenter(load_segmenter(seg_path, product=product), background_weight=args.background_weight)
             depth_noise = DepthNoise() if "icp" in args.presets else None
             frames = make_test_set(product, camera, n=args.frames, case=case, seed=args.seed, segmenter=segmenter, depth_noise=depth_noise)
             if "icp" in args.presets:
