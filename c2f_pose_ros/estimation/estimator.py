@@ -73,7 +73,7 @@ EQ1_IGNORE_BG_PROB = 0.0
 # ones. Session 26 (docs/eval/segmenter/s26/README.md) raised it to 0.80: with the segmenter's background weight
 # (models.segnet.BACKGROUND_WEIGHT) the masks are no longer too large and right fits match them better; over twelve
 # sets (four products, seeds 2024 / 7 / 99) the estimates passing the confidence gate within 10 deg and 10 mm are
-# 371, one below 0.80, against 6 of the 44 more than 15 deg or 25 mm off between 0.75 and 0.80. Right poses on
+# 371, one of them between 0.75 and 0.80, against 6 of the 44 more than 15 deg or 25 mm off. Right poses on
 # ground-truth masks score 0.94 at least; on the corrupted masks 0.80 turns away one more right sandwich estimate
 # of 25 frames (6 of 25 published instead of 7).
 SILHOUETTE_MIN = 0.80
