@@ -255,3 +255,48 @@ def test_a_symmetric_twin_of_the_pose_is_regrasped_at_the_station():
     before = world.T_base_obj.copy()
     world.settle(0.0)
     np.testing.assert_allclose(world.T_base_obj, before, atol=1e-9)  # it stays on that side
+
+
+def test_a_side_face_estimated_a_little_down_is_approached_level():
+    """A rice ball standing on its bottom, its back (vertical) to the robot and the front out of reach: the
+    cell-demo frame that found no plan (session 26). An estimate a few degrees off tilts the back face's
+    normal below the horizontal; within level_tol_deg it is still a side face, grasped with the tool level
+    (the cup takes up the difference), re-grasped by the front at the station and shelved. Beyond it, the
+    face faces the table."""
+    from c2f_pose_ros.core.geometry import rotation_about
+    from c2f_pose_ros.grasping.faces import analyze_faces
+    from c2f_pose_ros.grasping.plan import level_tol_deg, level_turn
+
+    p = load_product("riceball")
+    c, s = np.cos(np.radians(107.854)), np.sin(np.radians(107.854))  # standing on its bottom (y up), yawed
+    T_true = make_transform(np.array([[c, 0.0, s], [s, 0.0, -c], [0.0, 1.0, 0.0]]), (0.48277, -0.00908, 0.046))
+    back = next(f for f in suction_faces(p) if p.class_names[f.class_id] == "back")
+    n = T_true[:3, :3] @ back.normal_obj
+    assert abs(n[2]) < 1e-4  # vertical
+    axis = np.cross(n, [0.0, 0.0, 1.0]) / np.linalg.norm(np.cross(n, [0.0, 0.0, 1.0]))
+
+    def tilted(deg):
+        T = T_true.copy()
+        T[:3, :3] = rotation_about(axis, -np.radians(deg)) @ T_true[:3, :3]
+        return T
+
+    def back_reason(T, tol):
+        cands = analyze_faces(p, invert_transform(CELL.T_base_cam) @ T, CAM, CELL.table_up_cam, cup_radius_m=CELL.cup_radius_m,
+                              max_tilt_deg=CELL.max_grasp_tilt_deg, level_tol_deg=tol)
+        return next(c.reason for c in cands if c.face is back)
+
+    tol = level_tol_deg(CELL)
+    assert tol == pytest.approx(5.0)  # half the seal's 12 deg, less one
+    T_est = tilted(3.0)
+    assert (T_est[:3, :3] @ back.normal_obj)[2] < -0.05  # 3 deg below the horizontal
+    assert back_reason(T_est, 0.0) == "facing the table" and back_reason(T_est, tol) == ""
+    assert back_reason(tilted(8.0), tol) == "facing the table"
+    np.testing.assert_allclose((level_turn(T_est[:3, :3] @ back.normal_obj) @ T_est[:3, :3] @ back.normal_obj)[2], 0.0, atol=1e-12)
+    np.testing.assert_allclose(level_turn(np.array([0.0, 0.6, 0.8])), np.eye(3))
+    plan = _plan(p, T_est)
+    first = plan.grasps[0]
+    assert p.class_names[first.face.class_id] == "back" and plan.regrasps == 1
+    tool_z = (T_est @ first.T_obj_tcp)[:3, 2]
+    assert abs(tool_z[2]) < 1e-9  # the tool level, not along the estimated normal
+    r = simulate_pick_and_place(p, T_true, CELL, CAM, T_base_obj_est=T_est)
+    assert r.planned and r.placed_ok, r.state

@@ -11,8 +11,11 @@ the widest visible face along its normal; here every candidate is also checked f
 suction cup needs, and rejected with a reason:
 
 * ``not graspable``: its class is not in the product's ``suction.graspable_classes``;
-* ``facing the table``: its normal points down (it cannot be reached from above);
-* ``too steep``: its normal is more than ``max_tilt_deg`` from the table's up direction;
+* ``facing the table``: its normal points down (it cannot be reached from above), by more than
+  ``level_tol_deg`` below the horizontal: a side face turned down less than that is approached
+  level, the cup taking up the difference;
+* ``too steep``: its normal is more than ``max_tilt_deg`` from the table's up direction (a side
+  face approached level counts 90 degrees);
 * ``too small``: no point of it lies ``cup_radius + edge_margin`` inside its outline;
 * ``too curved``: there are such points, but at none would the cup's lip meet the surface;
 * ``hidden``: fewer than ``min_visible_px`` pixels of it are visible.
@@ -376,6 +379,7 @@ def analyze_faces(
     min_visible_px: int = 30,
     compliance_m: float = 0.001,
     seal_tilt_deg: float = 6.0,
+    level_tol_deg: float = 0.0,
 ) -> list[FaceCandidate]:
     """Judge every face of the product (:func:`suction_faces`) in this view; widest visible graspable first.
 
@@ -385,6 +389,8 @@ def analyze_faces(
         max_tilt_deg: most angle between a face's normal and the table's up direction.
         min_visible_px: fewer visible pixels: the face is hidden.
         compliance_m / seal_tilt_deg: how far the cup's lip may bend / tilt to seal (:meth:`CupContact.problem`).
+        level_tol_deg: most angle below the horizontal at which a face's normal still counts as a side face,
+            approached with the tool level (0: only faces whose normal points up, or horizontal up to rounding).
 
     Returns:
         Candidates sorted: graspable ones by projected visible area (widest first), then the rejected.
@@ -408,9 +414,9 @@ def analyze_faces(
         point = None
         if face.class_id not in product.suction.graspable_classes:
             reason = "not graspable"
-        elif n_cam @ up < -1e-3:  # a vertical face (0 up to rounding) is not facing the table
+        elif n_cam @ up < min(-1e-3, -np.sin(np.radians(level_tol_deg))):  # a vertical face (0 up to rounding) is not facing the table
             reason = "facing the table"
-        elif tilt > max_tilt_deg:
+        elif min(tilt, 90.0) > max_tilt_deg:  # a side face turned a little down is approached level
             reason = "too steep"
         elif visible < min_visible_px:
             reason = "hidden"

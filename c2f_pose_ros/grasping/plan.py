@@ -360,17 +360,39 @@ def _place_shelf(b: _Builder, T_obj_tcp: np.ndarray, T_base_obj: np.ndarray, mod
 
 
 # ---------------------------------------------------------------------- planning
+def level_tol_deg(cell: CellConfig) -> float:
+    """Most angle below the horizontal at which a face's normal is still approached with the tool level, and
+    the most the tool is swung about the vertical off a side face's normal: half the cup's seal tolerance, less
+    a degree. A vertical face estimated a few degrees off can point a little down; level, the cup still seals."""
+    return max(cell.seal_normal_tol_deg / 2 - 1.0, 0.0)
+
+
+def level_turn(normal_base: np.ndarray) -> np.ndarray:
+    """(3, 3) rotation (base frame) that turns a face normal pointing below the horizontal up to it, about the
+    horizontal axis across it (the identity for a normal at or above the horizontal)."""
+    n = np.asarray(normal_base, dtype=np.float64)
+    below = -float(n @ UP)
+    axis = np.cross(n, UP)
+    if below <= 0.0 or np.linalg.norm(axis) < 1e-9:
+        return np.eye(3)
+    return rotation_about(axis / np.linalg.norm(axis), np.arcsin(min(below, 1.0)))
+
+
 def _grasp_choices(product: Product, cell: CellConfig, face: Face, T_base_obj: np.ndarray, floor_z: float, where: str):
     n = T_base_obj[:3, :3] @ face.normal_obj
+    # A side face whose normal points a little down (within level_tol_deg: analyze_faces let it through) is
+    # approached with the tool level; clearance is judged for the tool as it will stand.
+    level = level_turn(n)
+    n_tool = level @ n
     points = [p for p in seal_points(product, cell, face)
-              if clearance_ok(cell, T_base_obj[:3, :3] @ p + T_base_obj[:3, 3], n, floor_z)]
+              if clearance_ok(cell, T_base_obj[:3, :3] @ p + T_base_obj[:3, 3], n_tool, floor_z)]
     # A side face (tool horizontal) may put the wrist in its singularity (tool axis along joint 4's);
     # turning the tool a few degrees about the vertical, within the seal's tolerance, avoids it.
-    swing = np.radians(cell.seal_normal_tol_deg / 2 - 1.0)
-    swings = (0.0, swing, -swing) if abs(n @ UP) < np.cos(np.radians(30.0)) and swing > 0 else (0.0,)
+    swing = np.radians(level_tol_deg(cell))
+    swings = (0.0, swing, -swing) if abs(n_tool @ UP) < np.cos(np.radians(30.0)) and swing > 0 else (0.0,)
     R = T_base_obj[:3, :3]
     for a in swings:
-        turn = R.T @ rotation_about(UP, a) @ R  # about the vertical, in the product frame
+        turn = R.T @ rotation_about(UP, a) @ level @ R  # level, then about the vertical, in the product frame
         for p in points[:_POINTS_PER_FACE]:
             for roll in _ROLLS:
                 T = _tool_at(face, p, roll)
@@ -411,7 +433,8 @@ def plan_pick_and_place(
             raise ValueError("give first_faces, or T_cam_obj and camera")
         cands = analyze_faces(product, T_cam_obj, camera, cell.table_up_cam, cup_radius_m=cell.cup_radius_m,
                               max_tilt_deg=cell.max_grasp_tilt_deg + _TILT_TOL_DEG,
-                              compliance_m=cell.cup_compliance_m / 2, seal_tilt_deg=cell.seal_normal_tol_deg / 2)
+                              compliance_m=cell.cup_compliance_m / 2, seal_tilt_deg=cell.seal_normal_tol_deg / 2,
+                              level_tol_deg=level_tol_deg(cell))
         # Visible faces first (widest first); faces the camera does not see but that are reachable next.
         first_faces = [c.face for c in cands if c.ok] + [c.face for c in cands if c.reason == "hidden"]
         if not first_faces:
