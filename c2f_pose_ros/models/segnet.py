@@ -382,7 +382,7 @@ ROI_CONVERGED_IOU = 0.9
 # which moves the network's optimum from the posterior p_c to one proportional to w_c p_c: every boundary pixel
 # in doubt goes to the product, and the masks come out too large (held-out, median mask area / true area: sandwich
 # 1.037, lunchbox 1.029), so the estimator fits them too near (session 26: case (c) sandwich published tz
-# errors of 13-19 mm at rotation errors of 1-2 deg, seed 7). Multiplying p(background) back by a weight undoes
+# errors of 13-19 mm at rotation errors of 1-3 deg, seed 7). Multiplying p(background) back by a weight undoes
 # that (the Bayes correction would be the full 5; the Dice term pulls the other way). 3 is where the median area
 # ratio on *training-appearance* frames (48 per product, seed 11, not a held-out set) is 1: sandwich / rice ball /
 # cup soup / lunchbox 1.045 / 1.019 / 1.023 / 1.029 at 1 -> 1.008 / 0.996 / 1.004 / 1.003 at 3. Held-out
