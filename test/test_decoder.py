@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 import torch
 
-from c2f_pose_ros.core.geometry import make_transform, quat_to_matrix, rotation_about
-from c2f_pose_ros.models.decoder import DecoderConfig, PoseDecoder, downsample_labels
+from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat, quat_to_matrix, rotation_about
+from c2f_pose_ros.models.decoder import DecoderConfig, PoseDecoder, downsample_labels, half_turn_features
 from c2f_pose_ros.models.decoder_training import (
     DecoderData,
     TrainConfig,
@@ -51,6 +51,36 @@ def test_q_and_minus_q_give_one_image():
     q = torch.tensor([[0.3, -0.2, 0.5, 0.78]])
     t = torch.tensor([[0.02, 0.01, 0.44]])
     torch.testing.assert_close(model(q, t, 2), model(-q, t, 2))
+
+
+def test_a_half_turn_symmetric_product_gets_an_input_blind_to_exactly_that_turn(rng):
+    """The lunchbox looks the same turned 180 deg about its +y axis: its crop decoder's input is invariant under
+    that turn and no other, so its images are exactly symmetric; a product without the symmetry keeps the matrix."""
+    box = load_product("lunchbox")
+    S = torch.as_tensor(box.symmetry_transforms()[1][:3, :3], dtype=torch.float32)
+    assert _tiny(box).half_turn_axis == (0.0, 1.0, 0.0) and _tiny(load_product("sandwich")).half_turn_axis == ()
+    R = quat_to_matrix(torch.as_tensor(rng.normal(size=(64, 4)), dtype=torch.float32))
+    axis = _tiny(box).half_turn_axis
+    torch.testing.assert_close(half_turn_features(R, axis), half_turn_features(R @ S, axis))
+    # Any other turn changes the features: R and R Q, Q a turn of 1..179 deg about a random axis, or 180 deg about x.
+    Q = torch.as_tensor(np.stack([rotation_about(rng.normal(size=3), np.radians(rng.uniform(1, 179))) for _ in range(64)]), dtype=torch.float32)
+    Q[0] = torch.as_tensor(rotation_about([1.0, 0.0, 0.0], np.pi))
+    assert (half_turn_features(R, axis) - half_turn_features(R @ Q, axis)).abs().amax(-1).min() > 1e-3
+    model = PoseDecoder(_tiny(box)).eval()
+    q, t = torch.tensor([[0.3, -0.2, 0.5, 0.78]]), torch.tensor([[0.02, 0.01, 0.44]])
+    Rq = quat_to_matrix(q)
+    q_turned = torch.as_tensor(matrix_to_quat((Rq @ S).numpy()), dtype=torch.float32)
+    q_other = torch.as_tensor(matrix_to_quat((Rq @ Q[0]).numpy()), dtype=torch.float32)
+    torch.testing.assert_close(model(q, t, 3), model(q_turned, t, 3))
+    assert (model(q, t, 3) - model(q_other, t, 3)).abs().max() > 1e-4
+    plain = PoseDecoder(DecoderConfig.from_dict({**_tiny(box).to_dict(), "half_turn_axis": []})).eval()
+    assert (plain(q, t, 3) - plain(q_turned, t, 3)).abs().max() > 1e-4
+    # Configs saved before the field existed load as the matrix input.
+    old = _tiny(box).to_dict()
+    del old["half_turn_axis"]
+    assert DecoderConfig.from_dict(old).half_turn_axis == ()
+    with pytest.raises(ValueError, match="half_turn_axis"):
+        DecoderConfig(product="x", num_classes=3, half_turn_axis=(0.0, 0.0, 0.0))
 
 
 def test_ray_rotation_and_allocentric_roundtrip(rng):
@@ -268,6 +298,17 @@ def test_tiny_training_lowers_the_loss():
     assert losses[-1] < 0.6 * losses[0], losses[::10]
 
 
+def test_finest_batch_computes_only_the_first_poses_finest_crops_and_the_same_values():
+    p = load_product("riceball")
+    model = PoseDecoder(_tiny(p)).eval()
+    q, t, R_allo, dist, _ = DecoderData(p, model.cfg).batch(6, np.random.default_rng(3))
+    full = model_outputs(model, q, t, R_allo, dist)
+    part = model_outputs(model, q, t, R_allo, dist, finest_batch=2)
+    assert [o.shape[0] for o in part] == [6, 6, 6, 6, 2]
+    for a, b in zip(full, part):
+        torch.testing.assert_close(a[: len(b)], b)
+
+
 def test_checkpoint_roundtrip_resume_and_export(tmp_path, monkeypatch):
     import c2f_pose_ros.models.decoder_training as dt
 
@@ -308,13 +349,14 @@ def test_crop_sides_from_the_finest_and_the_default_per_product():
     assert decoder_config_for(load_product("lunchbox"), crop_px=crop_sides(192)).crop_px == (12, 24, 48, 96, 192)
 
 
-@pytest.mark.parametrize("args", [["--crop-top-px", "200"], ["--crop-top-px", "192", "--resume", "x.pt"]])
+@pytest.mark.parametrize("args", [["--crop-top-px", "200"], ["--crop-top-px", "192", "--resume", "x.pt"], ["--no-half-turn", "--resume", "x.pt"],
+                                  ["--finest-batch", "17"]])
 def test_train_decoder_cli_refuses_a_bad_or_ignored_crop_side(tmp_path, args, capsys):
     from c2f_pose_ros.tools.train_decoder import main
 
     with pytest.raises(SystemExit) as e:
         main(["--product", "lunchbox", "--out", str(tmp_path / "d"), *args])
-    assert e.value.code == 2 and "--crop-top-px" in capsys.readouterr().err
+    assert e.value.code == 2 and args[0] in capsys.readouterr().err
 
 
 def test_config_validation():

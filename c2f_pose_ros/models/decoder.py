@@ -57,6 +57,10 @@ class DecoderConfig:
         distance_range_m: (near, far) distances the decoder is trained for.
         channels: conv channels per level (crop: 4x4 seed then one per level).
         fc_dim: width of the FC layers.
+        half_turn_axis: crop architecture: an object-frame axis about which a half turn leaves the
+            labelled appearance unchanged (a product symmetry), or empty. Given, the network sees the
+            rotation through features invariant under that half turn (:func:`half_turn_features`), so
+            it learns half the rotations and its images are exactly symmetric.
     """
 
     product: str
@@ -70,8 +74,11 @@ class DecoderConfig:
     distance_range_m: tuple[float, float] = (0.36, 0.58)
     channels: tuple[int, ...] = (256, 128, 96, 64, 32, 16)
     fc_dim: int = 512
+    half_turn_axis: tuple[float, ...] = ()
 
     def __post_init__(self) -> None:
+        if self.half_turn_axis and (len(self.half_turn_axis) != 3 or not np.linalg.norm(self.half_turn_axis) > 0):
+            raise ValueError(f"half_turn_axis must be empty or a non-zero 3-vector, got {self.half_turn_axis}")
         if self.architecture not in ARCHITECTURES:
             raise ValueError(f"architecture must be one of {ARCHITECTURES}, got {self.architecture!r}")
         if len(self.levels_px) != len(self.crop_px):
@@ -125,6 +132,25 @@ def _majority(lab, num_classes: int, out_hw: tuple[int, int]):
     return pooled.max(-3).indices.reshape(*oh.shape[:-3], *out_hw).numpy().astype(lab.dtype)
 
 
+def half_turn_features(R: torch.Tensor, axis) -> torch.Tensor:
+    """(B, 9) features of rotations ``R`` (B, 3, 3) that a half turn about the object-frame ``axis`` (3,) leaves unchanged.
+
+    With ``a`` the unit axis and ``u`` a unit vector normal to it: ``R a`` (3) and the upper triangle of
+    ``(R u)(R u)^T`` (6). The half turn keeps ``a`` and negates ``u``, so both are invariant; and they
+    determine ``R`` up to that turn (``R u`` up to its sign, ``R (a x u)`` from the two), continuously:
+    the rotations modulo the symmetry, in as many numbers as the flattened matrix.
+    """
+    a = torch.as_tensor(axis, dtype=R.dtype, device=R.device)
+    a = a / a.norm()
+    helper = torch.zeros_like(a)
+    helper[int(torch.argmin(a.abs()))] = 1.0
+    u = torch.linalg.cross(a, helper)
+    u = u / u.norm()
+    Ra, Ru = R @ a, R @ u
+    i, j = torch.triu_indices(3, 3)
+    return torch.cat([Ra, (Ru[:, :, None] * Ru[:, None, :])[:, i, j]], dim=-1)
+
+
 def _he_init(module: nn.Module) -> None:
     for m in module.modules():
         if isinstance(m, (nn.Conv2d, nn.Linear)):
@@ -153,18 +179,24 @@ class CropDecoder(nn.Module):
             h.bias.data[0] = 2.0
 
     def encode(self, R_allo: torch.Tensor, distance_m: torch.Tensor) -> torch.Tensor:
+        """(B, 10) network input: the rotation's 9 numbers (flattened, or :func:`half_turn_features`), the distance."""
         near, far = self.cfg.distance_range_m
         d = (distance_m - (near + far) / 2) / ((far - near) / 2)
-        return torch.cat([R_allo.reshape(-1, 9), d.reshape(-1, 1)], dim=-1)
+        rot = half_turn_features(R_allo, self.cfg.half_turn_axis) if self.cfg.half_turn_axis else R_allo.reshape(-1, 9)
+        return torch.cat([rot, d.reshape(-1, 1)], dim=-1)
 
-    def forward(self, R_allo: torch.Tensor, distance_m: torch.Tensor, max_level: int | None = None) -> list[torch.Tensor]:
-        """Crop logits ``[(B, C, S_l, S_l) for l in 0..max_level]``."""
+    def forward(self, R_allo: torch.Tensor, distance_m: torch.Tensor, max_level: int | None = None,
+                finest_batch: int | None = None) -> list[torch.Tensor]:
+        """Crop logits ``[(B, C, S_l, S_l) for l in 0..max_level]``; with ``finest_batch`` n, the finest level's
+        only for the first n poses, (n, C, S, S) (training: that level costs most, :attr:`TrainConfig.finest_batch`)."""
         x = self.encode(R_allo, distance_m)
         d = x[:, 9:10]
         h = self.fc(x).view(-1, self.cfg.channels[0], self.seed_px, self.seed_px)
         outs = []
         last = len(self.blocks) - 1 if max_level is None else max_level
         for i, (block, head) in enumerate(zip(self.blocks, self.heads)):
+            if i == last and finest_batch is not None:
+                h, d = h[:finest_batch], d[:finest_batch]
             h = F.interpolate(h, scale_factor=2, mode="nearest")
             h = block[1:](self._first_conv(block[0], h, d))
             outs.append(head(h))

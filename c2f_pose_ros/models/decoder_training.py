@@ -53,8 +53,20 @@ def crop_sides(top_px: int, levels: int = 5) -> tuple[int, ...]:
     return tuple(top_px >> k for k in reversed(range(levels)))
 
 
+def half_turn_axis_of(product: Product) -> tuple[float, ...]:
+    """The axis of the product's first symmetry that includes a half turn (a discrete one whose angle divides
+    180 deg, or a continuous one), or ``()``: what the crop decoder's input is made invariant under."""
+    for s in product.symmetries:
+        if s.kind == "continuous" or abs(180.0 / s.angle_deg - round(180.0 / s.angle_deg)) < 1e-6:
+            return tuple(float(v) for v in s.axis)
+    return ()
+
+
 def decoder_config_for(product: Product, architecture: str = "crop", **overrides) -> DecoderConfig:
-    """The default :class:`DecoderConfig` of a product (crop sides from its diameter)."""
+    """The default :class:`DecoderConfig` of a product (crop sides from its diameter; a crop decoder's input
+    invariant under the product's half-turn symmetry, :func:`half_turn_axis_of`)."""
+    if architecture == "crop":
+        overrides.setdefault("half_turn_axis", half_turn_axis_of(product))
     base = DecoderConfig(product=product.name, num_classes=product.num_classes, architecture=architecture, diameter_m=round(product.diameter_m, 6), **overrides)
     if "crop_px" in overrides:
         return base
@@ -148,10 +160,11 @@ def level_loss(logits: torch.Tensor, target: torch.Tensor, ce_weight: float = 0.
     return mse + ce_weight * ce
 
 
-def model_outputs(model: PoseDecoder, q, t, R_allo, dist) -> list[torch.Tensor]:
-    """Per-level logits of the inner network for a training batch."""
+def model_outputs(model: PoseDecoder, q, t, R_allo, dist, finest_batch: int | None = None) -> list[torch.Tensor]:
+    """Per-level logits of the inner network for a training batch (crop architecture: the finest level's for
+    the first ``finest_batch`` poses only, if given)."""
     if model.cfg.architecture == "crop":
-        return model.net(R_allo, dist)
+        return model.net(R_allo, dist, finest_batch=finest_batch)
     return model.net(q, t)
 
 
@@ -212,6 +225,7 @@ class TrainConfig:
     lr_schedule: str = "cosine"  # "cosine": decay to lr_final over the run's budget; "constant"
     lr_final: float = 5e-5
     workers: int = 0  # processes rendering batches (0: in the training process; use them on a GPU machine)
+    finest_batch: int = 0  # crop architecture: poses of each batch the finest crop level trains on (0: all)
 
 
 def build_decoder(cfg: DecoderConfig) -> PoseDecoder:
@@ -287,11 +301,13 @@ def train_decoder(
     device: str = "cpu",
     command: str | None = None,
     crop_top_px: int | None = None,
+    half_turn: bool = True,
 ) -> Path:
     """Train (or resume) a decoder for ``budget_s`` seconds; returns the checkpoint path.
 
     ``crop_top_px``: the finest crop's side for a new crop decoder (halved per level below it; default:
-    :func:`crop_sizes_for`, from the product's size); a resumed run keeps its checkpoint's.
+    :func:`crop_sizes_for`, from the product's size); a resumed run keeps its checkpoint's. ``half_turn``: False
+    gives a new crop decoder the flattened rotation even where the product has a half-turn symmetry.
 
     Writes ``out`` (.pt + .yaml, updated every ``checkpoint_every_s``) and ``out.csv`` (the log);
     ``command`` is recorded in the YAML's ``commands`` (one entry per run) for reproduction.
@@ -305,6 +321,8 @@ def train_decoder(
         state = RunState.from_config(config)
     else:
         overrides = {} if crop_top_px is None else {"crop_px": crop_sides(crop_top_px)}
+        if not half_turn and architecture == "crop":
+            overrides["half_turn_axis"] = ()
         cfg = decoder_config_for(product, architecture, **overrides)
     if command:
         state.commands.append(command)
@@ -326,8 +344,8 @@ def train_decoder(
     def step() -> list[float]:
         q, t, R_allo, dist, tg = next(batches)
         with torch.autocast(device_type=autocast, dtype=torch.bfloat16, enabled=bf16):
-            outs = model_outputs(model, q.to(device), t.to(device), R_allo.to(device), dist.to(device))
-        losses = [level_loss(o, g.to(device), train.ce_weight) for o, g in zip(outs, tg)]
+            outs = model_outputs(model, q.to(device), t.to(device), R_allo.to(device), dist.to(device), train.finest_batch or None)
+        losses = [level_loss(o, g[: len(o)].to(device), train.ce_weight) for o, g in zip(outs, tg)]
         loss = torch.stack(losses).mean()  # the paper: (L1 + ... + L5) / 5
         opt.zero_grad(set_to_none=True)
         loss.backward()

@@ -34,7 +34,11 @@ def main(argv=None) -> int:
     ap.add_argument("--export", type=Path, default=None, help="write CHECKPOINT's weights as fp16 to OUT and exit")
     ap.add_argument("--crop-top-px", type=int, default=None,
                     help="finest crop side of a new crop decoder, a multiple of 32 (default: from the product's size)")
+    ap.add_argument("--no-half-turn", action="store_true",
+                    help="a new crop decoder sees the flattened rotation even where the product has a half-turn symmetry")
     ap.add_argument("--batch", type=int, default=TrainConfig.batch)
+    ap.add_argument("--finest-batch", type=int, default=0,
+                    help="crop decoder: poses of each batch its finest crop level trains on (0: all; it costs most)")
     ap.add_argument("--lr", type=float, default=None, help="default 1e-3 (adamw) or 1e-4 (sgd, the paper)")
     ap.add_argument("--optimizer", choices=("adamw", "sgd"), default="adamw")
     ap.add_argument("--lr-schedule", choices=("cosine", "constant"), default="cosine", help="cosine: decay to --lr-final over this run")
@@ -54,14 +58,18 @@ def main(argv=None) -> int:
         ap.error("--product is required unless --resume or --export is given")
     if args.crop_top_px is not None and args.resume is not None:
         ap.error("--crop-top-px sets up a new decoder; a resumed run keeps its checkpoint's crops")
+    if args.no_half_turn and args.resume is not None:
+        ap.error("--no-half-turn sets up a new decoder; a resumed run keeps its checkpoint's input")
     if args.crop_top_px is not None:
         try:
             crop_sides(args.crop_top_px)
         except ValueError as e:
             ap.error(f"--crop-top-px: {e}")
+    if not 0 <= args.finest_batch <= args.batch:
+        ap.error(f"--finest-batch must be between 0 and --batch ({args.batch}), got {args.finest_batch}")
     lr = args.lr if args.lr is not None else (1e-4 if args.optimizer == "sgd" else 1e-3)
     train = TrainConfig(batch=args.batch, lr=lr, optimizer=args.optimizer, seed=args.seed, bf16=not args.no_bf16,
-                        lr_schedule=args.lr_schedule, lr_final=args.lr_final, workers=args.workers,
+                        lr_schedule=args.lr_schedule, lr_final=args.lr_final, workers=args.workers, finest_batch=args.finest_batch,
                         eval_every_s=args.eval_every_s, checkpoint_every_s=args.checkpoint_every_s)
     product = args.product
     if product is None:
@@ -69,7 +77,8 @@ def main(argv=None) -> int:
     path = train_decoder(product, out.with_suffix(".pt"), args.architecture, budget_s=args.budget_min * 60, resume=args.resume,
                          train=train, progress=sys.stderr.isatty(), device=args.device,
                          command="c2f_train_decoder " + " ".join(sys.argv[1:] if argv is None else argv),
-                         log=lambda m: print(m, flush=True), crop_top_px=args.crop_top_px)
+                         log=lambda m: print(m, flush=True), crop_top_px=args.crop_top_px,
+                         half_turn=not args.no_half_turn)
     print(f"saved {path}")
     return 0
 
