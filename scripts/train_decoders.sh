@@ -18,7 +18,9 @@ for p in $products; do
     c2f_train_decoder --resume "runs/${p}_crop.pt" --out "runs/${p}_crop" --budget-min "$minutes" --lr 5e-4 --threads "$threads"
   else
     crop=()
-    if [ "$p" = lunchbox ]; then crop=(--crop-top-px 192); fi
+    # The shipped lunchbox (session 22) sees the flattened rotation; new lunchbox runs default to the
+    # half-turn invariant input (session 27), which this script leaves off to reproduce the shipped weights.
+    if [ "$p" = lunchbox ]; then crop=(--crop-top-px 192 --no-half-turn); fi
     c2f_train_decoder --product "$p" "${crop[@]}" --out "runs/${p}_crop" --budget-min "$minutes" --seed 0 --threads "$threads" --eval-every-s 600
   fi
   c2f_train_decoder --export "runs/${p}_crop.pt" --out "c2f_pose_ros/models/weights/${p}_crop"
