@@ -1,3 +1,4 @@
+"""Session 27: lunchbox decoder training step (compute, batch 16, 2 threads, 192 px top crop) with the finest level on all 16, 4 or 8 poses: python step_time.py"""
 import time, torch, numpy as np, sys
 from c2f_pose_ros.models.decoder_training import *
 from c2f_pose_ros.products import load_product
