@@ -74,7 +74,10 @@ def _check(name, msg, gt, max_deg=15.0, max_mm=(10.0, 10.0, 40.0)):
 RGB_MAX_DEG, RGB_MAX_MM = 30.0, (30.0, 30.0, 30.0)
 
 
-@pytest.mark.parametrize("name", [n for n in SHIPPED if (WEIGHTS_DIR / f"{n}_crop.pt").is_file() and (WEIGHTS_DIR / f"{n}_segnet.pt").is_file()])
+# The cup soup's bag runs through segmentation_node, pose_node and grasp_node in test_demo.py, under
+# tighter per-frame bars than the RGB path's here; the other three products' bags run here (about 30 s each).
+@pytest.mark.parametrize("name", [n for n in SHIPPED if n != "cupsoup" and (WEIGHTS_DIR / f"{n}_crop.pt").is_file()
+                                  and (WEIGHTS_DIR / f"{n}_segnet.pt").is_file()])
 def test_bag_through_the_nodes_matches_ground_truth(ros, name):
     """Replay a shipped bag into two pipelines at once, each at its default confidence gate: pose_node on
     the bag's ground-truth masks, and segmentation_node -> a second pose_node on its RGB (the deployed
