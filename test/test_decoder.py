@@ -351,7 +351,7 @@ def test_crop_sides_from_the_finest_and_the_default_per_product():
 
 @pytest.mark.parametrize("args", [["--crop-top-px", "200"], ["--crop-top-px", "192", "--resume", "x.pt"], ["--no-half-turn", "--resume", "x.pt"],
                                   ["--finest-batch", "17"]])
-def test_train_decoder_cli_refuses_a_bad_or_ignored_crop_side(tmp_path, args, capsys):
+def test_train_decoder_cli_refuses_bad_or_ignored_options(tmp_path, args, capsys):
     from c2f_pose_ros.tools.train_decoder import main
 
     with pytest.raises(SystemExit) as e:
