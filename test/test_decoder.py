@@ -6,7 +6,7 @@ import pytest
 import torch
 
 from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat, quat_to_matrix, rotation_about
-from c2f_pose_ros.models.decoder import DecoderConfig, PoseDecoder, downsample_labels, half_turn_features
+from c2f_pose_ros.models.decoder import CropDecoder, DecoderConfig, PoseDecoder, downsample_labels, half_turn_features
 from c2f_pose_ros.models.decoder_training import (
     DecoderData,
     TrainConfig,
@@ -296,6 +296,22 @@ def test_tiny_training_lowers_the_loss():
         opt.step()
         losses.append(loss.item())
     assert losses[-1] < 0.6 * losses[0], losses[::10]
+
+
+def test_a_blocks_first_layer_is_the_3x3_convolution_of_the_upsampled_features_and_distance(rng):
+    """CropDecoder._up_conv (a stride-2 transposed convolution) against the layer it replaces: nearest 2x
+    upsampling, the distance appended as a constant channel, a 3x3 convolution; values and gradients."""
+    conv = torch.nn.Conv2d(6, 4, 3, padding=1).double()
+    h = torch.tensor(rng.normal(size=(3, 5, 7, 7)), requires_grad=True)
+    d = torch.tensor(rng.normal(size=(3, 1)), requires_grad=True)
+    up = torch.nn.functional.interpolate(h, scale_factor=2, mode="nearest")
+    ref = conv(torch.cat([up, d[:, :, None, None].expand(-1, -1, 14, 14)], dim=1))
+    out = CropDecoder._up_conv(conv, h, d)
+    torch.testing.assert_close(out, ref)
+    g = torch.tensor(rng.normal(size=ref.shape))
+    grads = torch.autograd.grad(ref, (h, d, conv.weight, conv.bias), g)
+    for a, b in zip(torch.autograd.grad(out, (h, d, conv.weight, conv.bias), g), grads):
+        torch.testing.assert_close(a, b)
 
 
 def test_finest_batch_computes_only_the_first_poses_finest_crops_and_the_same_values():

@@ -197,27 +197,40 @@ class CropDecoder(nn.Module):
         for i, (block, head) in enumerate(zip(self.blocks, self.heads)):
             if i == last and finest_batch is not None:
                 h, d = h[:finest_batch], d[:finest_batch]
-            h = F.interpolate(h, scale_factor=2, mode="nearest")
-            h = block[1:](self._first_conv(block[0], h, d))
+            h = block[1:](self._up_conv(block[0], h, d))
             outs.append(head(h))
             if i == last:
                 break
         return outs
 
     @staticmethod
-    def _first_conv(conv: nn.Conv2d, h: torch.Tensor, d: torch.Tensor) -> torch.Tensor:
-        """``conv`` of ``h`` (B, cin, S, S) with the distance ``d`` (B, 1) appended as a constant channel.
+    def _up_conv(conv: nn.Conv2d, h: torch.Tensor, d: torch.Tensor) -> torch.Tensor:
+        """``conv`` (3x3, padding 1) of ``h`` (B, cin, S, S) upsampled 2x (nearest) with the distance ``d`` (B, 1)
+        appended as a constant channel: (B, cout, 2S, 2S). The same function as convolving that concatenation
+        (equal to float rounding), computed without building either:
 
-        The same as convolving the concatenation, computed without it: the distance channel's part
-        is d times the convolution of an all-ones (zero-padded) image, one (cout, S, S) map, so the
-        big convolution runs on cin channels instead of cin + 1 (an odd count that costs oneDNN up
-        to a third more: 64 px crop, 4 poses, forward and backward 51 -> 33 ms on this CPU).
+        * nearest upsampling then a 3x3 convolution is a stride-2 transposed convolution of ``h`` whose 4x4
+          kernel is the 3x3 one with its taps summed per output phase (:data:`_UP_TAPS`): each output pixel
+          sees 2x2 input pixels instead of 3x3 upsampled ones, 0.44x the multiply-adds and no upsampled
+          tensor. Lunchbox training step (batch 16, 192 px crop, fp32, 2 threads, Zen 3): the blocks' first
+          convolutions forward and backward 840 -> 383 ms (``docs/eval/decoder/s28/up_conv.py``).
+        * the distance channel's part is d times the convolution of an all-ones (zero-padded) image, one
+          (cout, 2S, 2S) map, so the big convolution runs on cin channels instead of cin + 1 (an odd count
+          that costs oneDNN up to a third more).
         """
-        w = conv.weight
-        ones = torch.ones(1, 1, *h.shape[-2:], dtype=h.dtype, device=h.device)
-        m = F.conv2d(ones, w[:, -1:], padding=conv.padding)  # (1, cout, S, S)
-        y = F.conv2d(h, w[:, :-1], conv.bias, padding=conv.padding)
-        return y + d[:, :, None, None].to(y.dtype) * m.to(y.dtype)
+        w = conv.weight  # (cout, cin + 1, 3, 3)
+        taps = _UP_TAPS.to(w.dtype)
+        w_up = torch.einsum("ur,oirc,vc->iouv", taps, w[:, :-1], taps)  # (cin, cout, 4, 4)
+        y = F.conv_transpose2d(h, w_up.to(h.dtype), conv.bias.to(h.dtype), stride=2, padding=1)
+        ones = torch.ones(1, 1, *y.shape[-2:], dtype=y.dtype, device=y.device)
+        m = F.conv2d(ones, w[:, -1:].to(y.dtype), padding=1)  # (1, cout, 2S, 2S)
+        return y + d[:, :, None, None].to(y.dtype) * m
+
+
+# Per axis, which of a 3x3 kernel's taps (columns) fall on each of the 4x4 transposed kernel's taps (rows) when a
+# nearest 2x upsampling precedes the 3x3 convolution (CropDecoder._up_conv): an even output pixel's window holds the
+# input pixels (i - 1, i, i), an odd one's (i, i, i + 1).
+_UP_TAPS = torch.tensor([[0.0, 0.0, 1.0], [0.0, 1.0, 1.0], [1.0, 1.0, 0.0], [1.0, 0.0, 0.0]])
 
 
 class PaperDecoder(nn.Module):
