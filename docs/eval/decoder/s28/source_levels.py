@@ -10,9 +10,9 @@ import torch
 import torch.nn.functional as F
 
 from c2f_pose_ros.core.geometry import matrix_to_quat, quat_to_matrix
+from c2f_pose_ros.models.checkpoint import weights_path
 from c2f_pose_ros.models.decoder import downsample_labels
 from c2f_pose_ros.models.decoder_training import DecoderData, iou_scores, load_decoder
-from c2f_pose_ros.models.checkpoint import weights_path
 from c2f_pose_ros.models.warp import allocentric, warp_crops
 from c2f_pose_ros.products import load_product
 

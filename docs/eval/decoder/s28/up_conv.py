@@ -13,7 +13,6 @@ from c2f_pose_ros.models import decoder as dec
 from c2f_pose_ros.models.decoder_training import DecoderData, build_decoder, crop_sides, decoder_config_for, level_loss, load_generator
 from c2f_pose_ros.products import load_product
 
-torch.set_num_threads(int(sys.argv[1]) if len(sys.argv) > 1 else 2)
 NEW = dec.CropDecoder.forward
 
 
@@ -50,45 +49,53 @@ def median_s(f, n):
     return float(np.median(ts))
 
 
-rng = np.random.default_rng(0)
-for name in ("sandwich", "riceball", "cupsoup", "lunchbox"):
-    G = load_generator(name, "learned")
-    R = torch.as_tensor(np.linalg.qr(rng.normal(size=(8, 3, 3)))[0] * np.sign(np.linalg.det(np.linalg.qr(rng.normal(size=(8, 3, 3)))[0]))[:, None, None], dtype=torch.float32)
-    R = R * torch.sign(torch.det(R))[:, None, None]
-    dist = torch.full((8,), 0.47)
-    with torch.no_grad():
-        use(old_forward); a = G.net(R, dist)
-        use(NEW); b = G.net(R, dist)
-    print(f"{name}: largest logit difference per level " + " / ".join(f"{(x - y).abs().max().item():.1e}" for x, y in zip(a, b))
-          + " (logits span " + f"{a[-1].abs().max().item():.0f})", flush=True)
-
-p = load_product("lunchbox")
-cfg = decoder_config_for(p, crop_px=crop_sides(192))
-data = DecoderData(p, cfg)
-batches = [data.batch(16, rng) for _ in range(3)]
-model = build_decoder(cfg)
-opt = torch.optim.AdamW(model.parameters(), 1e-3)
-it = iter(range(10**9))
-
-
-def step():
-    q, t, R_allo, dist, tg = batches[next(it) % 3]
-    outs = model.net(R_allo, dist)
-    loss = torch.stack([level_loss(o, g) for o, g in zip(outs, tg)]).mean()
-    opt.zero_grad()
-    loss.backward()
-    opt.step()
-
-
-G = load_generator("lunchbox", "learned")
-R60 = torch.cat([batches[0][2]] * 4)[:60]
-for rnd in range(2):
-    for label, fn in (("before", old_forward), ("after", NEW)):
-        use(fn)
-        step()
-        s = median_s(step, 5)
+def main():
+    torch.set_num_threads(int(sys.argv[1]) if len(sys.argv) > 1 else 2)
+    rng = np.random.default_rng(0)
+    for name in ("sandwich", "riceball", "cupsoup", "lunchbox"):
+        G = load_generator(name, "learned")
+        R = torch.as_tensor(np.linalg.qr(rng.normal(size=(8, 3, 3)))[0], dtype=torch.float32)
+        R = R * torch.sign(torch.det(R))[:, None, None]  # proper rotations
+        dist = torch.full((8,), 0.47)
         with torch.no_grad():
-            lin = median_s(lambda: G.net(R60, torch.full((60,), 0.47), max_level=3), 7)
-            fin = median_s(lambda: G.net(R60[:20], torch.full((20,), 0.47), max_level=4), 7)
-        print(f"round {rnd} {label}: training step {s * 1e3:.0f} ms; inference 60 poses to the 96 px crop {lin * 1e3:.1f} ms, "
-              f"20 poses to the 192 px crop {fin * 1e3:.1f} ms", flush=True)
+            use(old_forward)
+            a = G.net(R, dist)
+            use(NEW)
+            b = G.net(R, dist)
+        print(f"{name}: largest logit difference per level " + " / ".join(f"{(x - y).abs().max().item():.1e}" for x, y in zip(a, b))
+              + " (logits span " + f"{a[-1].abs().max().item():.0f})", flush=True)
+
+    p = load_product("lunchbox")
+    cfg = decoder_config_for(p, crop_px=crop_sides(192))
+    data = DecoderData(p, cfg)
+    batches = [data.batch(16, rng) for _ in range(3)]
+    model = build_decoder(cfg)
+    opt = torch.optim.AdamW(model.parameters(), 1e-3)
+    it = iter(range(10**9))
+
+
+    def step():
+        q, t, R_allo, dist, tg = batches[next(it) % 3]
+        outs = model.net(R_allo, dist)
+        loss = torch.stack([level_loss(o, g) for o, g in zip(outs, tg)]).mean()
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+
+
+    G = load_generator("lunchbox", "learned")
+    R60 = torch.cat([batches[0][2]] * 4)[:60]
+    for rnd in range(2):
+        for label, fn in (("before", old_forward), ("after", NEW)):
+            use(fn)
+            step()
+            s = median_s(step, 5)
+            with torch.no_grad():
+                lin = median_s(lambda: G.net(R60, torch.full((60,), 0.47), max_level=3), 7)
+                fin = median_s(lambda: G.net(R60[:20], torch.full((20,), 0.47), max_level=4), 7)
+            print(f"round {rnd} {label}: training step {s * 1e3:.0f} ms; inference 60 poses to the 96 px crop {lin * 1e3:.1f} ms, "
+                  f"20 poses to the 192 px crop {fin * 1e3:.1f} ms", flush=True)
+
+
+if __name__ == "__main__":
+    main()
