@@ -1,6 +1,8 @@
 """The pose decoder: shapes, gradients, the exact warp, checkpoints, resume, and learning."""
 
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 import torch
@@ -10,8 +12,10 @@ from c2f_pose_ros.models.decoder import CropDecoder, DecoderConfig, PoseDecoder,
 from c2f_pose_ros.models.decoder_training import (
     DecoderData,
     TrainConfig,
+    check_grow_at,
     crop_sides,
     decoder_config_for,
+    grown_level,
     iou_scores,
     level_loss,
     load_decoder,
@@ -325,6 +329,26 @@ def test_finest_batch_computes_only_the_first_poses_finest_crops_and_the_same_va
         torch.testing.assert_close(a[: len(b)], b)
 
 
+def test_progressive_growing_trains_the_coarse_levels_first_and_leaves_the_rest_untouched():
+    p = load_product("riceball")
+    model = PoseDecoder(_tiny(p))
+    q, t, R_allo, dist, tg = DecoderData(p, model.cfg).batch(4, np.random.default_rng(5))
+    assert [grown_level((0.3, 0.55), 5, f) for f in (0.0, 0.29, 0.3, 0.5, 0.56, 0.99)] == [2, 2, 3, 3, 4, 4]
+    assert grown_level((), 5, 0.0) == 4
+    outs = model_outputs(model, q, t, R_allo, dist, finest_batch=2, max_level=2)
+    assert [o.shape[-1] for o in outs] == list(model.cfg.crop_px[:3]) and outs[-1].shape[0] == 4  # finest_batch: the finest level only
+    opt = torch.optim.AdamW(model.parameters(), 1e-3)
+    before = {k: v.clone() for k, v in model.state_dict().items()}
+    torch.stack([level_loss(o, g) for o, g in zip(outs, tg)]).mean().backward()
+    opt.step()
+    after = model.state_dict()
+    changed = {k for k in before if not torch.equal(before[k], after[k])}
+    assert changed and all(k.split(".")[2] in "012" for k in changed if k.startswith(("net.blocks", "net.heads")))
+    for bad in ((0.5, 0.3), (0.0,), (1.0,), (0.1, 0.2, 0.3, 0.4, 0.5)):
+        with pytest.raises(ValueError, match="grow_at"):
+            check_grow_at(bad, 5)
+
+
 def test_checkpoint_roundtrip_resume_and_export(tmp_path, monkeypatch):
     import c2f_pose_ros.models.decoder_training as dt
 
@@ -336,10 +360,14 @@ def test_checkpoint_roundtrip_resume_and_export(tmp_path, monkeypatch):
 
     steps1 = yaml.safe_load(open(tmp_path / "dec.yaml"))["step"]
     assert steps1 > 0
-    train_decoder("riceball", tmp_path / "dec.pt", budget_s=2.0, resume=ck, train=train, progress=False)
+    rows1 = (tmp_path / "dec.csv").read_text().splitlines()
+    # The resumed run grows progressively (its own schedule): the finest level joins at half its budget.
+    train_decoder("riceball", tmp_path / "dec.pt", budget_s=2.0, resume=ck, train=replace(train, grow_at=(0.5,)), progress=False)
     meta = yaml.safe_load(open(tmp_path / "dec.yaml"))
-    assert meta["step"] > steps1 and meta["train_time_s"] > 0
-    assert (tmp_path / "dec.csv").read_text().count("\n") >= 1
+    assert meta["step"] > steps1 and meta["train_time_s"] > 0 and meta["train"]["grow_at"] == [0.5]
+    rows = (tmp_path / "dec.csv").read_text().splitlines()
+    finest = [r.split(",")[rows[0].split(",").index("loss_320")] for r in rows[len(rows1):]]
+    assert len(finest) >= 2 and finest[0] == "nan" and finest[-1] != "nan", finest
     # The frozen, loaded decoder reproduces itself and has no trainable parameters.
     q, t = torch.tensor([[0.0, 0.0, 0.0, 1.0]]), torch.tensor([[0.0, 0.0, 0.45]])
     again = load_decoder(ck)
@@ -366,7 +394,7 @@ def test_crop_sides_from_the_finest_and_the_default_per_product():
 
 
 @pytest.mark.parametrize("args", [["--crop-top-px", "200"], ["--crop-top-px", "192", "--resume", "x.pt"], ["--no-half-turn", "--resume", "x.pt"],
-                                  ["--finest-batch", "17"]])
+                                  ["--finest-batch", "17"], ["--grow-at", "0.6", "0.4"]])
 def test_train_decoder_cli_refuses_bad_or_ignored_options(tmp_path, args, capsys):
     from c2f_pose_ros.tools.train_decoder import main
 

@@ -9,6 +9,7 @@ full square view at 320 px pooled down to 160..20, as in the paper.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -160,12 +161,32 @@ def level_loss(logits: torch.Tensor, target: torch.Tensor, ce_weight: float = 0.
     return mse + ce_weight * ce
 
 
-def model_outputs(model: PoseDecoder, q, t, R_allo, dist, finest_batch: int | None = None) -> list[torch.Tensor]:
-    """Per-level logits of the inner network for a training batch (crop architecture: the finest level's for
-    the first ``finest_batch`` poses only, if given)."""
+def model_outputs(model: PoseDecoder, q, t, R_allo, dist, finest_batch: int | None = None, max_level: int | None = None) -> list[torch.Tensor]:
+    """Per-level logits of the inner network for a training batch, levels ``0..max_level`` (None: all; crop
+    architecture: the finest level's for the first ``finest_batch`` poses only, if given, when it is computed)."""
+    last = len(model.cfg.levels_px) - 1
+    top = last if max_level is None else max_level
     if model.cfg.architecture == "crop":
-        return model.net(R_allo, dist, finest_batch=finest_batch)
-    return model.net(q, t)
+        return model.net(R_allo, dist, max_level=top, finest_batch=finest_batch if top == last else None)
+    return model.net(q, t, max_level=top)
+
+
+def grown_level(grow_at: tuple[float, ...], levels: int, frac: float) -> int:
+    """The finest level trained at fraction ``frac`` of a run's budget under :attr:`TrainConfig.grow_at`: the run
+    starts at level ``levels - 1 - len(grow_at)`` and each fraction passed adds the next finer one."""
+    return levels - 1 - sum(frac < g for g in grow_at)
+
+
+def check_grow_at(grow_at, levels: int) -> tuple[float, ...]:
+    """``grow_at`` as a tuple, validated: increasing fractions in (0, 1), at most ``levels - 1`` of them.
+
+    Raises:
+        ValueError: otherwise.
+    """
+    g = tuple(float(x) for x in grow_at)
+    if len(g) >= levels or any(not 0.0 < x < 1.0 for x in g) or any(b <= a for a, b in zip(g, g[1:])):
+        raise ValueError(f"grow_at must be at most {levels - 1} increasing fractions of the budget in (0, 1), got {list(g)}")
+    return g
 
 
 def iou_scores(pred: np.ndarray, gt: np.ndarray, num_classes: int) -> tuple[float, float]:
@@ -226,6 +247,10 @@ class TrainConfig:
     lr_final: float = 5e-5
     workers: int = 0  # processes rendering batches (0: in the training process; use them on a GPU machine)
     finest_batch: int = 0  # crop architecture: poses of each batch the finest crop level trains on (0: all)
+    # Progressive growing (PGGAN's, which the paper's decoder follows): fractions of this run's budget at which
+    # the next finer level joins training; the run starts with the levels up to the last but len(grow_at).
+    # Empty: every level from the start. A per-run setting, like the learning rate's schedule.
+    grow_at: tuple[float, ...] = ()
 
 
 def build_decoder(cfg: DecoderConfig) -> PoseDecoder:
@@ -324,6 +349,7 @@ def train_decoder(
         if not half_turn and architecture == "crop":
             overrides["half_turn_axis"] = ()
         cfg = decoder_config_for(product, architecture, **overrides)
+    train = replace(train, grow_at=check_grow_at(train.grow_at, len(cfg.levels_px)))
     if command:
         state.commands.append(command)
     torch.manual_seed(train.seed + state.step)
@@ -341,16 +367,20 @@ def train_decoder(
     autocast = "cpu" if device == "cpu" else "cuda"
     out = Path(out)
 
+    levels = len(cfg.levels_px)
+    t_run = time.monotonic()
+
     def step() -> list[float]:
         q, t, R_allo, dist, tg = next(batches)
+        top = grown_level(train.grow_at, levels, (time.monotonic() - t_run) / budget_s)
         with torch.autocast(device_type=autocast, dtype=torch.bfloat16, enabled=bf16):
-            outs = model_outputs(model, q.to(device), t.to(device), R_allo.to(device), dist.to(device), train.finest_batch or None)
+            outs = model_outputs(model, q.to(device), t.to(device), R_allo.to(device), dist.to(device), train.finest_batch or None, top)
         losses = [level_loss(o, g[: len(o)].to(device), train.ce_weight) for o, g in zip(outs, tg)]
-        loss = torch.stack(losses).mean()  # the paper: (L1 + ... + L5) / 5
+        loss = torch.stack(losses).mean()  # the paper: (L1 + ... + L5) / 5, over the levels trained so far
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
-        return [loss.item(), *[x.item() for x in losses]]
+        return [loss.item(), *[x.item() for x in losses], *[math.nan] * (levels - len(losses))]
 
     def evaluate() -> tuple[list[dict], str]:
         scores = evaluate_decoder(model, product, n=train.eval_poses)
@@ -358,7 +388,7 @@ def train_decoder(
         return scores, ", ".join(f"{s['level_px']}px {s['face_iou']:.3f}" for s in scores)
 
     def save() -> None:
-        config = {"decoder": cfg.to_dict(), "train": vars(train), **state.to_config()}
+        config = {"decoder": cfg.to_dict(), "train": {k: list(v) if isinstance(v, tuple) else v for k, v in vars(train).items()}, **state.to_config()}
         save_checkpoint(out, model.state_dict(), config, extra={"optimizer": opt.state_dict()})
 
     model.train()

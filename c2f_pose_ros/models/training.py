@@ -54,7 +54,7 @@ class RunState:
         return {"step": self.step, "train_time_s": round(self.elapsed_s, 1), "commands": self.commands, "history": self.history}
 
 
-RESUMED_SETTINGS = ("eval_every_s", "checkpoint_every_s", "lr", "lr_final", "lr_schedule", "workers", "finest_batch")
+RESUMED_SETTINGS = ("eval_every_s", "checkpoint_every_s", "lr", "lr_final", "lr_schedule", "workers", "finest_batch", "grow_at")
 
 
 def resumed_config(saved: dict, current):

@@ -20,7 +20,8 @@ from pathlib import Path
 import torch
 
 from c2f_pose_ros.models.checkpoint import load_checkpoint
-from c2f_pose_ros.models.decoder_training import TrainConfig, crop_sides, train_decoder
+from c2f_pose_ros.models.decoder import LEVELS_PX
+from c2f_pose_ros.models.decoder_training import TrainConfig, check_grow_at, crop_sides, train_decoder
 from c2f_pose_ros.tools.training_cli import export, prepare
 
 
@@ -39,6 +40,9 @@ def main(argv=None) -> int:
     ap.add_argument("--batch", type=int, default=TrainConfig.batch)
     ap.add_argument("--finest-batch", type=int, default=0,
                     help="crop decoder: poses of each batch its finest crop level trains on (0: all; it costs most)")
+    ap.add_argument("--grow-at", type=float, nargs="+", default=(), metavar="FRAC",
+                    help="progressive growing: this run starts with the coarser levels and adds the next finer one at each "
+                         "of these fractions of its budget (e.g. 0.3 0.55: up to the 48 px crop, then 96, then all)")
     ap.add_argument("--lr", type=float, default=None, help="default 1e-3 (adamw) or 1e-4 (sgd, the paper)")
     ap.add_argument("--optimizer", choices=("adamw", "sgd"), default="adamw")
     ap.add_argument("--lr-schedule", choices=("cosine", "constant"), default="cosine", help="cosine: decay to --lr-final over this run")
@@ -67,9 +71,14 @@ def main(argv=None) -> int:
             ap.error(f"--crop-top-px: {e}")
     if not 0 <= args.finest_batch <= args.batch:
         ap.error(f"--finest-batch must be between 0 and --batch ({args.batch}), got {args.finest_batch}")
+    try:
+        check_grow_at(args.grow_at, len(LEVELS_PX))
+    except ValueError as e:
+        ap.error(f"--grow-at: {e}")
     lr = args.lr if args.lr is not None else (1e-4 if args.optimizer == "sgd" else 1e-3)
     train = TrainConfig(batch=args.batch, lr=lr, optimizer=args.optimizer, seed=args.seed, bf16=not args.no_bf16,
                         lr_schedule=args.lr_schedule, lr_final=args.lr_final, workers=args.workers, finest_batch=args.finest_batch,
+                        grow_at=tuple(args.grow_at),
                         eval_every_s=args.eval_every_s, checkpoint_every_s=args.checkpoint_every_s)
     product = args.product
     if product is None:
