@@ -212,8 +212,8 @@ class CropDecoder(nn.Module):
         * nearest upsampling then a 3x3 convolution is a stride-2 transposed convolution of ``h`` whose 4x4
           kernel is the 3x3 one with its taps summed per output phase (:data:`_UP_TAPS`): each output pixel
           sees 2x2 input pixels instead of 3x3 upsampled ones, 0.44x the multiply-adds and no upsampled
-          tensor. Lunchbox training step (batch 16, 192 px crop, fp32, 2 threads, Zen 3): the blocks' first
-          convolutions forward and backward 840 -> 383 ms (``docs/eval/decoder/s28/up_conv.py``).
+          tensor. Lunchbox training step (batch 16, 192 px crop, fp32, 2 threads, Zen 3) 1.85 -> 1.38 s
+          (``docs/eval/decoder/s28/up_conv.py``).
         * the distance channel's part is d times the convolution of an all-ones (zero-padded) image, one
           (cout, 2S, 2S) map, so the big convolution runs on cin channels instead of cin + 1 (an odd count
           that costs oneDNN up to a third more).

@@ -252,6 +252,10 @@ class TrainConfig:
     # Empty: every level from the start. A per-run setting, like the learning rate's schedule.
     grow_at: tuple[float, ...] = ()
 
+    def to_dict(self) -> dict:
+        """The config as the checkpoint's YAML holds it (tuples as lists)."""
+        return {k: list(v) if isinstance(v, tuple) else v for k, v in vars(self).items()}
+
 
 def build_decoder(cfg: DecoderConfig) -> PoseDecoder:
     model = PoseDecoder(cfg)
@@ -388,7 +392,7 @@ def train_decoder(
         return scores, ", ".join(f"{s['level_px']}px {s['face_iou']:.3f}" for s in scores)
 
     def save() -> None:
-        config = {"decoder": cfg.to_dict(), "train": {k: list(v) if isinstance(v, tuple) else v for k, v in vars(train).items()}, **state.to_config()}
+        config = {"decoder": cfg.to_dict(), "train": train.to_dict(), **state.to_config()}
         save_checkpoint(out, model.state_dict(), config, extra={"optimizer": opt.state_dict()})
 
     model.train()
