@@ -8,7 +8,7 @@ import pytest
 import torch
 
 from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat, quat_to_matrix, rotation_about
-from c2f_pose_ros.models.decoder import CropDecoder, DecoderConfig, PoseDecoder, downsample_labels, half_turn_features
+from c2f_pose_ros.models.decoder import CropDecoder, DecoderConfig, PoseDecoder, crop_label_renders, downsample_labels, half_turn_features
 from c2f_pose_ros.models.decoder_training import (
     DecoderData,
     TrainConfig,
@@ -347,6 +347,30 @@ def test_progressive_growing_trains_the_coarse_levels_first_and_leaves_the_rest_
     for bad in ((0.5, 0.3), (0.0,), (1.0,), (0.1, 0.2, 0.3, 0.4, 0.5)):
         with pytest.raises(ValueError, match="grow_at"):
             check_grow_at(bad, 5)
+
+
+def test_a_grown_runs_targets_render_the_next_finer_level_and_pool_it(rng):
+    """DecoderData.targets up to a level: the next finer level's side rendered and area-pooled (a coarse phase
+    renders 2x, not the finest crop's 4-16x); every level: the finest level's own render, pooled as before."""
+    p = load_product("lunchbox")
+    cfg = decoder_config_for(p, crop_px=crop_sides(96))
+    data = DecoderData(p, cfg)
+    T = data.poses(3, rng)
+    R_allo = allocentric(torch.as_tensor(T[:, :3, :3]), torch.as_tensor(T[:, :3, 3])).numpy()
+
+    def pooled(side, sizes):
+        hot = torch.from_numpy(one_hot(crop_label_renders(data.renderer, R_allo, np.linalg.norm(T[:, :3, 3], axis=1), cfg, side), p.num_classes))
+        return [torch.nn.functional.avg_pool2d(hot, side // s).numpy() for s in sizes]
+
+    coarse = data.targets(T, max_level=2)
+    assert [x.shape[-1] for x in coarse] == [6, 12, 24]
+    for a, b in zip(coarse, pooled(48, (6, 12, 24))):
+        np.testing.assert_allclose(a, b, atol=1e-6)
+    full = data.targets(T)
+    for a, b in zip(full, pooled(96, cfg.crop_px)):
+        np.testing.assert_allclose(a, b, atol=1e-6)
+    assert 0 < np.abs(coarse[2] - full[2]).max() < 0.5  # 2x against 4x supersampling: close, not equal
+    assert [x.shape[-1] for x in data.batch(2, rng, max_level=3)[4]] == [6, 12, 24, 48]
 
 
 def test_checkpoint_roundtrip_resume_and_export(tmp_path, monkeypatch):

@@ -93,55 +93,63 @@ class DecoderData:
         """(n, 4, 4) ``T_cam_obj``: half resting, half free, as the test sets."""
         return self.area.sample(n, rng, self.product.resting_normals)
 
-    def targets(self, T: np.ndarray) -> list[np.ndarray]:
-        """Per-level soft targets ``[(n, C, N_l, N_l) float32]`` for poses ``T`` (n, 4, 4)."""
+    def targets(self, T: np.ndarray, max_level: int | None = None) -> list[np.ndarray]:
+        """Per-level soft targets ``[(n, C, N_l, N_l) float32 for l in 0..max_level]`` (None: every level) for
+        poses ``T`` (n, 4, 4): the next finer level's side is rendered (the finest level's own) and area-pooled,
+        so a progressively grown run's coarse phase renders 96 px crops, not the 192 px it does not train on."""
         cfg = self.cfg
         C = cfg.num_classes
+        last = len(cfg.levels_px) - 1
+        top = last if max_level is None else max_level
+        render = min(top + 1, last)
         if cfg.architecture == "crop":
             R_allo = allocentric(torch.as_tensor(T[:, :3, :3]), torch.as_tensor(T[:, :3, 3])).numpy()
-            finest = crop_label_renders(self.renderer, R_allo, np.linalg.norm(T[:, :3, 3], axis=1), cfg, cfg.crop_px[-1])
+            finest = crop_label_renders(self.renderer, R_allo, np.linalg.norm(T[:, :3, 3], axis=1), cfg, cfg.crop_px[render])
         else:
-            cam = cfg.level_camera(len(cfg.levels_px) - 1)
+            cam = cfg.level_camera(render)
             finest = [self.renderer.render_labels(Ti, cam) for Ti in T]
-        top = torch.from_numpy(one_hot(np.stack(finest), C))
-        levels = [top]
+        levels = [torch.from_numpy(one_hot(np.stack(finest), C))]
         sizes = cfg.crop_px if cfg.architecture == "crop" else cfg.levels_px
-        for s in reversed(sizes[:-1]):
-            levels.insert(0, F.adaptive_avg_pool2d(levels[0], s) if levels[0].shape[-1] % s else F.avg_pool2d(levels[0], levels[0].shape[-1] // s))
-        return [lv.numpy() for lv in levels]
+        for s in reversed(sizes[: top + 1]):
+            if s != levels[0].shape[-1]:
+                levels.insert(0, F.adaptive_avg_pool2d(levels[0], s) if levels[0].shape[-1] % s else F.avg_pool2d(levels[0], levels[0].shape[-1] // s))
+        return [lv.numpy() for lv in levels[: top + 1]]
 
-    def batch(self, n: int, rng: np.random.Generator):
-        """``(q (n, 4), t (n, 3), R_allo (n, 3, 3), dist (n,), targets)`` as torch tensors."""
+    def batch(self, n: int, rng: np.random.Generator, max_level: int | None = None):
+        """``(q (n, 4), t (n, 3), R_allo (n, 3, 3), dist (n,), targets)`` as torch tensors, the targets of levels
+        ``0..max_level`` (None: all)."""
         T = self.poses(n, rng)
         q = torch.as_tensor(matrix_to_quat(T[:, :3, :3]), dtype=torch.float32)
         t = torch.as_tensor(T[:, :3, 3], dtype=torch.float32)
         R_allo = allocentric(torch.as_tensor(T[:, :3, :3], dtype=torch.float32), t)
-        tg = [torch.from_numpy(x) for x in self.targets(T)]
+        tg = [torch.from_numpy(x) for x in self.targets(T, max_level)]
         return q, t, R_allo, t.norm(dim=-1), tg
 
 
 class BatchStream(torch.utils.data.IterableDataset):
-    """An endless stream of rendered training batches; with DataLoader workers, each renders its own.
+    """An endless stream of rendered training batches (targets of levels ``0..max_level``, None: all); with
+    DataLoader workers, each renders its own.
 
     Each worker builds its own renderer (embree scenes do not cross processes) and its own
-    generator seeded from ``(seed, step, worker id)``, so resumed runs do not repeat batches.
+    generator seeded from ``(seed, step, worker id)``, so resumed runs (and a stream restarted when a grown
+    run adds a level) do not repeat batches.
     """
 
-    def __init__(self, product_name: str, cfg: DecoderConfig, batch: int, seed: int, step: int) -> None:
+    def __init__(self, product_name: str, cfg: DecoderConfig, batch: int, seed: int, step: int, max_level: int | None = None) -> None:
         super().__init__()
-        self.product_name, self.cfg, self.batch, self.seed, self.step = product_name, cfg, batch, seed, step
+        self.product_name, self.cfg, self.batch, self.seed, self.step, self.max_level = product_name, cfg, batch, seed, step, max_level
 
     def __iter__(self):
         info = torch.utils.data.get_worker_info()
         rng = np.random.default_rng([self.seed, self.step, 0 if info is None else info.id + 1])
         data = DecoderData(load_product(self.product_name), self.cfg)
         while True:
-            yield data.batch(self.batch, rng)
+            yield data.batch(self.batch, rng, self.max_level)
 
 
-def batch_iterator(product_name: str, cfg: DecoderConfig, batch: int, seed: int, step: int, workers: int):
+def batch_iterator(product_name: str, cfg: DecoderConfig, batch: int, seed: int, step: int, workers: int, max_level: int | None = None):
     """Iterator of training batches, rendered in-process (``workers == 0``) or by worker processes."""
-    stream = BatchStream(product_name, cfg, batch, seed, step)
+    stream = BatchStream(product_name, cfg, batch, seed, step, max_level)
     if workers <= 0:
         return iter(stream)
     loader = torch.utils.data.DataLoader(stream, batch_size=None, num_workers=workers, prefetch_factor=4, persistent_workers=True)
@@ -361,22 +369,34 @@ def train_decoder(
     if train.optimizer == "sgd":
         opt = torch.optim.SGD(model.parameters(), lr=train.lr, momentum=train.momentum)
     else:
-        opt = torch.optim.AdamW(model.parameters(), lr=train.lr, weight_decay=train.weight_decay)
+        # fused: one kernel over all parameters; the lunchbox crop decoder's update (5.8 M weights, 4.7 M of them
+        # the seed layer's) 25-39 -> 6-8 ms on Zen 3, 2 threads (docs/eval/decoder/s29/coarse_step.py)
+        opt = torch.optim.AdamW(model.parameters(), lr=train.lr, weight_decay=train.weight_decay, fused=True)
     if resume is not None:
         model.load_state_dict(weights)
         if "optimizer" in extra:
             opt.load_state_dict(extra["optimizer"])
-    batches = batch_iterator(product.name if product.root is None else str(product.root), cfg, train.batch, train.seed, state.step, train.workers)
+    product_src = product.name if product.root is None else str(product.root)
+    levels = len(cfg.levels_px)
+    stream = {"level": None, "batches": None}
+
+    def next_batch(level: int):
+        """The next batch with targets up to ``level``; a grown run restarts its stream when a level joins."""
+        if stream["level"] != level:
+            stream["batches"] = None  # shuts down the old workers before the new ones start
+            stream["batches"] = batch_iterator(product_src, cfg, train.batch, train.seed, state.step, train.workers, level)
+            stream["level"] = level
+        return next(stream["batches"])
+
     bf16 = use_bf16(train.bf16, device)
     autocast = "cpu" if device == "cpu" else "cuda"
     out = Path(out)
 
-    levels = len(cfg.levels_px)
     t_run = time.monotonic()
 
     def step() -> list[float]:
-        q, t, R_allo, dist, tg = next(batches)
         top = grown_level(train.grow_at, levels, (time.monotonic() - t_run) / budget_s)
+        q, t, R_allo, dist, tg = next_batch(top)
         with torch.autocast(device_type=autocast, dtype=torch.bfloat16, enabled=bf16):
             outs = model_outputs(model, q.to(device), t.to(device), R_allo.to(device), dist.to(device), train.finest_batch or None, top)
         losses = [level_loss(o, g[: len(o)].to(device), train.ce_weight) for o, g in zip(outs, tg)]
