@@ -13,6 +13,7 @@ from c2f_pose_ros.models.decoder_training import (
     DecoderData,
     TrainConfig,
     check_grow_at,
+    class_balance_weights,
     crop_sides,
     decoder_config_for,
     grown_level,
@@ -373,22 +374,42 @@ def test_a_grown_runs_targets_render_the_next_finer_level_and_pool_it(rng):
     assert [x.shape[-1] for x in data.batch(2, rng, max_level=3)[4]] == [6, 12, 24, 48]
 
 
+def test_class_balance_weights_the_thin_faces_up_and_scales_each_class_term():
+    p = load_product("lunchbox")
+    cfg = _tiny(p)
+    w = class_balance_weights(p, cfg, 0.5, n=64)
+    names = dict(zip(p.class_names, w))
+    assert names["background"] == 1.0 and names["lid_rim"] > 1.2 > 0.7 > names["lid"]  # the rim: 3% of a crop, the lid 30%
+    assert class_balance_weights(p, cfg, 0.0, n=16) == (1.0,) * p.num_classes
+    full = class_balance_weights(p, cfg, 1.0, n=64)
+    np.testing.assert_allclose(np.array(full[1:]) ** 0.5, w[1:], rtol=2e-3)
+    logits, target = torch.randn(2, p.num_classes, 5, 5), torch.softmax(torch.randn(2, p.num_classes, 5, 5), 1)
+    torch.testing.assert_close(level_loss(logits, target, 0.1, torch.ones(p.num_classes)), level_loss(logits, target, 0.1))
+    cw = torch.tensor(w)
+    prob, logp = torch.softmax(logits, 1), torch.log_softmax(logits, 1)
+    manual = (cw.view(1, -1, 1, 1) * ((prob - target) ** 2 - 0.1 * target * logp)).sum(1).mean()
+    torch.testing.assert_close(level_loss(logits, target, 0.1, cw), manual)
+
+
 def test_checkpoint_roundtrip_resume_and_export(tmp_path, monkeypatch):
     import c2f_pose_ros.models.decoder_training as dt
 
     monkeypatch.setattr(dt, "decoder_config_for", lambda product, architecture="crop": _tiny(product, architecture))
     train = TrainConfig(batch=4, eval_every_s=1e9, checkpoint_every_s=1e9, eval_poses=4)
-    ck = train_decoder("riceball", tmp_path / "dec.pt", budget_s=2.0, train=train, progress=False)
+    ck = train_decoder("riceball", tmp_path / "dec.pt", budget_s=2.0, train=replace(train, class_balance=0.5), progress=False)
     first = load_decoder(ck)
     import yaml
 
     steps1 = yaml.safe_load(open(tmp_path / "dec.yaml"))["step"]
+    weights = yaml.safe_load(open(tmp_path / "dec.yaml"))["train"]["class_weights"]
+    assert len(weights) == load_product("riceball").num_classes and weights[0] == 1.0 and len(set(weights)) > 2
     assert steps1 > 0
     rows1 = (tmp_path / "dec.csv").read_text().splitlines()
     # The resumed run grows progressively (its own schedule): the finest level joins at half its budget.
     train_decoder("riceball", tmp_path / "dec.pt", budget_s=2.0, resume=ck, train=replace(train, grow_at=(0.5,)), progress=False)
     meta = yaml.safe_load(open(tmp_path / "dec.yaml"))
     assert meta["step"] > steps1 and meta["train_time_s"] > 0 and meta["train"]["grow_at"] == [0.5]
+    assert meta["train"]["class_weights"] == weights and meta["train"]["class_balance"] == 0.5  # kept from the checkpoint
     rows = (tmp_path / "dec.csv").read_text().splitlines()
     finest = [r.split(",")[rows[0].split(",").index("loss_320")] for r in rows[len(rows1):]]
     assert len(finest) >= 2 and finest[0] == "nan" and finest[-1] != "nan", finest
@@ -418,7 +439,8 @@ def test_crop_sides_from_the_finest_and_the_default_per_product():
 
 
 @pytest.mark.parametrize("args", [["--crop-top-px", "200"], ["--crop-top-px", "192", "--resume", "x.pt"], ["--no-half-turn", "--resume", "x.pt"],
-                                  ["--finest-batch", "17"], ["--grow-at", "0.6", "0.4"]])
+                                  ["--finest-batch", "17"], ["--grow-at", "0.6", "0.4"], ["--class-balance", "-1"],
+                                  ["--class-balance", "0.5", "--resume", "x.pt"]])
 def test_train_decoder_cli_refuses_bad_or_ignored_options(tmp_path, args, capsys):
     from c2f_pose_ros.tools.train_decoder import main
 

@@ -156,17 +156,40 @@ def batch_iterator(product_name: str, cfg: DecoderConfig, batch: int, seed: int,
     return iter(loader)
 
 
-def level_loss(logits: torch.Tensor, target: torch.Tensor, ce_weight: float = 0.1) -> torch.Tensor:
+def level_loss(logits: torch.Tensor, target: torch.Tensor, ce_weight: float = 0.1, class_weights: torch.Tensor | None = None) -> torch.Tensor:
     """Per-class MSE of the softmax (the paper's loss) plus ``ce_weight`` x soft cross-entropy.
 
     The small CE term keeps the network from collapsing to "all background" (the product is
-    a few percent of the pixels). Args: (B, C, S, S) logits and soft targets.
+    a few percent of the pixels). Args: (B, C, S, S) logits and soft targets; ``class_weights`` (C,)
+    scale each class's terms (None: all 1; :func:`class_balance_weights`).
     """
     logits = logits.float()
     p = torch.softmax(logits, dim=1)
-    mse = ((p - target) ** 2).sum(dim=1).mean()
-    ce = -(target * F.log_softmax(logits, dim=1)).sum(dim=1).mean()
-    return mse + ce_weight * ce
+    se = (p - target) ** 2
+    ce = -target * F.log_softmax(logits, dim=1)
+    if class_weights is not None:
+        w = class_weights.to(logits.device, torch.float32).view(1, -1, 1, 1)
+        se, ce = se * w, ce * w
+    return se.sum(dim=1).mean() + ce_weight * ce.sum(dim=1).mean()
+
+
+def class_balance_weights(product: Product, cfg: DecoderConfig, power: float, n: int = 256, seed: int = 0) -> tuple[float, ...]:
+    """(C,) loss weights of :func:`level_loss` from SegNet's median-frequency balancing, over the face classes:
+    ``(median_f / f_c) ** power``, where ``f_c`` is class c's share of the pixels of the crops it appears in
+    (``n`` training poses, the 48 px crop level of the crop architecture or the 80 px level) and ``median_f``
+    the median over the faces; the background keeps 1. ``power`` 0 gives all 1, 1 full balancing. A thin face
+    (the lunchbox's lid rim, 3% of a crop against the lid's 30%) gets its share of the gradient, as it has of the
+    class-mean IoU the decoder is measured by."""
+    data = DecoderData(product, cfg)
+    level = min(2, len(cfg.levels_px) - 1)
+    tg = data.targets(data.poses(n, np.random.default_rng(seed)), level)[level]  # (n, C, S, S)
+    pixels = tg.sum(axis=(2, 3))  # (n, C)
+    present = pixels > 0.5
+    f = pixels.sum(0) / np.maximum(present.sum(0) * tg.shape[-1] ** 2, 1)
+    faces = f[1:][present[:, 1:].any(0)]
+    w = np.ones(len(f))
+    w[1:] = np.where(f[1:] > 0, (np.median(faces) / np.maximum(f[1:], 1e-12)) ** power, 1.0)
+    return tuple(round(float(x), 4) for x in w)
 
 
 def model_outputs(model: PoseDecoder, q, t, R_allo, dist, finest_batch: int | None = None, max_level: int | None = None) -> list[torch.Tensor]:
@@ -259,6 +282,10 @@ class TrainConfig:
     # the next finer level joins training; the run starts with the levels up to the last but len(grow_at).
     # Empty: every level from the start. A per-run setting, like the learning rate's schedule.
     grow_at: tuple[float, ...] = ()
+    # The exponent of median-frequency class balancing (0: off; :func:`class_balance_weights`); a new run computes
+    # its ``class_weights`` from it once, and a resumed run keeps its checkpoint's.
+    class_balance: float = 0.0
+    class_weights: tuple[float, ...] = ()
 
     def to_dict(self) -> dict:
         """The config as the checkpoint's YAML holds it (tuples as lists)."""
@@ -362,6 +389,12 @@ def train_decoder(
             overrides["half_turn_axis"] = ()
         cfg = decoder_config_for(product, architecture, **overrides)
     train = replace(train, grow_at=check_grow_at(train.grow_at, len(cfg.levels_px)))
+    if train.class_balance < 0:
+        raise ValueError(f"class_balance must be >= 0, got {train.class_balance}")
+    if train.class_balance > 0 and not train.class_weights:
+        train = replace(train, class_weights=class_balance_weights(product, cfg, train.class_balance, seed=train.seed))
+        log(f"class weights (balance {train.class_balance}): " + ", ".join(f"{n} {w:.2f}" for n, w in zip(product.class_names, train.class_weights)))
+    class_weights = torch.tensor(train.class_weights) if train.class_weights else None
     if command:
         state.commands.append(command)
     torch.manual_seed(train.seed + state.step)
@@ -399,7 +432,7 @@ def train_decoder(
         q, t, R_allo, dist, tg = next_batch(top)
         with torch.autocast(device_type=autocast, dtype=torch.bfloat16, enabled=bf16):
             outs = model_outputs(model, q.to(device), t.to(device), R_allo.to(device), dist.to(device), train.finest_batch or None, top)
-        losses = [level_loss(o, g[: len(o)].to(device), train.ce_weight) for o, g in zip(outs, tg)]
+        losses = [level_loss(o, g[: len(o)].to(device), train.ce_weight, class_weights) for o, g in zip(outs, tg)]
         loss = torch.stack(losses).mean()  # the paper: (L1 + ... + L5) / 5, over the levels trained so far
         opt.zero_grad(set_to_none=True)
         loss.backward()

@@ -43,6 +43,9 @@ def main(argv=None) -> int:
     ap.add_argument("--grow-at", type=float, nargs="+", default=(), metavar="FRAC",
                     help="progressive growing: this run starts with the coarser levels and adds the next finer one at each "
                          "of these fractions of its budget (e.g. 0.3 0.55: up to the 48 px crop, then 96, then all)")
+    ap.add_argument("--class-balance", type=float, default=0.0, metavar="P",
+                    help="weight each face class's loss by (median frequency / its frequency) ** P (SegNet's balancing; "
+                         "0: off, 1: full); for thin faces. A new run only: a resumed run keeps its weights")
     ap.add_argument("--lr", type=float, default=None, help="default 1e-3 (adamw) or 1e-4 (sgd, the paper)")
     ap.add_argument("--optimizer", choices=("adamw", "sgd"), default="adamw")
     ap.add_argument("--lr-schedule", choices=("cosine", "constant"), default="cosine", help="cosine: decay to --lr-final over this run")
@@ -69,6 +72,10 @@ def main(argv=None) -> int:
             crop_sides(args.crop_top_px)
         except ValueError as e:
             ap.error(f"--crop-top-px: {e}")
+    if args.class_balance < 0:
+        ap.error(f"--class-balance must be >= 0, got {args.class_balance}")
+    if args.class_balance and args.resume is not None:
+        ap.error("--class-balance sets up a new run's loss; a resumed run keeps its checkpoint's class weights")
     if not 0 <= args.finest_batch <= args.batch:
         ap.error(f"--finest-batch must be between 0 and --batch ({args.batch}), got {args.finest_batch}")
     try:
@@ -78,7 +85,7 @@ def main(argv=None) -> int:
     lr = args.lr if args.lr is not None else (1e-4 if args.optimizer == "sgd" else 1e-3)
     train = TrainConfig(batch=args.batch, lr=lr, optimizer=args.optimizer, seed=args.seed, bf16=not args.no_bf16,
                         lr_schedule=args.lr_schedule, lr_final=args.lr_final, workers=args.workers, finest_batch=args.finest_batch,
-                        grow_at=tuple(args.grow_at),
+                        grow_at=tuple(args.grow_at), class_balance=args.class_balance,
                         eval_every_s=args.eval_every_s, checkpoint_every_s=args.checkpoint_every_s)
     product = args.product
     if product is None:
