@@ -176,7 +176,7 @@ def level_loss(logits: torch.Tensor, target: torch.Tensor, ce_weight: float = 0.
 def class_balance_weights(product: Product, cfg: DecoderConfig, power: float, n: int = 256, seed: int = 0) -> tuple[float, ...]:
     """(C,) loss weights of :func:`level_loss` from SegNet's median-frequency balancing, over the face classes:
     ``(median_f / f_c) ** power``, where ``f_c`` is class c's share of the pixels of the crops it appears in
-    (``n`` training poses, the 48 px crop level of the crop architecture or the 80 px level) and ``median_f``
+    (``n`` training poses at level 2: the crop architecture's third crop, 48 px of a 192 px top crop, or the 80 px image) and ``median_f``
     the median over the faces; the background keeps 1. ``power`` 0 gives all 1, 1 full balancing. A thin face
     (the lunchbox's lid rim, 3% of a crop against the lid's 30%) gets its share of the gradient, as it has of the
     class-mean IoU the decoder is measured by."""
@@ -403,7 +403,7 @@ def train_decoder(
         opt = torch.optim.SGD(model.parameters(), lr=train.lr, momentum=train.momentum)
     else:
         # fused: one kernel over all parameters; the lunchbox crop decoder's update (5.8 M weights, 4.7 M of them
-        # the seed layer's) 25-39 -> 6-8 ms on Zen 3, 2 threads (docs/eval/decoder/s29/coarse_step.py)
+        # the seed layer's) 20-33 -> 6 ms on Zen 3, 2 threads (docs/eval/decoder/s29/coarse_step.txt)
         opt = torch.optim.AdamW(model.parameters(), lr=train.lr, weight_decay=train.weight_decay, fused=True)
     if resume is not None:
         model.load_state_dict(weights)
