@@ -1,4 +1,4 @@
-"""Held-out face IoU per class and level of a decoder (session 22): python dec_classes.py PRODUCT [CKPT] (64 poses, 1280 px truth)."""
+"""Held-out face IoU per class and level of a decoder (session 22): python dec_classes.py PRODUCT [CKPT [N]] (N poses, default 64; 1280 px truth)."""
 import sys, numpy as np, torch
 from c2f_pose_ros.models.decoder_training import DecoderData, load_decoder, downsample_labels
 from c2f_pose_ros.models.checkpoint import weights_path
@@ -8,7 +8,7 @@ from c2f_pose_ros.products import load_product
 torch.set_num_threads(1)
 p = load_product(sys.argv[1]); path = sys.argv[2] if len(sys.argv) > 2 else weights_path(p.name, "crop")
 model = load_decoder(path, product=p).eval()
-data = DecoderData(p, model.cfg); n = 64
+data = DecoderData(p, model.cfg); n = int(sys.argv[3]) if len(sys.argv) > 3 else 64
 T = data.poses(n, np.random.default_rng(999))
 q = torch.as_tensor(matrix_to_quat(T[:, :3, :3]), dtype=torch.float32); t = torch.as_tensor(T[:, :3, 3], dtype=torch.float32)
 cam = model.cfg.native_camera.square_view(1280)

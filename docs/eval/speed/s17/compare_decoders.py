@@ -1,5 +1,5 @@
 """Held-out face IoU per level (64 poses) and the truth drift (12 poses) of decoder checkpoints, side by side:
-python compare_decoders.py PRODUCT CKPT [CKPT ...]   (TH threads, default 2)."""
+python compare_decoders.py PRODUCT CKPT [CKPT ...]   (TH threads, default 2; N IoU poses, default 64)."""
 
 import os
 import sys
@@ -14,7 +14,7 @@ torch.set_num_threads(int(os.environ.get("TH", "2")))
 product = load_product(sys.argv[1])
 for path in sys.argv[2:]:
     model = load_decoder(path, product=product)
-    scores = evaluate_decoder(model, product, n=64)
+    scores = evaluate_decoder(model, product, n=int(os.environ.get("N", "64")))
     d = truth_drift(model, product, n=12)
     print(f"{path}: face IoU " + " / ".join(f"{s['face_iou']:.3f}" for s in scores)
           + "; silhouette " + " / ".join(f"{s['silhouette_iou']:.3f}" for s in scores)
