@@ -6,15 +6,18 @@ segnet:
   channels: [96, 64, 48, 32, 16]
   convs_per_stage: 2
   roi_margin: 0.2
-train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5, fg_weight: 5.0,
-  pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8, seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0,
-  eval_frames: 32, shapes_prob: 0.5}
-step: 10257
-train_time_s: 7466.4
-commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite --architecture lite0 --budget-min 45 --seed
-    0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/sandwich_lite.pt --out runs/s21/sandwich_r --budget-min
-    45 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume c2f_pose_ros/models/weights/sandwich_segnet.pt
-    --out runs/s23/sandwich_sh --budget-min 35 --lr 2e-4 --threads 1 --eval-every-s 600]
+train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
+  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
+  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0,
+  eval_frames: 32}
+step: 18145
+train_time_s: 9861.5
+commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite --architecture lite0 --budget-min
+    45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/sandwich_lite.pt
+    --out runs/s21/sandwich_r --budget-min 45 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
+    --resume c2f_pose_ros/models/weights/sandwich_segnet.pt --out runs/s23/sandwich_sh --budget-min 35
+    --lr 2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume c2f_pose_ros/models/weights/sandwich_segnet.pt
+    --out runs/s30seg/sandwich_ft --budget-min 40 --lr 2e-4 --threads 1 --eval-every-s 600]
 history:
 - step: 771
   train_time_s: 599.9
@@ -114,3 +117,31 @@ history:
     per_class: {front: 0.6697375932597098, back: 0.6288854351687388, bottom: 0.5175690311114403, left: 0.5462816925966728,
       right: 0.6511638755422867, flap: 0.4452768507798134}
     silhouette_iou: 0.6690602285606497
+- step: 12310
+  train_time_s: 8066.2
+  eval:
+    mean_surface_iou: 0.6282001495338281
+    per_class: {front: 0.7180889216919446, back: 0.6309573655821286, bottom: 0.5417565403096637, left: 0.6373462506529896,
+      right: 0.6910097331110974, flap: 0.5500420858551445}
+    silhouette_iou: 0.7340105457659201
+- step: 14356
+  train_time_s: 8666.0
+  eval:
+    mean_surface_iou: 0.6164871992526751
+    per_class: {front: 0.7496884735202493, back: 0.6439424516633032, bottom: 0.6501827455386733, left: 0.5781593473694495,
+      right: 0.6475962541088612, flap: 0.4293539233155151}
+    silhouette_iou: 0.7190545269914954
+- step: 16185
+  train_time_s: 9266.0
+  eval:
+    mean_surface_iou: 0.6970097575676243
+    per_class: {front: 0.8155236345051814, back: 0.7082642760283261, bottom: 0.7526130987080244, left: 0.657544888664459,
+      right: 0.654305101784368, flap: 0.593807545715387}
+    silhouette_iou: 0.7743343667365734
+- step: 18145
+  train_time_s: 9861.5
+  eval:
+    mean_surface_iou: 0.7074778211036615
+    per_class: {front: 0.6731651066206611, back: 0.7592375404363908, bottom: 0.8181756674469899, left: 0.7433138482230615,
+      right: 0.6461998894374654, flap: 0.6047748744574006}
+    silhouette_iou: 0.7815132996456734
