@@ -19,6 +19,7 @@ pose_node:
     estimator.codebook_size: 1000
     estimator.codebook_turns: 36
     estimator.min_mask_px: 150
+    estimator.distance_margin_m: 0.02
     estimator.retries: 1
     estimator.flip_retry: true
     estimator.flip_check_ratio: 3.0

@@ -6,7 +6,15 @@ import torch
 
 from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat, quat_to_matrix, rotation_about
 from c2f_pose_ros.core.metrics import per_axis_errors, rotation_error_deg
-from c2f_pose_ros.estimation.estimator import CoarseToFineEstimator, EstimatorConfig, _flipped, pose_confidence, silhouette_rejection
+from c2f_pose_ros.estimation.estimator import (
+    CoarseToFineEstimator,
+    EstimateResult,
+    EstimatorConfig,
+    _flipped,
+    distance_rejection,
+    pose_confidence,
+    silhouette_rejection,
+)
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR
 from c2f_pose_ros.models.decoder_training import load_decoder
 from c2f_pose_ros.products import load_product
@@ -40,6 +48,30 @@ def test_an_outline_no_view_casts_is_flagged(decoder, scene, native_camera):
     assert not res.failed and 0.9 < res.iou < 1.0 and res.confidence > 0.7, (res.iou, res.reason)
     strict = CoarseToFineEstimator(decoder, EstimatorConfig(**cfg, silhouette_min=0.999)).estimate(mask, native_camera, init=T)
     assert strict.failed and strict.reason.startswith("silhouette IoU") and strict.confidence > 0.7, strict.reason
+
+
+def test_a_fit_outside_the_decoders_distances_is_flagged_and_ranked_last(decoder, scene, native_camera):
+    """The distance gate: G is trained on 0.36-0.58 m only, so a result beyond that range (widened by
+    ``distance_margin_m``) is flagged and doubted whatever its confidence, and a retry inside the range wins
+    over it even at a higher loss."""
+    near, far = decoder.cfg.distance_range_m
+    assert distance_rejection(np.array([0.0, 0.0, far + 0.019]), (near, far), 0.02) == ""
+    assert distance_rejection(np.array([0.3, 0.0, 0.4]), (near, far), 0.02) == ""  # |t| (0.5 m), not z
+    assert distance_rejection(np.array([0.0, 0.0, near - 0.021]), (near, far), 0.02).startswith("distance 0.339 m outside")
+    assert "outside" in distance_rejection(np.array([0.0, 0.3, 0.55]), (near, far), 0.02)  # |t| 0.627 m
+    p, T = scene
+    cfg = dict(track_levels=(3,), track_iters=3, codebook_size=0)
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(**cfg))
+    far_T = make_transform(T[:3, :3], [0.015, -0.01, far + 0.06])
+    res = est.estimate(LabelRenderer(p).render_labels(far_T, native_camera), native_camera, init=far_T)
+    assert res.failed and not res.in_range and res.reason.startswith("distance") and res.confidence > 0.7, res.reason
+    assert est._doubtful(res)
+    inside = est.estimate(LabelRenderer(p).render_labels(T, native_camera), native_camera, init=T)
+    assert not inside.failed and inside.in_range and not est._doubtful(inside)
+    worse_inside = EstimateResult(T, loss=2 * res.loss, iou=0.9, face_iou=0.9, confidence=0.9, failed=False)
+    assert est._better(res, worse_inside) is worse_inside and est._better(worse_inside, res) is worse_inside
+    off = CoarseToFineEstimator(decoder, EstimatorConfig(**cfg, distance_margin_m=float("inf")))
+    assert off.estimate(LabelRenderer(p).render_labels(far_T, native_camera), native_camera, init=far_T).in_range
 
 
 def test_converges_from_a_nearby_pose(decoder, scene, native_camera):

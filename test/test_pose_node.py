@@ -139,6 +139,17 @@ def test_on_demand_service_and_bad_input(ros, tmp_path):
         res = future.result()
         assert not res.success and "silhouette IoU" in res.message and "< 0.999" in res.message, res.message
         assert len(client.poses) == 1
+        # A product farther than the decoder was trained for (0.36-0.58 m) is fitted there, but not published.
+        done = params.set_parameters([Parameter("min_silhouette_iou", value=0.8)])
+        assert spin_until(node, done.done, 30, proc) and all(r.successful for r in done.result().results)
+        far = LabelRenderer(p).render_labels(make_transform(T[:3, :3], [0.0, 0.01, 0.68]), CAM)
+        future = cli.call_async(Trigger.Request())
+        spin_until(node, lambda: False, 0.5)
+        client.send(far, 204.0)
+        assert spin_until(node, future.done, 90, proc), stop_node(proc)
+        res = future.result()
+        assert not res.success and "outside the decoder's 0.36-0.58 m" in res.message, res.message
+        assert len(client.poses) == 1
         assert proc.poll() is None
     finally:
         node.destroy_client(cli)

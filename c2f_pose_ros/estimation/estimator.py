@@ -86,6 +86,24 @@ def silhouette_rejection(iou: float, minimum: float) -> str:
     return f"silhouette IoU {iou:.2f} < {minimum}: no view of the product casts the mask's outline (occluded or mis-segmented)"
 
 
+# A result farther than this outside the decoder's distance_range_m is flagged (EstimatorConfig.distance_margin_m)
+# and not published. G is trained on distances in that range only; beyond it its image is extrapolated, and a fit
+# there has bought its match with a wrong depth. Session 31 (docs/eval/segmenter/s31/README.md): over the seed-7
+# rice-ball masks of session 30's fine-tuned segmenter such a fit, 245 mm too far and turned 161 deg at confidence
+# 0.87, passed every other gate.
+DISTANCE_MARGIN_M = 0.02
+
+
+def distance_rejection(t_m: np.ndarray, range_m: tuple[float, float], margin_m: float) -> str:
+    """Why a result at translation ``t_m`` (3,) metres is not trusted ("" when its distance ``|t|`` lies within
+    ``range_m`` (near, far), the decoder's, widened by ``margin_m`` on both sides)."""
+    d, (near, far) = float(np.linalg.norm(t_m)), range_m
+    if near - margin_m <= d <= far + margin_m:
+        return ""
+    return (f"distance {d:.3f} m outside the decoder's {near:.2f}-{far:.2f} m (+-{margin_m:.2f}): "
+            "G never saw the product there, so the fit traded depth for a match")
+
+
 # The paper's Table I (update rates) and Table II (thresholds), per level 20/40/80/160/320.
 PAPER_ETA_Q = ((0.01, 0.01), (0.01, 0.01), (0.03, 0.005), (0.03, 0.005), (0.03, 0.005))  # (loss >= 0.2, < 0.2)
 PAPER_ETA_T = ((1e-4, 1e-4), (1e-4, 1e-4), (5e-4, 1e-4), (5e-4, 1e-4), (5e-4, 1e-4))
@@ -152,6 +170,9 @@ class EstimatorConfig:
             is lower are flagged as failures too: no view of the product casts that outline, so the mask is
             occluded or mis-segmented, and a fit that matches its faces (the confidence) has bought that
             with a wrong depth (see :data:`SILHOUETTE_MIN`).
+        distance_margin_m: results whose distance from the camera lies more than this outside the decoder's
+            ``distance_range_m`` are flagged as failures, and doubted (searched again) and ranked below any
+            result inside it (see :data:`DISTANCE_MARGIN_M`; ``inf`` turns the check off).
         retry_face_iou: a full estimate is also doubted, and retried as a flagged one is, when its
             mean IoU over every face class (``face_iou``, slivers included) is below this: a pose
             15-20 deg off can keep the big faces' IoU, the confidence, at 0.76-0.79 while only the
@@ -410,6 +431,7 @@ class EstimatorConfig:
     min_mask_px: int = 150
     confidence_min: float = 0.6
     silhouette_min: float = SILHOUETTE_MIN
+    distance_margin_m: float = DISTANCE_MARGIN_M
     retry_face_iou: float = 0.6
     retries: int = 1
     flip_retry: bool = True
@@ -515,13 +537,16 @@ class EstimateResult:
         face_iou: mean face-class IoU at that level.
         confidence: in [0, 1]; low means "do not trust": the mean face-class IoU over the faces that
             are more than slivers (:func:`pose_confidence`).
-        failed: True when no reliable pose came out (no pose, or confidence < ``confidence_min``).
+        failed: True when no reliable pose came out (no pose, confidence < ``confidence_min``, a distance outside
+            the decoder's (``distance_margin_m``) or silhouette IoU < ``silhouette_min``; ``reason`` names the first of:
+            the distance, the confidence, the silhouette).
         reason: why it failed ("" if not).
         has_pose: False when no pose was computed at all (e.g. an empty mask); ``T_cam_obj`` is then
             the identity and must not be used.
         runner_up: (4, 4) a distinct hypothesis with a close loss (the face-flip ambiguity), or None.
         runner_up_loss: its loss.
         ambiguous: the labels cannot tell ``T_cam_obj`` from ``runner_up``, its turn (``ambiguity_px_frac``).
+        in_range: ``T_cam_obj``'s distance lies within the decoder's range (``distance_margin_m``).
         iterations: iterations per level run.
         time_s: wall time.
         loss_history: [(level_px, iteration, loss of the best hypothesis)].
@@ -539,6 +564,7 @@ class EstimateResult:
     runner_up: np.ndarray | None = None
     runner_up_loss: float | None = None
     ambiguous: bool = False
+    in_range: bool = True
     iterations: dict = field(default_factory=dict)
     time_s: float = 0.0
     loss_history: list = field(default_factory=list)
@@ -1061,15 +1087,16 @@ class CoarseToFineEstimator:
                           "of the pixels (a view the labels cannot tell from its turn)")
 
     def _doubtful(self, res: EstimateResult, scale: float = 1.0) -> bool:
-        """Worth searching again: flagged, or a face class (slivers too) matches badly (``retry_face_iou``); with
-        ``scale``, against ``confidence_min`` and ``retry_face_iou`` times it."""
-        return not res.has_pose or res.confidence < self.cfg.confidence_min * scale or res.face_iou < self.cfg.retry_face_iou * scale
+        """Worth searching again: flagged, outside the decoder's distances, or a face class (slivers too) matches badly
+        (``retry_face_iou``); with ``scale``, against ``confidence_min`` and ``retry_face_iou`` times it."""
+        return not res.has_pose or not res.in_range or res.confidence < self.cfg.confidence_min * scale or res.face_iou < self.cfg.retry_face_iou * scale
 
     @staticmethod
     def _better(res: EstimateResult, again: EstimateResult) -> EstimateResult:
-        """The lower-loss of two attempts, with the iterations of both."""
+        """The lower-loss of two attempts (one inside the decoder's distances before one outside), with the
+        iterations of both."""
         iters = {k: again.iterations.get(k, 0) + res.iterations.get(k, 0) for k in {**res.iterations, **again.iterations}}
-        out = again if again.loss < res.loss else res
+        out = again if (not again.in_range, again.loss) < (not res.in_range, res.loss) else res
         out.iterations = iters
         return out
 
@@ -1553,8 +1580,9 @@ class CoarseToFineEstimator:
             if np.degrees(geodesic_angle(T[:3, :3], Ti[:3, :3])) > 30.0 and float(loss[i]) <= self.cfg.runner_up_ratio * float(loss[b]):
                 runner, runner_loss = Ti, float(loss[i])
                 break
-        reason = (f"confidence {confidence:.2f} < {self.cfg.confidence_min}" if confidence < self.cfg.confidence_min
-                  else silhouette_rejection(sil, self.cfg.silhouette_min))
+        far_off = distance_rejection(T[:3, 3], self.dcfg.distance_range_m, self.cfg.distance_margin_m)
+        reason = far_off or (f"confidence {confidence:.2f} < {self.cfg.confidence_min}" if confidence < self.cfg.confidence_min
+                             else silhouette_rejection(sil, self.cfg.silhouette_min))
         return EstimateResult(
             T_cam_obj=T,
             loss=float(loss[b]),
@@ -1565,6 +1593,7 @@ class CoarseToFineEstimator:
             reason=reason,
             runner_up=runner,
             runner_up_loss=runner_loss,
+            in_range=not far_off,
             iterations=done_iters,
             loss_history=history,
             pose_history=poses,

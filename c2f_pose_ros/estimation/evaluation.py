@@ -152,7 +152,8 @@ def evaluate(estimator, product: Product, frames: list[TestFrame], camera: Pinho
         s = score_pose(res.T_cam_obj, f.T_cam_obj, pts, camera, S)
         row = {"frame": f.index, "resting": f.resting, **asdict(s), "iterations": int(sum(res.iterations.values())),
                "time_s": res.time_s, "confidence": res.confidence, "failed": res.failed, "loss": res.loss,
-               "iou": res.iou, "face_iou": res.face_iou, "reason": res.reason}
+               "iou": res.iou, "face_iou": res.face_iou, "distance_m": float(np.linalg.norm(res.T_cam_obj[:3, 3])),
+               "true_distance_m": float(np.linalg.norm(f.T_cam_obj[:3, 3])), "reason": res.reason}
         if keep_histories:
             row["_result"] = res
         rows.append(row)

@@ -31,7 +31,7 @@ from std_srvs.srv import Trigger
 from visualization_msgs.msg import Marker
 
 from c2f_pose_ros.core.geometry import matrix_to_quat
-from c2f_pose_ros.estimation.estimator import SILHOUETTE_MIN, CoarseToFineEstimator, EstimateResult, EstimatorConfig, silhouette_rejection
+from c2f_pose_ros.estimation.estimator import SILHOUETTE_MIN, CoarseToFineEstimator, EstimateResult, EstimatorConfig, distance_rejection, silhouette_rejection
 from c2f_pose_ros.models.decoder_training import GENERATORS, load_generator
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import camera_from_info, mask_from_image, pose_stamped, product_marker, stamp_seconds
@@ -111,6 +111,9 @@ ESTIMATOR_SPECS = {
     "ambiguity_px_frac": ParamSpec("A full estimate whose 180 deg turn about an object axis (not a product symmetry) has the same "
                                    "labels at 160 px on all but this share of the pixels is flagged ambiguous (0: no check).", (0.0, 1.0), read_only=True),
     "reject_ambiguous": ParamSpec("An ambiguous estimate (a view the labels cannot tell from its 180 deg turn) is not published.", read_only=True),
+    "distance_margin_m": ParamSpec("Estimates whose distance from the camera lies more than this outside the decoder's trained range "
+                                   "(0.36-0.58 m for the shipped weights) are searched again and not published: the decoder never saw "
+                                   "the product there (10: off).", (0.0, 10.0), read_only=True),
     "min_mask_px": ParamSpec("Fewer mask pixels in the 320 px view: no estimate.", (1, 100000), read_only=True),
     "track_iters": ParamSpec("Iterations of a tracking update.", (1, 200), read_only=True),
     "track_max_span_px": ParamSpec("A tracking update runs at 160 px, or at the finest coarser level where the product spans at most "
@@ -266,12 +269,15 @@ class PoseNode(Node):
         return res
 
     def _rejection(self, res: EstimateResult) -> str:
-        """Why ``res`` is not published as a pose ("" when it is): no pose, the node's own ``min_confidence`` and
-        ``min_silhouette_iou`` gates (the estimator's failure flag uses its own thresholds), or a view the labels cannot tell from its turn."""
+        """Why ``res`` is not published as a pose ("" when it is): no pose, a distance outside the decoder's
+        (``estimator.distance_margin_m``), the node's own ``min_confidence`` and ``min_silhouette_iou`` gates (the
+        estimator's failure flag uses its own thresholds), or a view the labels cannot tell from its turn."""
         if not res.has_pose:
             return res.reason
         if not np.all(np.isfinite(res.T_cam_obj)):
             return "the pose is not finite"
+        if reason := distance_rejection(res.T_cam_obj[:3, 3], self.estimator.dcfg.distance_range_m, self.estimator.cfg.distance_margin_m):
+            return reason
         if res.confidence < self.cfg.min_confidence:
             return f"confidence {res.confidence:.2f} < {self.cfg.min_confidence}"
         if reason := silhouette_rejection(res.iou, self.cfg.min_silhouette_iou):
