@@ -31,7 +31,14 @@ from std_srvs.srv import Trigger
 from visualization_msgs.msg import Marker
 
 from c2f_pose_ros.core.geometry import matrix_to_quat
-from c2f_pose_ros.estimation.estimator import SILHOUETTE_MIN, CoarseToFineEstimator, EstimateResult, EstimatorConfig, distance_rejection, silhouette_rejection
+from c2f_pose_ros.estimation.estimator import (
+    SILHOUETTE_MIN,
+    CoarseToFineEstimator,
+    EstimateResult,
+    EstimatorConfig,
+    distance_rejection,
+    silhouette_rejection,
+)
 from c2f_pose_ros.models.decoder_training import GENERATORS, load_generator
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import camera_from_info, mask_from_image, pose_stamped, product_marker, stamp_seconds
