@@ -185,7 +185,8 @@ def main(argv=None) -> int:
                 print(lines[-1], flush=True)
     lines += ["", "Errors: mean (std) per axis, degrees and millimetres, symmetric products scored with their symmetries.",
               "fail >30°: every estimate more than 30° off; published >30°: those the estimator did not flag failed (what a pose "
-              "node publishes); rejected: the share flagged failed (low confidence, or a view its labels cannot tell from a 180° turn).",
+              "node publishes); rejected: the share flagged failed (low confidence, a silhouette no view casts, a distance outside "
+              "the decoder's, or a view its labels cannot tell from a 180° turn).",
               f"Poses: {args.frames} per product in the picking area, half resting on a stable face, half free.",
               "ICP (Open3D point-to-plane, 20 starts) is given what our method is given plus a **depth** image, which our method does "
               "not use: rendered depth with D435-like noise (1.6 mm at 0.45 m), edge dropout and film holes (estimation/icp.py)."]
