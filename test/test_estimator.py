@@ -54,11 +54,12 @@ def test_a_fit_outside_the_decoders_distances_is_flagged_and_ranked_last(decoder
     """The distance gate: G is trained on 0.36-0.58 m only, so a result beyond that range (widened by
     ``distance_margin_m``) is flagged and doubted whatever its confidence, and a retry inside the range wins
     over it even at a higher loss."""
-    near, far = decoder.cfg.distance_range_m
+    near, far = decoder.trained_distances_m
     assert distance_rejection(np.array([0.0, 0.0, far + 0.019]), (near, far), 0.02) == ""
     assert distance_rejection(np.array([0.3, 0.0, 0.4]), (near, far), 0.02) == ""  # |t| (0.5 m), not z
     assert distance_rejection(np.array([0.0, 0.0, near - 0.021]), (near, far), 0.02).startswith("distance 0.339 m outside")
     assert "outside" in distance_rejection(np.array([0.0, 0.3, 0.55]), (near, far), 0.02)  # |t| 0.627 m
+    assert distance_rejection(np.array([0.0, 0.0, 2.0]), None, 0.02) == ""  # the exact generator's: any distance
     p, T = scene
     cfg = dict(track_levels=(3,), track_iters=3, codebook_size=0)
     est = CoarseToFineEstimator(decoder, EstimatorConfig(**cfg))

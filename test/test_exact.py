@@ -142,7 +142,9 @@ def test_load_generator_chooses_learned_or_exact(tmp_path):
     from c2f_pose_ros.products.model import load_product_folder
 
     assert load_generator("sandwich").cfg.architecture == "crop"  # shipped weights
+    assert load_generator("sandwich").trained_distances_m == (0.36, 0.58)  # what the estimator's distance gate keeps to
     assert load_generator("sandwich", "exact").cfg.architecture == "exact"
+    assert load_generator("sandwich", "exact").trained_distances_m is None  # renders any distance: no gate
     assert load_generator("sandwich", "auto", weights_dir=tmp_path).cfg.architecture == "exact"  # no weights there
     with pytest.raises(FileNotFoundError, match="generator 'exact'"):
         load_generator("sandwich", "learned", weights_dir=tmp_path)

@@ -88,20 +88,23 @@ def silhouette_rejection(iou: float, minimum: float) -> str:
 
 # A result farther than this outside the decoder's distance_range_m is flagged (EstimatorConfig.distance_margin_m)
 # and not published. G is trained on distances in that range only; beyond it its image is extrapolated, and a fit
-# there has bought its match with a wrong depth. Session 31 (docs/eval/segmenter/s31/README.md): over the seed-7
-# rice-ball masks of session 30's fine-tuned segmenter such a fit, 245 mm too far and turned 161 deg at confidence
-# 0.87, passed every other gate.
+# there has most likely bought its match with a wrong depth (the exact generator renders any distance: no check).
+# Session 31 (docs/eval/segmenter/s31/README.md): over the seed-7 rice-ball masks of session 30's fine-tuned
+# segmenter such a fit, 245 mm too near and turned 161 deg at confidence 0.87, passed every other gate.
 DISTANCE_MARGIN_M = 0.02
 
 
-def distance_rejection(t_m: np.ndarray, range_m: tuple[float, float], margin_m: float) -> str:
+def distance_rejection(t_m: np.ndarray, range_m: tuple[float, float] | None, margin_m: float) -> str:
     """Why a result at translation ``t_m`` (3,) metres is not trusted ("" when its distance ``|t|`` lies within
-    ``range_m`` (near, far), the decoder's, widened by ``margin_m`` on both sides)."""
+    ``range_m`` (near, far), the decoder's :attr:`~c2f_pose_ros.models.decoder.PoseDecoder.trained_distances_m`,
+    widened by ``margin_m`` on both sides; always "" for ``range_m`` None, the exact generator)."""
+    if range_m is None:
+        return ""
     d, (near, far) = float(np.linalg.norm(t_m)), range_m
     if near - margin_m <= d <= far + margin_m:
         return ""
     return (f"distance {d:.3f} m outside the decoder's {near:.2f}-{far:.2f} m (+-{margin_m:.2f}): "
-            "G never saw the product there, so the fit traded depth for a match")
+            "G is not trained there, and a fit there has most likely traded depth for a match")
 
 
 # The paper's Table I (update rates) and Table II (thresholds), per level 20/40/80/160/320.
@@ -1580,7 +1583,7 @@ class CoarseToFineEstimator:
             if np.degrees(geodesic_angle(T[:3, :3], Ti[:3, :3])) > 30.0 and float(loss[i]) <= self.cfg.runner_up_ratio * float(loss[b]):
                 runner, runner_loss = Ti, float(loss[i])
                 break
-        far_off = distance_rejection(T[:3, 3], self.dcfg.distance_range_m, self.cfg.distance_margin_m)
+        far_off = distance_rejection(T[:3, 3], self.G.trained_distances_m, self.cfg.distance_margin_m)
         reason = far_off or (f"confidence {confidence:.2f} < {self.cfg.confidence_min}" if confidence < self.cfg.confidence_min
                              else silhouette_rejection(sil, self.cfg.silhouette_min))
         return EstimateResult(

@@ -505,6 +505,12 @@ class PoseDecoder(nn.Module):
         return self._place(self.crop_probs(logits), t, level, window, turn)
 
     @property
+    def trained_distances_m(self) -> tuple[float, float] | None:
+        """(near, far) distances from the camera, metres, the network was trained for (``cfg.distance_range_m``;
+        beyond them its images are extrapolated), or None for the exact generator, which renders any distance."""
+        return None if self.cfg.architecture == "exact" else tuple(self.cfg.distance_range_m)
+
+    @property
     def linear_in_probs(self) -> bool:
         """Whether its linearisations (:class:`CropLinearization`) are linear in the crops' probabilities rather than
         in their logits: the exact generator's, whose ray-cast crops are area coverages (an edge moving within a

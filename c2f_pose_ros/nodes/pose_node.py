@@ -283,7 +283,7 @@ class PoseNode(Node):
             return res.reason
         if not np.all(np.isfinite(res.T_cam_obj)):
             return "the pose is not finite"
-        if reason := distance_rejection(res.T_cam_obj[:3, 3], self.estimator.dcfg.distance_range_m, self.estimator.cfg.distance_margin_m):
+        if reason := distance_rejection(res.T_cam_obj[:3, 3], self.estimator.G.trained_distances_m, self.estimator.cfg.distance_margin_m):
             return reason
         if res.confidence < self.cfg.min_confidence:
             return f"confidence {res.confidence:.2f} < {self.cfg.min_confidence}"
