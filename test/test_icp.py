@@ -65,3 +65,7 @@ def test_icp_bad_inputs():
     assert [(f.mask == g.mask).all() for f, g in zip(frames, make_test_set(p, CAM, n=2))] == [True, True]  # depth leaves masks alone
     rows = evaluate(icp, p, frames, CAM)
     assert len(rows) == 2 and all(r["time_s"] > 0 for r in rows)
+    for r, f in zip(rows, frames):  # each row carries the estimate's distance and the truth's
+        assert r["true_distance_m"] == pytest.approx(np.linalg.norm(f.T_cam_obj[:3, 3])) and 0.38 <= r["true_distance_m"] < 0.58
+        shift_m = np.linalg.norm([r["tx_mm"], r["ty_mm"], r["tz_mm"]]) / 1000  # |(|t| - |t_true|)| <= |t - t_true|
+        assert r["distance_m"] > 0 and abs(r["distance_m"] - r["true_distance_m"]) <= shift_m + 1e-9
