@@ -120,7 +120,7 @@ ESTIMATOR_SPECS = {
     "reject_ambiguous": ParamSpec("An ambiguous estimate (a view the labels cannot tell from its 180 deg turn) is not published.", read_only=True),
     "distance_margin_m": ParamSpec("Estimates whose distance from the camera lies more than this outside the decoder's trained range "
                                    "(0.36-0.58 m for the shipped weights) are searched again and not published: the decoder never saw "
-                                   "the product there (10: off).", (0.0, 10.0), read_only=True),
+                                   "the product there (10: off; the exact generator is not checked).", (0.0, 10.0), read_only=True),
     "min_mask_px": ParamSpec("Fewer mask pixels in the 320 px view: no estimate.", (1, 100000), read_only=True),
     "track_iters": ParamSpec("Iterations of a tracking update.", (1, 200), read_only=True),
     "track_max_span_px": ParamSpec("A tracking update runs at 160 px, or at the finest coarser level where the product spans at most "
