@@ -12,7 +12,6 @@ from c2f_pose_ros.models.decoder_training import load_decoder
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.rendering.raycast import LabelRenderer
 
-
 cam = PinholeCamera.realsense_d435_color()
 dec = load_decoder(WEIGHTS_DIR / "sandwich_crop.pt")
 p = load_product("sandwich")
