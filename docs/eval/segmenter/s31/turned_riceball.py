@@ -29,5 +29,5 @@ for f in frames:
     t320 = est.prepare_target(f.mask, cam)
     T = f.T_cam_obj
     fromtruth = est._estimate_ours(est._targets(t320), t320, starts=(matrix_to_quat(T[:3, :3])[None], T[:3, 3][None]))
-    print(f.index, "estimate: rot err %.1f loss %.4f conf %.2f" % (rotation_error_deg(res.T_cam_obj, T), res.loss, res.confidence),
-          "| from the truth: rot err %.1f loss %.4f conf %.2f" % (rotation_error_deg(fromtruth.T_cam_obj, T), fromtruth.loss, fromtruth.confidence))
+    print(f"{f.index} estimate: rot err {rotation_error_deg(res.T_cam_obj, T):.1f} loss {res.loss:.4f} conf {res.confidence:.2f} | from the truth: "
+          f"rot err {rotation_error_deg(fromtruth.T_cam_obj, T):.1f} loss {fromtruth.loss:.4f} conf {fromtruth.confidence:.2f}")
