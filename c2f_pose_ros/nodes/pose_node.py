@@ -36,7 +36,6 @@ from c2f_pose_ros.estimation.estimator import (
     CoarseToFineEstimator,
     EstimateResult,
     EstimatorConfig,
-    distance_rejection,
     silhouette_rejection,
 )
 from c2f_pose_ros.models.decoder_training import GENERATORS, load_generator
@@ -283,8 +282,8 @@ class PoseNode(Node):
             return res.reason
         if not np.all(np.isfinite(res.T_cam_obj)):
             return "the pose is not finite"
-        if reason := distance_rejection(res.T_cam_obj[:3, 3], self.estimator.G.trained_distances_m, self.estimator.cfg.distance_margin_m):
-            return reason
+        if not res.in_range:  # the estimator's verdict (its reason names the distance first)
+            return res.reason
         if res.confidence < self.cfg.min_confidence:
             return f"confidence {res.confidence:.2f} < {self.cfg.min_confidence}"
         if reason := silhouette_rejection(res.iou, self.cfg.min_silhouette_iou):
