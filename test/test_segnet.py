@@ -1,5 +1,7 @@
 """SegNet shapes and the camera input handling (crop/resize exact on the intrinsics)."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 import torch
@@ -245,9 +247,9 @@ def test_product_box_takes_the_largest_region():
 class _BrightIsProduct(Segmenter):
     """A segmenter whose 'network' labels bright pixels class 1 (tests the two-pass geometry)."""
 
-    def __init__(self, size: int, roi_passes: int = 1) -> None:
+    def __init__(self, size: int, roi_passes: int = 1, **kwargs) -> None:
         super().__init__(SegNet(SegNetConfig(product="x", num_classes=2, input_px=size, architecture="segnet", channels=(4, 8))),
-                         roi_passes=roi_passes)
+                         roi_passes=roi_passes, **kwargs)
         self.inputs = []
 
     def input_probs(self, rgb_square):
@@ -269,15 +271,40 @@ def test_two_passes_land_the_labels_on_the_product():
     assert iou > 0.9
     first = seg.segment(img, refine=False)
     assert np.logical_and(first == 1, gt).sum() / np.logical_or(first == 1, gt).sum() < iou
-    # Nothing found in the first pass: no second pass, all background.
+    # Nothing found in the first pass (the centred view, then the two ends of the image): no second pass, all background.
     seg.inputs.clear()
-    assert seg.segment(np.zeros((480, 640, 3), np.uint8)).max() == 0 and len(seg.inputs) == 1
+    assert seg.segment(np.zeros((480, 640, 3), np.uint8)).max() == 0 and len(seg.inputs) == 3
     # Up to three passes around the product: one around the first pass's coarse box, one around that
     # pass's tighter box, which the next would not move, so it stops there.
     more = _BrightIsProduct(64, roi_passes=3)
     again = more.segment(img)
     assert len(more.inputs) == 3
     assert np.logical_and(again == 1, gt).sum() / np.logical_or(again == 1, gt).sum() >= iou - 0.01
+
+
+def test_the_first_pass_looks_beside_the_centred_view_only_when_it_finds_nothing_there():
+    img = np.zeros((480, 640, 3), np.uint8)
+    img[200:260, 10:70] = 255  # a 60 x 60 px product left of the centred square (x 80..559)
+    img[100:116, 300:316] = 255  # and a 16 x 16 px speck inside it (~2 of the first pass's pixels)
+    gt = np.zeros((480, 640), bool)
+    gt[200:260, 10:70] = True
+    seg = _BrightIsProduct(64)
+    labels = seg.segment(img)
+    assert len(seg.inputs) == 4  # the centred view, the two ends, the second pass
+    assert np.logical_and(labels == 1, gt).sum() / np.logical_or(labels == 1, gt).sum() > 0.9
+    blind = _BrightIsProduct(64, first_pass_min_area=0.0)
+    assert not (blind.segment(img) * gt).any() and len(blind.inputs) == 2  # the speck's box, nothing of the product
+    # A product in the centred view: no look beside it.
+    centred = np.zeros_like(img)
+    centred[200:260, 300:360] = 255
+    seg.inputs.clear()
+    seg.segment(centred)
+    assert len(seg.inputs) == 2
+    # The squares at the ends of the long side, landscape and portrait.
+    assert SegmenterInput.ends(640, 480, 96) == (SegmenterInput(0, 0, 480, 96), SegmenterInput(160, 0, 480, 96))
+    assert SegmenterInput.ends(720, 1280, 96) == (SegmenterInput(0, 0, 720, 96), SegmenterInput(0, 560, 720, 96))
+    with pytest.raises(ValueError, match="first_pass_min_area"):
+        _BrightIsProduct(64, first_pass_min_area=2.0)
 
 
 def test_training_views_match_their_labels_and_black_out_the_outside():
@@ -338,3 +365,57 @@ def test_train_cli_refuses_a_probability_outside_0_1(tmp_path, capsys, flag):
         train_segmenter.main(["--product", "sandwich", "--out", str(tmp_path / "s"), flag, "1.5"])
     assert f"{flag} must be in [0, 1], got 1.5" in capsys.readouterr().err
     assert not (tmp_path / "s.pt").exists()
+
+
+def test_weight_average_is_the_exponential_moving_average():
+    from c2f_pose_ros.models.training import WeightAverage
+
+    net = torch.nn.Sequential(torch.nn.Conv2d(3, 4, 1), torch.nn.BatchNorm2d(4))
+    avg = WeightAverage(net, 0.75)
+    w0 = net[0].weight.detach().clone()
+    with torch.no_grad():
+        net[0].weight.add_(1.0)
+    net[1].num_batches_tracked += 5
+    avg.update(net)
+    assert torch.allclose(avg.state["0.weight"], w0 + 0.25)  # 0.75 * w0 + 0.25 * (w0 + 1)
+    assert int(avg.state["1.num_batches_tracked"]) == 5  # integer buffers are copied
+    copy = avg.module(net)
+    assert torch.allclose(copy[0].weight, w0 + 0.25) and torch.allclose(net[0].weight, w0 + 1) and not copy.training
+    with pytest.raises(ValueError, match="decay must be in"):
+        WeightAverage(net, 1.0)
+
+
+def test_a_run_ships_the_averaged_weights_and_resumes_from_the_trained_ones(tmp_path):
+    from c2f_pose_ros.models.checkpoint import load_checkpoint
+    from c2f_pose_ros.models.segnet_training import SegTrainConfig, load_segmenter, train_segmenter
+
+    cfg = SegNetConfig(product="riceball", num_classes=6, input_px=32, architecture="segnet", channels=(4, 8))
+    train = SegTrainConfig(batch=2, pool_size=4, eval_frames=1, ema_decay=0.9, checkpoint_every_s=100.0, eval_every_s=100.0)
+    ck = train_segmenter("riceball", tmp_path / "seg.pt", budget_s=1.5, train=train, net_cfg=cfg, log=lambda m: None, progress=False)
+    weights, config, extra = load_checkpoint(ck)
+    assert config["train"]["ema_decay"] == 0.9 and config["step"] > 2
+    assert not all(torch.equal(weights[k], extra["train_weights"][k]) for k in weights)  # the average is not the last step
+    assert "trained_weights_surface_iou" in config["history"][-1]["eval"]
+    net = load_segmenter(ck)
+    assert all(torch.equal(v, weights[k]) for k, v in net.state_dict().items())  # what loads (and ships) is the average
+    # A resume starts from the trained weights and the saved average (no step: both come back as they were) ...
+    same = load_checkpoint(train_segmenter("riceball", tmp_path / "same.pt", budget_s=0.0, resume=ck, train=train, log=lambda m: None,
+                                           progress=False))
+    assert all(torch.equal(same[0][k], weights[k]) and torch.equal(same[2]["train_weights"][k], extra["train_weights"][k]) for k in weights)
+    # ... and trains on, moving the average.
+    w2, c2, _ = load_checkpoint(train_segmenter("riceball", tmp_path / "seg2.pt", budget_s=1.0, resume=ck, train=train, log=lambda m: None,
+                                                progress=False))
+    assert c2["step"] > config["step"]
+    assert not all(torch.equal(w2[k], weights[k]) for k in w2 if w2[k].is_floating_point())
+    # Without an average the checkpoint holds the trained weights alone.
+    off = train_segmenter("riceball", tmp_path / "off.pt", budget_s=1.0, train=replace(train, ema_decay=0.0), net_cfg=cfg, log=lambda m: None,
+                          progress=False)
+    assert "train_weights" not in load_checkpoint(off)[2]
+
+
+def test_train_cli_refuses_an_average_decay_of_1(tmp_path, capsys):
+    from c2f_pose_ros.tools import train_segmenter
+
+    with pytest.raises(SystemExit):
+        train_segmenter.main(["--product", "sandwich", "--out", str(tmp_path / "s"), "--ema-decay", "1"])
+    assert "--ema-decay must be in [0, 1), got 1.0" in capsys.readouterr().err

@@ -23,8 +23,17 @@ from c2f_pose_ros.core.camera import PinholeCamera
 from c2f_pose_ros.core.metrics import class_ious
 from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
 from c2f_pose_ros.models.precision import use_bf16
-from c2f_pose_ros.models.segnet import LiteSegNet, Segmenter, SegmenterInput, SegNet, SegNetConfig, build_segnet, normalize
-from c2f_pose_ros.models.training import LoopConfig, RunState, resumed_config, run_budgeted
+from c2f_pose_ros.models.segnet import (
+    FIRST_PASS_MIN_AREA,
+    LiteSegNet,
+    Segmenter,
+    SegmenterInput,
+    SegNet,
+    SegNetConfig,
+    build_segnet,
+    normalize,
+)
+from c2f_pose_ros.models.training import LoopConfig, RunState, WeightAverage, resumed_config, run_budgeted
 from c2f_pose_ros.products import SHIPPED, Product, load_product
 from c2f_pose_ros.rendering.rgb import RGBConfig, RGBSynthesizer, SyntheticFrame
 
@@ -48,7 +57,12 @@ class SegTrainConfig:
     when the checkpoint predates it (session 24). ``face_shade_prob``: the chance the product's
     surfaces are shaded one by one (:attr:`~c2f_pose_ros.rendering.rgb.RGBConfig.face_shade_prob`;
     off unless asked: fine-tuning the sandwich and rice ball with it at 0.5 scored lower, session 25),
-    resumed the same way.
+    resumed the same way. ``ema_decay``: the checkpoint's weights (what is evaluated, exported and shipped) are
+    the exponential moving average of the trained ones (:class:`~c2f_pose_ros.models.training.WeightAverage`,
+    about the last ``1 / (1 - ema_decay)`` steps; the trained weights are kept beside them for a resume); 0: the
+    trained weights themselves, as every run before session 32. The held-out score of single checkpoints
+    swung by up to 0.05 between evaluations (session 31), while the mean of a lineage's checkpoints scored
+    above each of them (``docs/eval/segmenter/s32/soup.py``).
     """
 
     batch: int = 16
@@ -70,6 +84,7 @@ class SegTrainConfig:
     eval_every_s: float = 300.0
     checkpoint_every_s: float = 120.0
     eval_frames: int = 32
+    ema_decay: float = 0.9995
 
 
 def synthesizer(product: Product, config: RGBConfig) -> RGBSynthesizer:
@@ -166,14 +181,16 @@ def silhouette_iou(pred: np.ndarray, gt: np.ndarray) -> float:
 
 
 @torch.inference_mode()
-def evaluate_segmenter(net: SegNet | LiteSegNet, product: Product, rgb: np.ndarray, labels: np.ndarray, refine: bool = True) -> dict:
+def evaluate_segmenter(net: SegNet | LiteSegNet, product: Product, rgb: np.ndarray, labels: np.ndarray, refine: bool = True,
+                       first_pass_min_area: float = FIRST_PASS_MIN_AREA) -> dict:
     """Mean surface IoU, per-class IoU and silhouette IoU of ``net`` on camera frames ``(rgb, labels)``.
 
     Args:
         refine: both passes of :meth:`Segmenter.segment` (False: the first pass only).
+        first_pass_min_area: :class:`Segmenter`'s (when the first pass looks beside the centred view).
     """
     net.eval()
-    seg = Segmenter(net)
+    seg = Segmenter(net, first_pass_min_area=first_pass_min_area)
     pred = np.stack([seg.segment(x, refine=refine) for x in rgb])
     ious, unions = class_ious(pred, labels, product.num_classes)
     per_class = {product.class_names[c]: float(ious[c - 1]) if unions[c - 1] else None for c in range(1, product.num_classes)}
@@ -247,9 +264,11 @@ def train_segmenter(
     net = build_segnet(net_cfg, imagenet=resume is None)
     opt = torch.optim.AdamW(net.parameters(), lr=train.lr, weight_decay=train.weight_decay)
     if resume is not None:
-        net.load_state_dict(weights)
+        # A run with an average saved its trained weights beside the averaged ones (the checkpoint's model).
+        net.load_state_dict(extra.get("train_weights", weights))
         if "optimizer" in extra:
             opt.load_state_dict(extra["optimizer"])
+    average = WeightAverage(net, train.ema_decay, state=weights if resume is not None else None) if train.ema_decay > 0 else None
     bf16 = use_bf16(train.bf16 and net.bf16_pays)
     cam = default_camera()
     synth = synthesizer(product, RGBConfig.training(look_prob=train.look_prob, shapes_prob=train.shapes_prob, gamma_prob=train.gamma_prob,
@@ -276,15 +295,25 @@ def train_segmenter(
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
+        if average is not None:
+            average.update(net)
         return [loss.item()]
 
     def evaluate() -> tuple[dict, str]:
-        scores = evaluate_segmenter(net, product, held_rgb, held_lab)
-        return scores, f"held-out mean surface IoU {scores['mean_surface_iou']:.3f}"
+        if average is None:
+            scores = evaluate_segmenter(net, product, held_rgb, held_lab)
+            return scores, f"held-out mean surface IoU {scores['mean_surface_iou']:.3f}"
+        scores = evaluate_segmenter(average.module(net), product, held_rgb, held_lab)
+        scores["trained_weights_surface_iou"] = evaluate_segmenter(net, product, held_rgb, held_lab)["mean_surface_iou"]
+        return scores, (f"held-out mean surface IoU {scores['mean_surface_iou']:.3f} (averaged weights; "
+                        f"the trained ones {scores['trained_weights_surface_iou']:.3f})")
 
     def save() -> None:
         config = {"segnet": net_cfg.to_dict(), "train": vars(train), **state.to_config()}
-        save_checkpoint(out, net.state_dict(), config, extra={"optimizer": opt.state_dict()})
+        if average is None:
+            save_checkpoint(out, net.state_dict(), config, extra={"optimizer": opt.state_dict()})
+        else:
+            save_checkpoint(out, average.state, config, extra={"optimizer": opt.state_dict(), "train_weights": net.state_dict()})
 
     run_budgeted(
         step,

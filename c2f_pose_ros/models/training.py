@@ -8,12 +8,15 @@ resumed.
 
 from __future__ import annotations
 
+import copy
 import csv
 import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+
+import torch
 
 
 @dataclass(frozen=True)
@@ -54,7 +57,39 @@ class RunState:
         return {"step": self.step, "train_time_s": round(self.elapsed_s, 1), "commands": self.commands, "history": self.history}
 
 
-RESUMED_SETTINGS = ("eval_every_s", "checkpoint_every_s", "lr", "lr_final", "lr_schedule", "workers", "finest_batch", "grow_at")
+RESUMED_SETTINGS = ("eval_every_s", "checkpoint_every_s", "lr", "lr_final", "lr_schedule", "workers", "finest_batch", "grow_at", "ema_decay")
+
+
+class WeightAverage:
+    """An exponential moving average of a module's weights and buffers: the weights a run evaluates and ships.
+
+    After every optimiser step ``avg <- decay * avg + (1 - decay) * w`` for each floating-point entry of the
+    state dict (BatchNorm's running statistics too); integer buffers are copied. Over ``1 / (1 - decay)``
+    steps it averages the last weights of a noisy run, as a mean of checkpoints of one run does
+    (the segmenter, session 32: ``docs/eval/segmenter/s32/``).
+    """
+
+    def __init__(self, module: torch.nn.Module, decay: float, state: dict | None = None) -> None:
+        """``state``: a saved average to continue (default: start from the module's weights)."""
+        if not 0.0 < decay < 1.0:
+            raise ValueError(f"the average's decay must be in (0, 1), got {decay}")
+        self.decay = float(decay)
+        start = module.state_dict() if state is None else state
+        self.state = {k: v.detach().clone().float() if v.is_floating_point() else v.detach().clone() for k, v in start.items()}
+
+    @torch.no_grad()
+    def update(self, module: torch.nn.Module) -> None:
+        for k, v in module.state_dict().items():
+            if v.is_floating_point():
+                self.state[k].lerp_(v.detach().float(), 1.0 - self.decay)
+            else:
+                self.state[k].copy_(v)
+
+    def module(self, like: torch.nn.Module) -> torch.nn.Module:
+        """A copy of ``like`` (eval mode) holding the averaged weights."""
+        avg = copy.deepcopy(like)
+        avg.load_state_dict(self.state)
+        return avg.eval()
 
 
 def resumed_config(saved: dict, current):
