@@ -73,10 +73,9 @@ def test_masks_keep_the_header_and_size_and_bad_images_are_dropped(ros, weights_
             assert spin_until(node, done.done, 30, proc) and done.result().results[0].successful is ok
         got = params.get_parameters(["roi_passes"])
         assert spin_until(node, got.done, 30, proc) and got.result().values[0].integer_value == 3
-        # So are background_weight, within 0.1..20, and first_pass_min_area, within 0..1.
-        for name, value, ok in (("background_weight", 1.0, True), ("background_weight", 0.0, False), ("first_pass_min_area", 0.0, True),
-                                ("first_pass_min_area", 1.5, False)):
-            done = params.set_parameters([Parameter(name, value=value)])
+        # So is background_weight, within 0.1..20.
+        for value, ok in ((1.0, True), (0.0, False)):
+            done = params.set_parameters([Parameter("background_weight", value=value)])
             assert spin_until(node, done.done, 30, proc) and done.result().results[0].successful is ok
         pub.publish(_img("rgb8", sec=4))
         assert spin_until(node, lambda: len(masks) >= 4, 30, proc), stop_node(proc)

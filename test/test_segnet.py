@@ -247,9 +247,9 @@ def test_product_box_takes_the_largest_region():
 class _BrightIsProduct(Segmenter):
     """A segmenter whose 'network' labels bright pixels class 1 (tests the two-pass geometry)."""
 
-    def __init__(self, size: int, roi_passes: int = 1, **kwargs) -> None:
+    def __init__(self, size: int, roi_passes: int = 1) -> None:
         super().__init__(SegNet(SegNetConfig(product="x", num_classes=2, input_px=size, architecture="segnet", channels=(4, 8))),
-                         roi_passes=roi_passes, **kwargs)
+                         roi_passes=roi_passes)
         self.inputs = []
 
     def input_probs(self, rgb_square):
@@ -271,40 +271,15 @@ def test_two_passes_land_the_labels_on_the_product():
     assert iou > 0.9
     first = seg.segment(img, refine=False)
     assert np.logical_and(first == 1, gt).sum() / np.logical_or(first == 1, gt).sum() < iou
-    # Nothing found in the first pass (the centred view, then the two ends of the image): no second pass, all background.
+    # Nothing found in the first pass: no second pass, all background.
     seg.inputs.clear()
-    assert seg.segment(np.zeros((480, 640, 3), np.uint8)).max() == 0 and len(seg.inputs) == 3
+    assert seg.segment(np.zeros((480, 640, 3), np.uint8)).max() == 0 and len(seg.inputs) == 1
     # Up to three passes around the product: one around the first pass's coarse box, one around that
     # pass's tighter box, which the next would not move, so it stops there.
     more = _BrightIsProduct(64, roi_passes=3)
     again = more.segment(img)
     assert len(more.inputs) == 3
     assert np.logical_and(again == 1, gt).sum() / np.logical_or(again == 1, gt).sum() >= iou - 0.01
-
-
-def test_the_first_pass_looks_beside_the_centred_view_only_when_it_finds_nothing_there():
-    img = np.zeros((480, 640, 3), np.uint8)
-    img[200:260, 10:70] = 255  # a 60 x 60 px product left of the centred square (x 80..559)
-    img[100:116, 300:316] = 255  # and a 16 x 16 px speck inside it (~2 of the first pass's pixels)
-    gt = np.zeros((480, 640), bool)
-    gt[200:260, 10:70] = True
-    seg = _BrightIsProduct(64)
-    labels = seg.segment(img)
-    assert len(seg.inputs) == 4  # the centred view, the two ends, the second pass
-    assert np.logical_and(labels == 1, gt).sum() / np.logical_or(labels == 1, gt).sum() > 0.9
-    blind = _BrightIsProduct(64, first_pass_min_area=0.0)
-    assert not (blind.segment(img) * gt).any() and len(blind.inputs) == 2  # the speck's box, nothing of the product
-    # A product in the centred view: no look beside it.
-    centred = np.zeros_like(img)
-    centred[200:260, 300:360] = 255
-    seg.inputs.clear()
-    seg.segment(centred)
-    assert len(seg.inputs) == 2
-    # The squares at the ends of the long side, landscape and portrait.
-    assert SegmenterInput.ends(640, 480, 96) == (SegmenterInput(0, 0, 480, 96), SegmenterInput(160, 0, 480, 96))
-    assert SegmenterInput.ends(720, 1280, 96) == (SegmenterInput(0, 0, 720, 96), SegmenterInput(0, 560, 720, 96))
-    with pytest.raises(ValueError, match="first_pass_min_area"):
-        _BrightIsProduct(64, first_pass_min_area=2.0)
 
 
 def test_training_views_match_their_labels_and_black_out_the_outside():

@@ -289,15 +289,6 @@ class SegmenterInput:
         return cls((width - side) // 2, (height - side) // 2, side, size)
 
     @classmethod
-    def ends(cls, width: int, height: int, size: int) -> tuple[SegmenterInput, SegmenterInput]:
-        """The two squares at the ends of the long side of a ``width`` x ``height`` image (left and right, or top
-        and bottom): with :meth:`centred` they cover the whole image."""
-        side = min(width, height)
-        if width >= height:
-            return cls(0, 0, side, size), cls(width - side, 0, side, size)
-        return cls(0, 0, side, size), cls(0, height - side, side, size)
-
-    @classmethod
     def around_roi(cls, roi: tuple[int, int, int, int], size: int, margin: float = 0.15) -> SegmenterInput:
         """A square around a detector's ``roi = (x, y, w, h)`` (pixels), grown by ``margin`` per side."""
         x, y, w, h = roi
@@ -355,20 +346,14 @@ class SegmenterInput:
         return out
 
 
-def largest_region(mask: np.ndarray) -> tuple[tuple[int, int, int, int], int] | None:
-    """``((x, y, w, h) pixel box, area in pixels)`` of the largest connected region of a boolean (H, W) mask, or None."""
+def product_box(mask: np.ndarray) -> tuple[int, int, int, int] | None:
+    """``(x, y, w, h)`` pixel box of the largest connected region of a boolean (H, W) mask, or None."""
     n, _, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
     if n < 2:
         return None
     i = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
     x, y, w, h = (int(v) for v in stats[i, :4])
-    return (x, y, w, h), int(stats[i, cv2.CC_STAT_AREA])
-
-
-def product_box(mask: np.ndarray) -> tuple[int, int, int, int] | None:
-    """``(x, y, w, h)`` pixel box of the largest connected region of a boolean (H, W) mask, or None."""
-    region = largest_region(mask)
-    return None if region is None else region[0]
+    return x, y, w, h
 
 
 def box_iou(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> float:
@@ -404,17 +389,6 @@ ROI_CONVERGED_IOU = 0.9
 # (48 frames, seed 2024) surface IoU 0.673 / 0.677 / 0.826 / 0.741 -> 0.703 / 0.688 / 0.843 / 0.765.
 BACKGROUND_WEIGHT = 3.0
 
-# The centred square view leaves out the sides of a wide image (80 px either side of a 640 x 480 frame, 280 px of
-# a 1280 x 720 one), where the first pass cannot find a product. When the largest region the centred view finds
-# covers less than this share of it (nothing, or specks: 0.2% of a 480 px square is ~18 of the network's 96 x 96
-# pixels, where the smallest whole product at the decoders' 0.58 m covers ~200), the first pass also looks at the
-# two squares at the ends of the long side. Only then: the network takes the other shipped products in textures
-# it never saw for the product, and a first pass that always sees the whole image found them at the sides and
-# boxed them instead (session 25: 128 x 96 px, sandwich 0.673 -> 0.574, rice ball 0.677 -> 0.565; session 32: one
-# 128 px square with black bands, held-out surface IoU 0.72 / 0.73 / 0.85 / 0.79 -> 0.67 / 0.48 / 0.77 / 0.62,
-# ``docs/eval/segmenter/s32/whole_first_pass.py``).
-FIRST_PASS_MIN_AREA = 0.002
-
 
 class Segmenter:
     """Runs a trained :class:`SegNet` on camera images, in two passes.
@@ -428,12 +402,9 @@ class Segmenter:
     """
 
     def __init__(self, net: SegNet | LiteSegNet, bf16: bool = True, roi_passes: int = ROI_PASSES,
-                 background_weight: float = BACKGROUND_WEIGHT, first_pass_min_area: float = FIRST_PASS_MIN_AREA) -> None:
+                 background_weight: float = BACKGROUND_WEIGHT) -> None:
         """``background_weight``: p(background)'s weight against the surface classes' (:data:`BACKGROUND_WEIGHT`;
-        1: the network's softmax as it is). ``first_pass_min_area``: below this share of the centred view, its
-        largest region sends the first pass to the sides of the image too (:data:`FIRST_PASS_MIN_AREA`; 0: never)."""
-        if not 0.0 <= first_pass_min_area <= 1.0:
-            raise ValueError(f"first_pass_min_area must be in [0, 1], got {first_pass_min_area}")
+        1: the network's softmax as it is)."""
         if roi_passes < 1:
             raise ValueError(f"roi_passes must be at least 1, got {roi_passes}")
         if not background_weight > 0:
@@ -443,7 +414,6 @@ class Segmenter:
         self.bf16 = use_bf16(bf16 and net.bf16_pays)  # only where the CPU has bf16 instructions and it is faster
         self.roi_passes = int(roi_passes)
         self.background_weight = float(background_weight)
-        self.first_pass_min_area = float(first_pass_min_area)
 
     @torch.inference_mode()
     def input_probs(self, rgb_square: np.ndarray) -> np.ndarray:
@@ -483,7 +453,8 @@ class Segmenter:
         h, w = rgb.shape[:2]
         margin = self.cfg.roi_margin
         if roi is None:
-            labels = self.first_pass(rgb)
+            inp = SegmenterInput.centred(w, h, self.cfg.input_px)
+            labels = inp.uncrop_labels(self.segment_input(inp.crop(rgb)), w, h)
             if margin <= 0 or not refine:
                 return labels
             roi = product_box(labels > 0)
@@ -495,22 +466,6 @@ class Segmenter:
             if box is None or box_iou(box, roi) >= ROI_CONVERGED_IOU:
                 break
             roi = box
-        return labels
-
-    def first_pass(self, rgb: np.ndarray) -> np.ndarray:
-        """(H, W) labels of the first pass over a camera image (H, W, 3) uint8: the centred square view, and when
-        its largest region is below ``first_pass_min_area`` of it, the squares at the two ends of the long side
-        too (:data:`FIRST_PASS_MIN_AREA`; where squares overlap, the centred view's labels come first)."""
-        h, w = rgb.shape[:2]
-        S = self.cfg.input_px
-        centre = SegmenterInput.centred(w, h, S)
-        labels = centre.uncrop_labels(self.segment_input(centre.crop(rgb)), w, h)
-        region = largest_region(labels > 0)
-        if w == h or self.first_pass_min_area == 0 or (region is not None and region[1] >= self.first_pass_min_area * centre.side**2):
-            return labels
-        for inp in SegmenterInput.ends(w, h, S):
-            more = inp.uncrop_labels(self.segment_input(inp.crop(rgb)), w, h)
-            labels = np.where(labels > 0, labels, more)
         return labels
 
     def _around(self, rgb: np.ndarray, roi: tuple[int, int, int, int]) -> np.ndarray:

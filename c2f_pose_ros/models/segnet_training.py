@@ -23,16 +23,7 @@ from c2f_pose_ros.core.camera import PinholeCamera
 from c2f_pose_ros.core.metrics import class_ious
 from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
 from c2f_pose_ros.models.precision import use_bf16
-from c2f_pose_ros.models.segnet import (
-    FIRST_PASS_MIN_AREA,
-    LiteSegNet,
-    Segmenter,
-    SegmenterInput,
-    SegNet,
-    SegNetConfig,
-    build_segnet,
-    normalize,
-)
+from c2f_pose_ros.models.segnet import LiteSegNet, Segmenter, SegmenterInput, SegNet, SegNetConfig, build_segnet, normalize
 from c2f_pose_ros.models.training import LoopConfig, RunState, WeightAverage, resumed_config, run_budgeted
 from c2f_pose_ros.products import SHIPPED, Product, load_product
 from c2f_pose_ros.rendering.rgb import RGBConfig, RGBSynthesizer, SyntheticFrame
@@ -181,16 +172,14 @@ def silhouette_iou(pred: np.ndarray, gt: np.ndarray) -> float:
 
 
 @torch.inference_mode()
-def evaluate_segmenter(net: SegNet | LiteSegNet, product: Product, rgb: np.ndarray, labels: np.ndarray, refine: bool = True,
-                       first_pass_min_area: float = FIRST_PASS_MIN_AREA) -> dict:
+def evaluate_segmenter(net: SegNet | LiteSegNet, product: Product, rgb: np.ndarray, labels: np.ndarray, refine: bool = True) -> dict:
     """Mean surface IoU, per-class IoU and silhouette IoU of ``net`` on camera frames ``(rgb, labels)``.
 
     Args:
         refine: both passes of :meth:`Segmenter.segment` (False: the first pass only).
-        first_pass_min_area: :class:`Segmenter`'s (when the first pass looks beside the centred view).
     """
     net.eval()
-    seg = Segmenter(net, first_pass_min_area=first_pass_min_area)
+    seg = Segmenter(net)
     pred = np.stack([seg.segment(x, refine=refine) for x in rgb])
     ious, unions = class_ious(pred, labels, product.num_classes)
     per_class = {product.class_names[c]: float(ious[c - 1]) if unions[c - 1] else None for c in range(1, product.num_classes)}

@@ -4,8 +4,7 @@ Subscribes ``image`` (sensor_msgs/Image: rgb8, bgr8, rgba8 or bgra8; anything el
 with a throttled warning); publishes ``surface_mask`` (mono8 class ids at the image's size,
 0 = background, the same header) and ``surface_mask/color`` (rgb8 overlay for RViz/Foxglove).
 The network first sees the centred square crop of the image resized to its input size (the
-decoder's square view; the squares at the image's ends too when it finds nothing there, see
-``first_pass_min_area``), then squares around the product it found, up to ``roi_passes`` of
+decoder's square view), then squares around the product it found there, up to ``roi_passes`` of
 them (:class:`~c2f_pose_ros.models.segnet.Segmenter`); outside them the mask is background.
 Inference runs on a worker thread and always takes the newest frame.
 """
@@ -24,7 +23,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import Image
 
 from c2f_pose_ros.models.checkpoint import weights_path
-from c2f_pose_ros.models.segnet import BACKGROUND_WEIGHT, FIRST_PASS_MIN_AREA, ROI_PASSES, Segmenter
+from c2f_pose_ros.models.segnet import BACKGROUND_WEIGHT, ROI_PASSES, Segmenter
 from c2f_pose_ros.models.segnet_training import TARGET_IOU, load_segmenter, recorded_iou
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import image_from_array, image_to_rgb
@@ -44,7 +43,6 @@ class SegmentationNodeConfig:
     overlay_alpha: float = 0.5
     roi_passes: int = ROI_PASSES
     background_weight: float = BACKGROUND_WEIGHT
-    first_pass_min_area: float = FIRST_PASS_MIN_AREA
     torch_threads: int = 0
 
 
@@ -57,8 +55,6 @@ SPECS = {
     "roi_passes": ParamSpec("Passes around the product at most per frame, each around the last one's labels, until the box stays put (1: one pass around the first pass's box).", (1, 10)),
     "background_weight": ParamSpec("Weight of p(background) against the surface classes' before the argmax (1: the network's softmax; the "
                                    "shipped weights' training favoured the product, 3 undoes it).", (0.1, 20.0)),
-    "first_pass_min_area": ParamSpec("When the first pass's largest region in the centred square view covers less than this share of it, "
-                                     "the squares at the image's ends are searched too (0: only the centred view).", (0.0, 1.0)),
     "torch_threads": ParamSpec("CPU threads for inference (0: torch's default).", (0, 256), read_only=True),
 }
 
@@ -98,8 +94,7 @@ class SegmentationNode(Node):
                 f"segmenter weights {path.name} score held-out mean surface IoU {score if score is None else round(score, 3)} "
                 f"(target {TARGET_IOU}): expect wrong face labels, and pose_node to reject many frames (see README)")
         with self._lock:
-            self.product, self.segmenter = p, Segmenter(net, roi_passes=self.cfg.roi_passes, background_weight=self.cfg.background_weight,
-                                                                 first_pass_min_area=self.cfg.first_pass_min_area)
+            self.product, self.segmenter = p, Segmenter(net, roi_passes=self.cfg.roi_passes, background_weight=self.cfg.background_weight)
 
     def _on_params(self, params) -> SetParametersResult:
         for prm in params:
@@ -108,11 +103,10 @@ class SegmentationNode(Node):
                     self._load(prm.value)
                 except (KeyError, FileNotFoundError, ValueError) as exc:
                     return SetParametersResult(successful=False, reason=str(exc))
-        self.cfg = dataclasses.replace(self.cfg, **{p.name: p.value for p in params if p.name in ("product", "overlay_alpha", "roi_passes", "background_weight", "first_pass_min_area")})
+        self.cfg = dataclasses.replace(self.cfg, **{p.name: p.value for p in params if p.name in ("product", "overlay_alpha", "roi_passes", "background_weight")})
         with self._lock:
             self.segmenter.roi_passes = self.cfg.roi_passes
             self.segmenter.background_weight = self.cfg.background_weight
-            self.segmenter.first_pass_min_area = self.cfg.first_pass_min_area
         return SetParametersResult(successful=True)
 
     def _on_image(self, msg: Image) -> None:

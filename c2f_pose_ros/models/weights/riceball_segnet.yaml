@@ -6,14 +6,20 @@ segnet:
   channels: [96, 64, 48, 32, 16]
   convs_per_stage: 2
   roi_margin: 0.2
-train: {batch: 16, lr: 0.0003, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
+train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
   fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
-  seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0, eval_frames: 32}
-step: 10382
-train_time_s: 5682.0
+  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 900.0, checkpoint_every_s: 120.0,
+  eval_frames: 32, ema_decay: 0.9995}
+step: 37687
+train_time_s: 17040.5
 commands: [c2f_train_segmenter --product riceball --out runs/s20/riceball_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/riceball_lite.pt
-    --out runs/s21/riceball_r --budget-min 50 --lr 3e-4 --threads 1 --eval-every-s 600]
+    --out runs/s21/riceball_r --budget-min 50 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
+    --resume c2f_pose_ros/models/weights/riceball_segnet.pt --out runs/s30seg/riceball_ft --budget-min
+    40 --lr 2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s30seg/riceball_ft.pt
+    --out runs/s31seg/riceball_ft2 --budget-min 70 --lr 2e-4 --threads 1 --eval-every-s 900, c2f_train_segmenter
+    --resume runs/s31seg/riceball_ft2.pt --out runs/s32seg/riceball_ema --budget-min 80 --lr 2e-4 --threads
+    1 --eval-every-s 900 --ema-decay 0.9995]
 history:
 - step: 1140
   train_time_s: 599.8
@@ -85,3 +91,114 @@ history:
     per_class: {front: 0.6649807097568292, back: 0.9196864676857022, bottom: 0.7036509119181056, left: 0.6066275500615982,
       right: 0.629938824483726}
     silhouette_iou: 0.8211815281553513
+- step: 12478
+  train_time_s: 6281.7
+  eval:
+    mean_surface_iou: 0.7141104012720726
+    per_class: {front: 0.6452688488724335, back: 0.9298342172854331, bottom: 0.7229711328976035, left: 0.5892035779295767,
+      right: 0.6832742293753167}
+    silhouette_iou: 0.816921001349123
+- step: 14547
+  train_time_s: 6881.5
+  eval:
+    mean_surface_iou: 0.7133819002652865
+    per_class: {front: 0.656805396804052, back: 0.8677940046118371, bottom: 0.7773043601761114, left: 0.617712887234087,
+      right: 0.6472928525003446}
+    silhouette_iou: 0.8048611997099835
+- step: 16433
+  train_time_s: 7481.4
+  eval:
+    mean_surface_iou: 0.7282552971390488
+    per_class: {front: 0.6508832655621647, back: 0.9331650156434796, bottom: 0.8024882811123251, left: 0.6135101198203758,
+      right: 0.6412298035568987}
+    silhouette_iou: 0.8297303756490756
+- step: 18407
+  train_time_s: 8075.8
+  eval:
+    mean_surface_iou: 0.7367693996562318
+    per_class: {front: 0.6869532701808457, back: 0.9183467161983349, bottom: 0.831271576524741, left: 0.5956312835628054,
+      right: 0.6516441518144322}
+    silhouette_iou: 0.8240969207225243
+- step: 20719
+  train_time_s: 8975.5
+  eval:
+    mean_surface_iou: 0.7293813649636798
+    per_class: {front: 0.6555482886418138, back: 0.9208570617411781, bottom: 0.7775823702533917, left: 0.6316414551818977,
+      right: 0.6612776490001179}
+    silhouette_iou: 0.8297086082802151
+- step: 23079
+  train_time_s: 9874.9
+  eval:
+    mean_surface_iou: 0.732505510153876
+    per_class: {front: 0.6862927490296057, back: 0.8643024247696427, bottom: 0.8067722013203663, left: 0.6509708096684718,
+      right: 0.6541893659812938}
+    silhouette_iou: 0.8054714188467615
+- step: 25249
+  train_time_s: 10774.4
+  eval:
+    mean_surface_iou: 0.709488131247589
+    per_class: {front: 0.6343565670193905, back: 0.8736347061529811, bottom: 0.8103073808209093, left: 0.6478973782123388,
+      right: 0.5812446240323258}
+    silhouette_iou: 0.7885766740081895
+- step: 27496
+  train_time_s: 11673.8
+  eval:
+    mean_surface_iou: 0.7395374535999484
+    per_class: {front: 0.662538911504122, back: 0.9365661217544424, bottom: 0.8047128341860633, left: 0.6569987667371389,
+      right: 0.6368706338179755}
+    silhouette_iou: 0.8304364873978576
+- step: 29001
+  train_time_s: 12266.4
+  eval:
+    mean_surface_iou: 0.733395448137302
+    per_class: {front: 0.6662574752514274, back: 0.8699870469611155, bottom: 0.8280317727588857, left: 0.6675182240623693,
+      right: 0.6351827216527115}
+    silhouette_iou: 0.8095178471372272
+- step: 30722
+  train_time_s: 13165.6
+  eval:
+    mean_surface_iou: 0.744770639089983
+    per_class: {front: 0.6992794454120138, back: 0.8861913427455175, bottom: 0.8285876588795001, left: 0.6814980937429918,
+      right: 0.628296654669892}
+    silhouette_iou: 0.8140673513255314
+    trained_weights_surface_iou: 0.7526492499879095
+- step: 32473
+  train_time_s: 14065.6
+  eval:
+    mean_surface_iou: 0.7459554730428002
+    per_class: {front: 0.6946449748425501, back: 0.8778938006174581, bottom: 0.8583859038503372, left: 0.6775125903218743,
+      right: 0.6213400955817809}
+    silhouette_iou: 0.8158409182339335
+    trained_weights_surface_iou: 0.7348416071711548
+- step: 33945
+  train_time_s: 14964.8
+  eval:
+    mean_surface_iou: 0.7348772502387032
+    per_class: {front: 0.6723308495126123, back: 0.8803793726813972, bottom: 0.8617501456027956, left: 0.6790436757045546,
+      right: 0.5808822076921557}
+    silhouette_iou: 0.8028771261533416
+    trained_weights_surface_iou: 0.7409668427053879
+- step: 35354
+  train_time_s: 15863.9
+  eval:
+    mean_surface_iou: 0.7327589631381565
+    per_class: {front: 0.6715087145342072, back: 0.8808876850415299, bottom: 0.8608256847186163, left: 0.67282760454757,
+      right: 0.5777451268488588}
+    silhouette_iou: 0.8002898413748563
+    trained_weights_surface_iou: 0.743136770679186
+- step: 37167
+  train_time_s: 16762.9
+  eval:
+    mean_surface_iou: 0.7388033170130743
+    per_class: {front: 0.6724750698733654, back: 0.8815143544973998, bottom: 0.8634703863287811, left: 0.6745135242465693,
+      right: 0.6020432501192559}
+    silhouette_iou: 0.808310725238214
+    trained_weights_surface_iou: 0.7638101131289843
+- step: 37687
+  train_time_s: 17040.5
+  eval:
+    mean_surface_iou: 0.7500968628368704
+    per_class: {front: 0.7189313012247905, back: 0.8810153901492768, bottom: 0.8597631846578527, left: 0.6666374704388193,
+      right: 0.6241369677136129}
+    silhouette_iou: 0.8243767330516236
+    trained_weights_surface_iou: 0.7508821991342833

@@ -8,16 +8,19 @@ segnet:
   roi_margin: 0.2
 train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
   fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
-  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0,
-  eval_frames: 32}
-step: 18145
-train_time_s: 9861.5
+  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 900.0, checkpoint_every_s: 120.0,
+  eval_frames: 32, ema_decay: 0.9995}
+step: 37101
+train_time_s: 18825.9
 commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/sandwich_lite.pt
     --out runs/s21/sandwich_r --budget-min 45 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
     --resume c2f_pose_ros/models/weights/sandwich_segnet.pt --out runs/s23/sandwich_sh --budget-min 35
     --lr 2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume c2f_pose_ros/models/weights/sandwich_segnet.pt
-    --out runs/s30seg/sandwich_ft --budget-min 40 --lr 2e-4 --threads 1 --eval-every-s 600]
+    --out runs/s30seg/sandwich_ft --budget-min 40 --lr 2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
+    --resume runs/s30seg/sandwich_ft.pt --out runs/s31seg/sandwich_ft2 --budget-min 70 --lr 2e-4 --threads
+    1 --eval-every-s 900, c2f_train_segmenter --resume runs/s31seg/sandwich_ft2.pt --out runs/s32seg/sandwich_ema
+    --budget-min 80 --lr 2e-4 --threads 1 --eval-every-s 900 --ema-decay 0.9995]
 history:
 - step: 771
   train_time_s: 599.9
@@ -145,3 +148,86 @@ history:
     per_class: {front: 0.6731651066206611, back: 0.7592375404363908, bottom: 0.8181756674469899, left: 0.7433138482230615,
       right: 0.6461998894374654, flap: 0.6047748744574006}
     silhouette_iou: 0.7815132996456734
+- step: 20375
+  train_time_s: 10761.0
+  eval:
+    mean_surface_iou: 0.6761932444073251
+    per_class: {front: 0.8244520172430474, back: 0.6679939373699488, bottom: 0.620132906719173, left: 0.6270099557328574,
+      right: 0.7336384969725063, flap: 0.5839321524064172}
+    silhouette_iou: 0.7522437842179285
+- step: 22670
+  train_time_s: 11660.6
+  eval:
+    mean_surface_iou: 0.6617697255348762
+    per_class: {front: 0.8255621248768252, back: 0.6687350835322196, bottom: 0.6000654905182368, left: 0.6863469694503748,
+      right: 0.658795372955724, flap: 0.5311133118758768}
+    silhouette_iou: 0.7467604847551688
+- step: 24804
+  train_time_s: 12560.4
+  eval:
+    mean_surface_iou: 0.6851334984960129
+    per_class: {front: 0.8277784329070229, back: 0.6595488319164603, bottom: 0.7919546913021944, left: 0.6224082194724145,
+      right: 0.681114919075259, flap: 0.5279958963027266}
+    silhouette_iou: 0.7737492783648472
+- step: 27025
+  train_time_s: 13460.2
+  eval:
+    mean_surface_iou: 0.7413347184066632
+    per_class: {front: 0.8613839160446715, back: 0.7359748972652198, bottom: 0.8492433437955628, left: 0.7123185744931682,
+      right: 0.7132360593634869, flap: 0.5758515194778707}
+    silhouette_iou: 0.8245645156259747
+- step: 28506
+  train_time_s: 14052.7
+  eval:
+    mean_surface_iou: 0.6899869626883682
+    per_class: {front: 0.6770119375251985, back: 0.7237198572999651, bottom: 0.7879916836695162, left: 0.7309654992108295,
+      right: 0.6398925337744166, flap: 0.5803402646502835}
+    silhouette_iou: 0.7697940256659118
+- step: 30171
+  train_time_s: 14951.7
+  eval:
+    mean_surface_iou: 0.7124727557015665
+    per_class: {front: 0.7054138100347342, back: 0.7375008063995871, bottom: 0.8556958463756902, left: 0.6888918701368393,
+      right: 0.670436801857709, flap: 0.6168973994048389}
+    silhouette_iou: 0.781549139510282
+    trained_weights_surface_iou: 0.6876167197923766
+- step: 31851
+  train_time_s: 15850.9
+  eval:
+    mean_surface_iou: 0.7196889520509165
+    per_class: {front: 0.7017980001834694, back: 0.7512736893114874, bottom: 0.8609517549813178, left: 0.7022201833108734,
+      right: 0.6727960078632995, flap: 0.6290940766550522}
+    silhouette_iou: 0.7893101548130552
+    trained_weights_surface_iou: 0.6736583690940573
+- step: 33362
+  train_time_s: 16750.3
+  eval:
+    mean_surface_iou: 0.7226223628687739
+    per_class: {front: 0.7065124726639238, back: 0.7381865470613994, bottom: 0.8686863003003426, left: 0.7065412872120609,
+      right: 0.6956113833003231, flap: 0.6201961866745934}
+    silhouette_iou: 0.7975195006047715
+    trained_weights_surface_iou: 0.712418973438802
+- step: 34803
+  train_time_s: 17649.1
+  eval:
+    mean_surface_iou: 0.7538197013946614
+    per_class: {front: 0.7527561671683803, back: 0.7501948815516535, bottom: 0.8611618508932161, left: 0.7760451259541618,
+      right: 0.761478813347341, flap: 0.6212813694532159}
+    silhouette_iou: 0.8462187912322979
+    trained_weights_surface_iou: 0.6883355829988903
+- step: 36584
+  train_time_s: 18548.2
+  eval:
+    mean_surface_iou: 0.7429231428012812
+    per_class: {front: 0.7025455413983482, back: 0.7451568144929054, bottom: 0.8171652777682674, left: 0.7925872595861656,
+      right: 0.7835535074244752, flap: 0.6165304561375257}
+    silhouette_iou: 0.8277563016212345
+    trained_weights_surface_iou: 0.7442437407803401
+- step: 37101
+  train_time_s: 18825.9
+  eval:
+    mean_surface_iou: 0.7520325739128363
+    per_class: {front: 0.7386188514659559, back: 0.7556888432904533, bottom: 0.8201870417580002, left: 0.7970817175425583,
+      right: 0.7856608721484107, flap: 0.6149581172716394}
+    silhouette_iou: 0.8379421390038704
+    trained_weights_surface_iou: 0.7217655870512835
