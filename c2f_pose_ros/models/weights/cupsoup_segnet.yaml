@@ -6,15 +6,19 @@ segnet:
   channels: [96, 64, 48, 32, 16]
   convs_per_stage: 2
   roi_margin: 0.2
-train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5, fg_weight: 5.0,
-  pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8, seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0,
-  eval_frames: 32, shapes_prob: 0.5}
-step: 11987
-train_time_s: 7178.3
-commands: [c2f_train_segmenter --product cupsoup --out runs/s20/cupsoup_lite --architecture lite0 --budget-min 45 --seed 0
-    --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/cupsoup_lite.pt --out runs/s21/cupsoup_r --budget-min
-    40 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume c2f_pose_ros/models/weights/cupsoup_segnet.pt
-    --out runs/s23/cupsoup_sh --budget-min 35 --lr 2e-4 --threads 1 --eval-every-s 600]
+train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
+  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
+  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0,
+  eval_frames: 32, ema_decay: 0.9995}
+step: 14736
+train_time_s: 8848.9
+commands: [c2f_train_segmenter --product cupsoup --out runs/s20/cupsoup_lite --architecture lite0 --budget-min
+    45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/cupsoup_lite.pt
+    --out runs/s21/cupsoup_r --budget-min 40 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
+    --resume c2f_pose_ros/models/weights/cupsoup_segnet.pt --out runs/s23/cupsoup_sh --budget-min 35 --lr
+    2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume c2f_pose_ros/models/weights/cupsoup_segnet.pt
+    --out runs/s32seg/cupsoup_ema --budget-min 28 --lr 2e-4 --threads 1 --eval-every-s 600 --ema-decay
+    0.9995]
 history:
 - step: 1128
   train_time_s: 599.8
@@ -41,29 +45,29 @@ history:
   train_time_s: 2399.4
   eval:
     mean_surface_iou: 0.6689012052534427
-    per_class: {lid: 0.68605347396541, bottom: 0.8140149942077769, label: 0.6919166456600285, side: 0.5081786584491902, back_panel: 0.6905374927649043,
-      lid_mark: 0.6227059664733455}
+    per_class: {lid: 0.68605347396541, bottom: 0.8140149942077769, label: 0.6919166456600285, side: 0.5081786584491902,
+      back_panel: 0.6905374927649043, lid_mark: 0.6227059664733455}
     silhouette_iou: 0.737868709348219
 - step: 4861
   train_time_s: 2692.2
   eval:
     mean_surface_iou: 0.6506662124206538
-    per_class: {lid: 0.6607960141359134, bottom: 0.786279711041446, label: 0.6702975125995773, side: 0.4782590731804059, back_panel: 0.6865986834595335,
-      lid_mark: 0.6217662801070473}
+    per_class: {lid: 0.6607960141359134, bottom: 0.786279711041446, label: 0.6702975125995773, side: 0.4782590731804059,
+      back_panel: 0.6865986834595335, lid_mark: 0.6217662801070473}
     silhouette_iou: 0.6971570186760238
 - step: 5786
   train_time_s: 3292.1
   eval:
     mean_surface_iou: 0.7332568614923173
-    per_class: {lid: 0.7909648180651245, bottom: 0.878494072881604, label: 0.6942876901798064, side: 0.6219677340242901, back_panel: 0.722883892745685,
-      lid_mark: 0.6909429610573937}
+    per_class: {lid: 0.7909648180651245, bottom: 0.878494072881604, label: 0.6942876901798064, side: 0.6219677340242901,
+      back_panel: 0.722883892745685, lid_mark: 0.6909429610573937}
     silhouette_iou: 0.7976642871997645
 - step: 6890
   train_time_s: 3891.9
   eval:
     mean_surface_iou: 0.7533171517622484
-    per_class: {lid: 0.7410262460997928, bottom: 0.906845812486939, label: 0.80309306379644, side: 0.6788154087006025, back_panel: 0.7094850396906167,
-      lid_mark: 0.6806373397990995}
+    per_class: {lid: 0.7410262460997928, bottom: 0.906845812486939, label: 0.80309306379644, side: 0.6788154087006025,
+      back_panel: 0.7094850396906167, lid_mark: 0.6806373397990995}
     silhouette_iou: 0.8216883651898127
 - step: 8262
   train_time_s: 4491.7
@@ -76,15 +80,15 @@ history:
   train_time_s: 5086.6
   eval:
     mean_surface_iou: 0.7452297587879152
-    per_class: {lid: 0.8089558206170454, bottom: 0.8103589778182513, label: 0.758563033667738, side: 0.7106049064770817, back_panel: 0.6826581171670068,
-      lid_mark: 0.700237696980368}
+    per_class: {lid: 0.8089558206170454, bottom: 0.8103589778182513, label: 0.758563033667738, side: 0.7106049064770817,
+      back_panel: 0.6826581171670068, lid_mark: 0.700237696980368}
     silhouette_iou: 0.8331853633319098
 - step: 10236
   train_time_s: 5686.6
   eval:
     mean_surface_iou: 0.7924968863356305
-    per_class: {lid: 0.8105228325612177, bottom: 0.8976149428851378, label: 0.844715350929104, side: 0.7692043805251353, back_panel: 0.7401815251505641,
-      lid_mark: 0.692742285962625}
+    per_class: {lid: 0.8105228325612177, bottom: 0.8976149428851378, label: 0.844715350929104, side: 0.7692043805251353,
+      back_panel: 0.7401815251505641, lid_mark: 0.692742285962625}
     silhouette_iou: 0.8741238705942469
 - step: 10961
   train_time_s: 6286.1
@@ -97,8 +101,8 @@ history:
   train_time_s: 6885.7
   eval:
     mean_surface_iou: 0.7571186244593578
-    per_class: {lid: 0.8084008647558921, bottom: 0.8725594432630969, label: 0.774401294013689, side: 0.7035518125228853, back_panel: 0.6949382285736416,
-      lid_mark: 0.688860103626943}
+    per_class: {lid: 0.8084008647558921, bottom: 0.8725594432630969, label: 0.774401294013689, side: 0.7035518125228853,
+      back_panel: 0.6949382285736416, lid_mark: 0.688860103626943}
     silhouette_iou: 0.8239077585608113
 - step: 11987
   train_time_s: 7178.3
@@ -107,3 +111,27 @@ history:
     per_class: {lid: 0.8555817214828143, bottom: 0.9170609143277363, label: 0.8424151485003181, side: 0.7638243845961556,
       back_panel: 0.7801744015427828, lid_mark: 0.7458757458757459}
     silhouette_iou: 0.8922924295697592
+- step: 13073
+  train_time_s: 7778.2
+  eval:
+    mean_surface_iou: 0.8085375183090163
+    per_class: {lid: 0.7771238767296984, bottom: 0.9106143846724413, label: 0.8892195994769803, side: 0.7885843641361469,
+      back_panel: 0.7817343409760471, lid_mark: 0.7039485438627836}
+    silhouette_iou: 0.8720035885167464
+    trained_weights_surface_iou: 0.7845096036104465
+- step: 14070
+  train_time_s: 8378.1
+  eval:
+    mean_surface_iou: 0.8012346454657463
+    per_class: {lid: 0.7752725572954617, bottom: 0.9032801923982843, label: 0.8789367088607595, side: 0.7726538288347946,
+      back_panel: 0.7719751375414724, lid_mark: 0.7052894478637053}
+    silhouette_iou: 0.8616008374246245
+    trained_weights_surface_iou: 0.7856483617019872
+- step: 14736
+  train_time_s: 8848.9
+  eval:
+    mean_surface_iou: 0.7965080128981826
+    per_class: {lid: 0.7765994030179232, bottom: 0.8862462477060875, label: 0.8776012681709332, side: 0.7549974173553718,
+      back_panel: 0.7760860867184703, lid_mark: 0.7075176544203093}
+    silhouette_iou: 0.8525732655764103
+    trained_weights_surface_iou: 0.7887981468150346

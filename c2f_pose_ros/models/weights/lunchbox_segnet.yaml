@@ -8,9 +8,10 @@ segnet:
   roi_margin: 0.2
 train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
   fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
-  shapes_prob: 0.5, gamma_prob: 0.5, seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0, eval_frames: 32}
-step: 15828
-train_time_s: 11354.5
+  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0,
+  eval_frames: 32, ema_decay: 0.9995}
+step: 18609
+train_time_s: 13025.0
 commands: [c2f_train_segmenter --product lunchbox --out runs/s20/lunchbox_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/lunchbox_lite.pt
     --out runs/s21/lunchbox_r --budget-min 40 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
@@ -18,7 +19,9 @@ commands: [c2f_train_segmenter --product lunchbox --out runs/s20/lunchbox_lite -
     --lr 2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s23/lunchbox_sh.pt --out
     runs/s23/lunchbox_sh2 --budget-min 35 --lr 1.5e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
     --resume c2f_pose_ros/models/weights/lunchbox_segnet.pt --out runs/s24/lunchbox_g --budget-min 35
-    --lr 2e-4 --threads 1 --eval-every-s 600]
+    --lr 2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume c2f_pose_ros/models/weights/lunchbox_segnet.pt
+    --out runs/s32seg/lunchbox_ema --budget-min 28 --lr 2e-4 --threads 1 --eval-every-s 600 --ema-decay
+    0.9995]
 history:
 - step: 779
   train_time_s: 599.5
@@ -167,3 +170,27 @@ history:
     per_class: {lid: 0.7139862582974263, lid_rim: 0.5877441733868415, long_side: 0.7391677770464433, short_side: 0.5682545269416667,
       bottom: 0.9042711188078305}
     silhouette_iou: 0.8205939415458932
+- step: 16953
+  train_time_s: 11954.1
+  eval:
+    mean_surface_iou: 0.7380822961906532
+    per_class: {lid: 0.6956881573785193, lid_rim: 0.5984605686606284, long_side: 0.800365539233979, short_side: 0.6678522768017211,
+      bottom: 0.9280449388784185}
+    silhouette_iou: 0.8328076987659838
+    trained_weights_surface_iou: 0.7305840084104762
+- step: 17939
+  train_time_s: 12553.7
+  eval:
+    mean_surface_iou: 0.7422578162677118
+    per_class: {lid: 0.6909284286374545, lid_rim: 0.6100604141324218, long_side: 0.8080240096443234, short_side: 0.6695318008743477,
+      bottom: 0.9327444280500117}
+    silhouette_iou: 0.8381598319624664
+    trained_weights_surface_iou: 0.7440102035201684
+- step: 18609
+  train_time_s: 13025.0
+  eval:
+    mean_surface_iou: 0.7410206610246839
+    per_class: {lid: 0.692579235846723, lid_rim: 0.6057920146405086, long_side: 0.8137556882280615, short_side: 0.6619735190851535,
+      bottom: 0.9310028473229733}
+    silhouette_iou: 0.8378606753348836
+    trained_weights_surface_iou: 0.6995179670889271
