@@ -77,6 +77,12 @@ def test_masks_keep_the_header_and_size_and_bad_images_are_dropped(ros, weights_
         for value, ok in ((1.0, True), (0.0, False)):
             done = params.set_parameters([Parameter("background_weight", value=value)])
             assert spin_until(node, done.done, 30, proc) and done.result().results[0].successful is ok
+        # And roi_margin_offsets, the views of a pass: one view is taken, a negative margin (0.2 - 0.5) refused.
+        for value, ok in (([0.0], True), ([0.0, -0.5], False)):
+            done = params.set_parameters([Parameter("roi_margin_offsets", value=value)])
+            assert spin_until(node, done.done, 30, proc) and done.result().results[0].successful is ok
+        got = params.get_parameters(["roi_margin_offsets"])
+        assert spin_until(node, got.done, 30, proc) and list(got.result().values[0].double_array_value) == [0.0]
         pub.publish(_img("rgb8", sec=4))
         assert spin_until(node, lambda: len(masks) >= 4, 30, proc), stop_node(proc)
         assert masks[-1].header.stamp.sec == 4

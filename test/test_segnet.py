@@ -2,6 +2,7 @@
 
 from dataclasses import replace
 
+import cv2
 import numpy as np
 import pytest
 import torch
@@ -141,7 +142,7 @@ def test_the_second_pass_repeats_around_its_own_box_until_it_stays():
     ious = {}
     for passes in (1, 3):
         net = _RedIsProduct(cfg)
-        labels = Segmenter(net, roi_passes=passes).segment(img, roi=loose)
+        labels = Segmenter(net, roi_passes=passes, margin_offsets=(0.0,)).segment(img, roi=loose)  # one view a pass
         ious[passes] = ((labels > 0) & product).sum() / ((labels > 0) | product).sum()
         assert net.calls == (1 if passes == 1 else 3)  # loose -> tight -> the same box again: stop
     assert ious[3] > ious[1] + 0.02 and ious[3] > 0.95
@@ -252,9 +253,9 @@ class _BrightIsProduct(Segmenter):
                          roi_passes=roi_passes)
         self.inputs = []
 
-    def input_probs(self, rgb_square):
-        self.inputs.append(rgb_square)
-        bright = (rgb_square.mean(-1) > 128).astype(np.float32)
+    def batch_probs(self, rgb_squares):
+        self.inputs.append(rgb_squares)
+        bright = (rgb_squares.mean(-1) > 128).astype(np.float32)
         return np.stack([1 - bright, bright], -1)
 
 
@@ -280,6 +281,43 @@ def test_two_passes_land_the_labels_on_the_product():
     again = more.segment(img)
     assert len(more.inputs) == 3
     assert np.logical_and(again == 1, gt).sum() / np.logical_or(again == 1, gt).sum() >= iou - 0.01
+
+
+def test_a_pass_around_the_product_averages_its_views_in_one_batch():
+    """Each view (the box grown by the network's margin plus each offset, one of them cut by the image's edge) is
+    segmented alone and its probabilities are mapped back to the camera image, background outside its square: the
+    pass's labels are the argmax of their sum, from one batch through the network; one offset is one view."""
+    torch.manual_seed(0)
+    cfg = SegNetConfig(product="x", num_classes=3, input_px=32, architecture="segnet", channels=(4, 8))
+    net = SegNet(cfg).eval()
+    calls = []
+    net.register_forward_hook(lambda m, inp, out: calls.append(inp[0].shape[0]))
+    rng = np.random.default_rng(0)
+    img = cv2.resize(rng.integers(0, 256, (60, 80, 3), dtype=np.uint8), (640, 480), interpolation=cv2.INTER_LINEAR)
+    roi = (540, 300, 90, 70)  # the largest view runs off the right edge
+    for offsets in ((-0.15, 0.0, 0.15), (0.0,)):
+        seg = Segmenter(net, margin_offsets=offsets)
+        calls.clear()
+        labels = seg.segment(img, roi=roi)
+        assert calls == [len(offsets)]
+        acc = np.zeros((480, 640, 3), np.float32)
+        acc[..., 0] = len(offsets)
+        for d in offsets:
+            inp = SegmenterInput.around_roi(roi, 32, margin=cfg.roi_margin + d)
+            region, p = inp.uncrop_probs(seg.input_probs(inp.crop(img)), 640, 480)
+            acc[region] += p - np.array([1.0, 0.0, 0.0], np.float32)
+        top2 = np.sort(acc, -1)[..., -2:]
+        clear = top2[..., 1] - top2[..., 0] > 1e-4  # leave out ties that a batch's rounding may break either way
+        assert clear.mean() > 0.99 and (labels == acc.argmax(-1))[clear].all()
+        assert labels[:, :400].max() == 0  # background outside the views
+    assert Segmenter(net).margin_offsets == (-0.15, 0.0, 0.15)  # the default (ROI_MARGIN_OFFSETS)
+    for bad in ((), (-0.25,), (float("nan"),), ("a",)):
+        with pytest.raises(ValueError, match="margin_offsets"):
+            Segmenter(net, margin_offsets=bad)
+    seg = Segmenter(net, margin_offsets=(0.0,))
+    with pytest.raises(ValueError, match="non-negative"):
+        seg.margin_offsets = (0.1, -0.3)
+    assert seg.margin_offsets == (0.0,)  # a refused value leaves the views as they were
 
 
 def test_training_views_match_their_labels_and_black_out_the_outside():

@@ -41,6 +41,9 @@ MEAN = np.array([0.485, 0.456, 0.406], np.float32) * 255
 STD = np.array([0.229, 0.224, 0.225], np.float32) * 255
 
 
+# The margin per side of a square around a detector's ROI for a network trained without a second pass (roi_margin 0).
+DETECTOR_ROI_MARGIN = 0.15
+
 ARCHITECTURES = ("segnet", "lite0")
 DEFAULT_CHANNELS = {"segnet": (16, 32, 64, 96), "lite0": (96, 64, 48, 32, 16)}
 
@@ -289,7 +292,7 @@ class SegmenterInput:
         return cls((width - side) // 2, (height - side) // 2, side, size)
 
     @classmethod
-    def around_roi(cls, roi: tuple[int, int, int, int], size: int, margin: float = 0.15) -> SegmenterInput:
+    def around_roi(cls, roi: tuple[int, int, int, int], size: int, margin: float = DETECTOR_ROI_MARGIN) -> SegmenterInput:
         """A square around a detector's ``roi = (x, y, w, h)`` (pixels), grown by ``margin`` per side."""
         x, y, w, h = roi
         if w <= 0 or h <= 0:
@@ -377,6 +380,17 @@ def box_iou(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> float
 ROI_PASSES = 1
 ROI_CONVERGED_IOU = 0.9
 
+# A pass around a box sees it in several views, squares grown by the network's ``roi_margin`` plus each of these
+# per side, and averages their class probabilities (in the camera image) before the argmax: test-time augmentation
+# over scale, the views in one batch through the network. Measured (session 33, docs/eval/segmenter/s33/README.md,
+# ``c2f_bench_segmenter``'s 64 held-out frames, seeds 2024 / 7, session 32's weights, trained at roi_margin 0.2 on
+# views of margin 0.1-0.45): one view -> these three (margins 0.05 / 0.2 / 0.35), mean surface IoU sandwich 0.769 /
+# 0.765 -> 0.789 / 0.789, rice ball 0.786 / 0.775 -> 0.802 / 0.785, cup soup 0.870 / 0.831 -> 0.880 / 0.837, lunchbox
+# 0.791 / 0.807 -> 0.810 / 0.820. Offsets of +-0.1 scored 0.002-0.007 lower on 7 of the 8, views only wider than
+# the trained margin lower than one view, five views no higher than three; four squares half a network pixel off
+# (sub-pixel shifts) gave +0.004 to +0.008 and nothing on top of the scales.
+ROI_MARGIN_OFFSETS = (-0.15, 0.0, 0.15)
+
 # The background's weight against the surface classes when the network's probabilities are turned into labels.
 # Training weights the surface classes' cross-entropy ``fg_weight`` (5) times the background's (``seg_loss``),
 # which moves the network's optimum from the posterior p_c to one proportional to w_c p_c: every boundary pixel
@@ -402,9 +416,14 @@ class Segmenter:
     """
 
     def __init__(self, net: SegNet | LiteSegNet, bf16: bool = True, roi_passes: int = ROI_PASSES,
-                 background_weight: float = BACKGROUND_WEIGHT) -> None:
+                 background_weight: float = BACKGROUND_WEIGHT, margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS) -> None:
         """``background_weight``: p(background)'s weight against the surface classes' (:data:`BACKGROUND_WEIGHT`;
-        1: the network's softmax as it is)."""
+        1: the network's softmax as it is). ``margin_offsets``: the views of a pass around a box, added to the
+        network's ``roi_margin`` per side (:data:`ROI_MARGIN_OFFSETS`; ``(0.0,)``: one view).
+
+        Raises:
+            ValueError: ``roi_passes`` < 1, ``background_weight`` <= 0, or no offsets / one that makes a margin negative.
+        """
         if roi_passes < 1:
             raise ValueError(f"roi_passes must be at least 1, got {roi_passes}")
         if not background_weight > 0:
@@ -414,6 +433,36 @@ class Segmenter:
         self.bf16 = use_bf16(bf16 and net.bf16_pays)  # only where the CPU has bf16 instructions and it is faster
         self.roi_passes = int(roi_passes)
         self.background_weight = float(background_weight)
+        self.margin_offsets = margin_offsets
+
+    @property
+    def margin_offsets(self) -> tuple[float, ...]:
+        return self._margin_offsets
+
+    @margin_offsets.setter
+    def margin_offsets(self, offsets) -> None:
+        self._margin_offsets = self.checked_margin_offsets(self.cfg, offsets)
+
+    @staticmethod
+    def checked_margin_offsets(cfg: SegNetConfig, offsets) -> tuple[float, ...]:
+        """``offsets`` as a tuple of floats, if they are views a :class:`Segmenter` of a network with ``cfg`` can take.
+
+        Raises:
+            ValueError: none, or one that is not finite or makes the margin negative.
+        """
+        base = Segmenter.base_margin(cfg)
+        try:
+            offsets = tuple(float(d) for d in offsets)
+        except (TypeError, ValueError):
+            offsets = ()
+        if not offsets or any(not math.isfinite(d) or base + d < 0 for d in offsets):
+            raise ValueError(f"margin_offsets must be one or more numbers that keep the margin ({base}) non-negative")
+        return offsets
+
+    @staticmethod
+    def base_margin(cfg: SegNetConfig) -> float:
+        """The margin per side of a pass around a box: the network's ``roi_margin``, or :data:`DETECTOR_ROI_MARGIN`."""
+        return cfg.roi_margin if cfg.roi_margin > 0 else DETECTOR_ROI_MARGIN
 
     @torch.inference_mode()
     def input_probs(self, rgb_square: np.ndarray) -> np.ndarray:
@@ -426,12 +475,18 @@ class Segmenter:
         S = self.cfg.input_px
         if rgb_square.shape != (S, S, 3) or rgb_square.dtype != np.uint8:
             raise ValueError(f"segmenter input must be ({S}, {S}, 3) uint8, got {rgb_square.shape} {rgb_square.dtype}")
-        x = normalize(rgb_square)[None].contiguous(memory_format=torch.channels_last)
+        return self.batch_probs(rgb_square[None])[0]
+
+    @torch.inference_mode()
+    def batch_probs(self, rgb_squares: np.ndarray) -> np.ndarray:
+        """(B, S, S, C) float32 class probabilities (as :meth:`input_probs`) of (B, S, S, 3) uint8 network inputs in
+        one batch through the network."""
+        x = normalize(rgb_squares).contiguous(memory_format=torch.channels_last)
         with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.bf16):
             logits = self.net(x)
-        logits = logits.float()[0]
-        logits[0] += math.log(self.background_weight)  # softmax(z + log w e_0) = w p_0, p_c renormalised
-        return np.ascontiguousarray(torch.softmax(logits, 0).permute(1, 2, 0).numpy())
+        logits = logits.float()
+        logits[:, 0] += math.log(self.background_weight)  # softmax(z + log w e_0) = w p_0, p_c renormalised
+        return np.ascontiguousarray(torch.softmax(logits, 1).permute(0, 2, 3, 1).numpy())
 
     def segment_input(self, rgb_square: np.ndarray) -> np.ndarray:
         """(S, S) uint8 labels of a network-sized RGB image (S, S, 3) uint8 (the argmax of :meth:`input_probs`)."""
@@ -469,12 +524,24 @@ class Segmenter:
         return labels
 
     def _around(self, rgb: np.ndarray, roi: tuple[int, int, int, int]) -> np.ndarray:
-        """(H, W) labels of one pass over the square around ``roi`` (background outside it)."""
+        """(H, W) labels of one pass around ``roi``: the squares of every view (:attr:`margin_offsets`), their class
+        probabilities averaged where they cover the image (a view counts as background outside its square)."""
         h, w = rgb.shape[:2]
-        margin = self.cfg.roi_margin
-        # A one-pass network (roi_margin 0) given a detector's ROI: around_roi's default margin.
-        inp = SegmenterInput.around_roi(roi, self.cfg.input_px, margin=margin if margin > 0 else 0.15)
+        base = self.base_margin(self.cfg)
+        views = [SegmenterInput.around_roi(roi, self.cfg.input_px, margin=base + d) for d in self.margin_offsets]
+        probs = self.batch_probs(np.stack([v.crop(rgb) for v in views]))
+        parts = [v.uncrop_probs(p, w, h) for v, p in zip(views, probs)]
+        parts = [(rows, cols, p) for (rows, cols), p in parts if p.size]
         labels = np.zeros((h, w), np.uint8)
-        region, probs = inp.uncrop_probs(self.input_probs(inp.crop(rgb)), w, h)
-        labels[region] = probs.argmax(-1)
+        if not parts:
+            return labels
+        y0, y1 = min(r.start for r, _, _ in parts), max(r.stop for r, _, _ in parts)
+        x0, x1 = min(c.start for _, c, _ in parts), max(c.stop for _, c, _ in parts)
+        acc = np.zeros((y1 - y0, x1 - x0, probs.shape[-1]), np.float32)  # the sum of the views' probabilities
+        acc[..., 0] = len(parts)
+        for rows, cols, p in parts:
+            sub = acc[rows.start - y0 : rows.stop - y0, cols.start - x0 : cols.stop - x0]
+            sub[..., 0] -= 1.0
+            sub += p
+        labels[y0:y1, x0:x1] = acc.argmax(-1)
         return labels

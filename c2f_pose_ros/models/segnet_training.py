@@ -23,7 +23,16 @@ from c2f_pose_ros.core.camera import PinholeCamera
 from c2f_pose_ros.core.metrics import class_ious
 from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
 from c2f_pose_ros.models.precision import use_bf16
-from c2f_pose_ros.models.segnet import LiteSegNet, Segmenter, SegmenterInput, SegNet, SegNetConfig, build_segnet, normalize
+from c2f_pose_ros.models.segnet import (
+    ROI_MARGIN_OFFSETS,
+    LiteSegNet,
+    Segmenter,
+    SegmenterInput,
+    SegNet,
+    SegNetConfig,
+    build_segnet,
+    normalize,
+)
 from c2f_pose_ros.models.training import LoopConfig, RunState, WeightAverage, resumed_config, run_budgeted
 from c2f_pose_ros.products import SHIPPED, Product, load_product
 from c2f_pose_ros.rendering.rgb import RGBConfig, RGBSynthesizer, SyntheticFrame
@@ -172,14 +181,16 @@ def silhouette_iou(pred: np.ndarray, gt: np.ndarray) -> float:
 
 
 @torch.inference_mode()
-def evaluate_segmenter(net: SegNet | LiteSegNet, product: Product, rgb: np.ndarray, labels: np.ndarray, refine: bool = True) -> dict:
+def evaluate_segmenter(net: SegNet | LiteSegNet, product: Product, rgb: np.ndarray, labels: np.ndarray, refine: bool = True,
+                       margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS) -> dict:
     """Mean surface IoU, per-class IoU and silhouette IoU of ``net`` on camera frames ``(rgb, labels)``.
 
     Args:
         refine: both passes of :meth:`Segmenter.segment` (False: the first pass only).
+        margin_offsets: the views of the second pass (:class:`Segmenter`).
     """
     net.eval()
-    seg = Segmenter(net)
+    seg = Segmenter(net, margin_offsets=margin_offsets)
     pred = np.stack([seg.segment(x, refine=refine) for x in rgb])
     ious, unions = class_ious(pred, labels, product.num_classes)
     per_class = {product.class_names[c]: float(ious[c - 1]) if unions[c - 1] else None for c in range(1, product.num_classes)}

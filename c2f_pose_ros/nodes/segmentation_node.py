@@ -5,7 +5,8 @@ with a throttled warning); publishes ``surface_mask`` (mono8 class ids at the im
 0 = background, the same header) and ``surface_mask/color`` (rgb8 overlay for RViz/Foxglove).
 The network first sees the centred square crop of the image resized to its input size (the
 decoder's square view), then squares around the product it found there, up to ``roi_passes`` of
-them (:class:`~c2f_pose_ros.models.segnet.Segmenter`); outside them the mask is background.
+them, each seen at the margins ``roi_margin_offsets`` (their probabilities averaged:
+:class:`~c2f_pose_ros.models.segnet.Segmenter`); outside them the mask is background.
 Inference runs on a worker thread and always takes the newest frame.
 """
 
@@ -23,7 +24,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import Image
 
 from c2f_pose_ros.models.checkpoint import weights_path
-from c2f_pose_ros.models.segnet import BACKGROUND_WEIGHT, ROI_PASSES, Segmenter
+from c2f_pose_ros.models.segnet import BACKGROUND_WEIGHT, ROI_MARGIN_OFFSETS, ROI_PASSES, Segmenter
 from c2f_pose_ros.models.segnet_training import TARGET_IOU, load_segmenter, recorded_iou
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import image_from_array, image_to_rgb
@@ -43,6 +44,7 @@ class SegmentationNodeConfig:
     overlay_alpha: float = 0.5
     roi_passes: int = ROI_PASSES
     background_weight: float = BACKGROUND_WEIGHT
+    roi_margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS
     torch_threads: int = 0
 
 
@@ -55,6 +57,8 @@ SPECS = {
     "roi_passes": ParamSpec("Passes around the product at most per frame, each around the last one's labels, until the box stays put (1: one pass around the first pass's box).", (1, 10)),
     "background_weight": ParamSpec("Weight of p(background) against the surface classes' before the argmax (1: the network's softmax; the "
                                    "shipped weights' training favoured the product, 3 undoes it).", (0.1, 20.0)),
+    "roi_margin_offsets": ParamSpec("Views of each pass around the product: its square grown by the network's margin plus each of these per "
+                                    "side, their class probabilities averaged ([0.0]: one view; none may make the margin negative)."),
     "torch_threads": ParamSpec("CPU threads for inference (0: torch's default).", (0, 256), read_only=True),
 }
 
@@ -94,19 +98,29 @@ class SegmentationNode(Node):
                 f"segmenter weights {path.name} score held-out mean surface IoU {score if score is None else round(score, 3)} "
                 f"(target {TARGET_IOU}): expect wrong face labels, and pose_node to reject many frames (see README)")
         with self._lock:
-            self.product, self.segmenter = p, Segmenter(net, roi_passes=self.cfg.roi_passes, background_weight=self.cfg.background_weight)
+            self.product, self.segmenter = p, Segmenter(net, roi_passes=self.cfg.roi_passes, background_weight=self.cfg.background_weight,
+                                                        margin_offsets=self.cfg.roi_margin_offsets)
 
     def _on_params(self, params) -> SetParametersResult:
+        for prm in params:
+            if prm.name == "roi_margin_offsets":
+                try:
+                    Segmenter.checked_margin_offsets(self.segmenter.cfg, prm.value)
+                except ValueError as exc:
+                    return SetParametersResult(successful=False, reason=str(exc))
         for prm in params:
             if prm.name == "product" and prm.value != self.product.name:
                 try:
                     self._load(prm.value)
                 except (KeyError, FileNotFoundError, ValueError) as exc:
                     return SetParametersResult(successful=False, reason=str(exc))
-        self.cfg = dataclasses.replace(self.cfg, **{p.name: p.value for p in params if p.name in ("product", "overlay_alpha", "roi_passes", "background_weight")})
+        runtime = ("product", "overlay_alpha", "roi_passes", "background_weight", "roi_margin_offsets")
+        self.cfg = dataclasses.replace(self.cfg, **{p.name: tuple(p.value) if p.name == "roi_margin_offsets" else p.value
+                                                   for p in params if p.name in runtime})
         with self._lock:
             self.segmenter.roi_passes = self.cfg.roi_passes
             self.segmenter.background_weight = self.cfg.background_weight
+            self.segmenter.margin_offsets = self.cfg.roi_margin_offsets
         return SetParametersResult(successful=True)
 
     def _on_image(self, msg: Image) -> None:

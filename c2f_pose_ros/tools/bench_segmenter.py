@@ -22,7 +22,7 @@ import numpy as np
 import torch
 
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR, weights_path
-from c2f_pose_ros.models.segnet import Segmenter
+from c2f_pose_ros.models.segnet import ROI_MARGIN_OFFSETS, Segmenter
 from c2f_pose_ros.models.segnet_training import evaluate_segmenter, heldout_set, load_segmenter
 from c2f_pose_ros.products import SHIPPED, load_product
 
@@ -38,15 +38,16 @@ def median_ms(fn, repeats: int) -> float:
     return float(np.median(times) * 1000)
 
 
-def bench_product(path: Path, frames: int, seed: int, repeats: int = 20) -> dict:
-    """Scores and timings of the segmenter at ``path`` on ``frames`` held-out camera frames."""
+def bench_product(path: Path, frames: int, seed: int, repeats: int = 20, margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS) -> dict:
+    """Scores and timings of the segmenter at ``path`` on ``frames`` held-out camera frames (its second pass's
+    views: ``margin_offsets``)."""
     net = load_segmenter(path)
     product = load_product(net.cfg.product)
     rgb, gt = heldout_set(product, frames, seed)
-    seg = Segmenter(net)
-    both = evaluate_segmenter(net, product, rgb, gt)
+    seg = Segmenter(net, margin_offsets=margin_offsets)
+    both = evaluate_segmenter(net, product, rgb, gt, margin_offsets=margin_offsets)
     first = evaluate_segmenter(net, product, rgb, gt, refine=False)
-    unseen = evaluate_segmenter(net, product, *heldout_set(product, frames, seed, look=False))
+    unseen = evaluate_segmenter(net, product, *heldout_set(product, frames, seed, look=False), margin_offsets=margin_offsets)
     S = net.cfg.input_px
     square = np.ascontiguousarray(rgb[0, :S, :S])
     return {
@@ -70,16 +71,23 @@ def main(argv=None) -> int:
     ap.add_argument("--frames", type=int, default=64, help="held-out camera frames per product")
     ap.add_argument("--seed", type=int, default=2024, help="seed of the held-out frames (training evaluates on 777)")
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--roi-margin-offsets", type=float, nargs="+", default=list(ROI_MARGIN_OFFSETS),
+                    help="views of the second pass: the network's margin plus each of these per side (0: one view)")
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
-    print(f"held-out backgrounds/lights/distractors, {args.frames} frames of 640x480 per product, batch 1, {args.threads} threads")
+    offsets = tuple(args.roi_margin_offsets)
+    print(f"held-out backgrounds/lights/distractors, {args.frames} frames of 640x480 per product, batch 1, {args.threads} threads, "
+          f"second pass margin offsets {offsets}")
     print(f"{'product':<10} {'surface IoU':>11} {'silhouette':>10} {'1st pass':>8} {'unseen tex':>10} {'net ms':>7} {'fps':>5} {'frame ms':>8} {'network':>12}  per class")
     for name in args.products:
         path = weights_path(name, "segnet", args.weights_dir)
         if not path.is_file():
             print(f"{name:<10} no weights at {path}")
             continue
-        r = bench_product(path, args.frames, args.seed)
+        try:
+            r = bench_product(path, args.frames, args.seed, margin_offsets=offsets)
+        except ValueError as exc:
+            ap.error(str(exc))
         classes = " ".join(f"{k}={v:.2f}" if v is not None else f"{k}=-" for k, v in r["per_class"].items())
         print(f"{name:<10} {r['surface_iou']:>11.3f} {r['silhouette_iou']:>10.3f} {r['first_pass_surface_iou']:>8.3f} {r['unseen_textures_surface_iou']:>10.3f} "
               f"{r['net_ms']:>7.1f} {1000 / r['net_ms']:>5.0f} {r['frame_ms']:>8.1f} {r['architecture'] + ' ' + str(r['input_px']) + ' px':>12}  {classes}")

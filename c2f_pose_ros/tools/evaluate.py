@@ -31,7 +31,7 @@ from c2f_pose_ros.estimation.evaluation import AXES, CASES, PAPER_TABLE3, evalua
 from c2f_pose_ros.estimation.icp import DepthNoise, ICPBaseline
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR, weights_path
 from c2f_pose_ros.models.decoder_training import load_generator
-from c2f_pose_ros.models.segnet import BACKGROUND_WEIGHT, Segmenter
+from c2f_pose_ros.models.segnet import BACKGROUND_WEIGHT, ROI_MARGIN_OFFSETS, Segmenter
 from c2f_pose_ros.models.segnet_training import load_segmenter
 from c2f_pose_ros.products import SHIPPED, load_product
 
@@ -106,6 +106,8 @@ def main(argv=None) -> int:
     ap.add_argument("--weights-dir", type=Path, default=WEIGHTS_DIR)
     ap.add_argument("--background-weight", type=float, default=BACKGROUND_WEIGHT,
                     help="case segmenter: the segmenter's weight of p(background) (1: the network's softmax as it is)")
+    ap.add_argument("--roi-margin-offsets", type=float, nargs="+", default=list(ROI_MARGIN_OFFSETS),
+                    help="case segmenter: the views of its second pass (the network's margin plus each of these per side; 0: one view)")
     ap.add_argument("--out", type=Path, default=Path("eval_report"))
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--tracking-frames", type=int, default=0, help="also time tracking mode on a drifting sequence of this many frames")
@@ -143,7 +145,11 @@ def main(argv=None) -> int:
                 if not seg_path.is_file():
                     print(f"{name}: no segmenter weights at {seg_path}, case 'segmenter' skipped")
                     continue
-                segmenter = Segmenter(load_segmenter(seg_path, product=product), background_weight=args.background_weight)
+                try:
+                    segmenter = Segmenter(load_segmenter(seg_path, product=product), background_weight=args.background_weight,
+                                          margin_offsets=tuple(args.roi_margin_offsets))
+                except ValueError as exc:
+                    ap.error(f"--roi-margin-offsets: {exc}")
             depth_noise = DepthNoise() if "icp" in args.presets else None
             frames = make_test_set(product, camera, n=args.frames, case=case, seed=args.seed, segmenter=segmenter, depth_noise=depth_noise)
             if "icp" in args.presets:
