@@ -410,7 +410,8 @@ class Segmenter:
     The product covers a few percent of a camera frame, too few pixels to tell its faces apart
     (a network trained on whole frames learnt the silhouette but not the faces: held-out surface
     IoU 0.08). So the first pass finds the product in the centred square view, and the second
-    segments a square around it (``cfg.roi_margin`` per side) at the full network resolution;
+    segments a square around it (``cfg.roi_margin`` per side) at the full network resolution, in
+    several views of other margins whose probabilities it averages (:data:`ROI_MARGIN_OFFSETS`);
     the network is trained on both kinds of view. With ``roi_passes`` > 1 the second pass is
     repeated around its own labels' box until that box stays put (:data:`ROI_PASSES`).
     """

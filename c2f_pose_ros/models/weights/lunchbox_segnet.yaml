@@ -8,10 +8,10 @@ segnet:
   roi_margin: 0.2
 train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
   fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
-  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0,
+  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 900.0, checkpoint_every_s: 120.0,
   eval_frames: 32, ema_decay: 0.9995}
-step: 18609
-train_time_s: 13025.0
+step: 27251
+train_time_s: 18387.3
 commands: [c2f_train_segmenter --product lunchbox --out runs/s20/lunchbox_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/lunchbox_lite.pt
     --out runs/s21/lunchbox_r --budget-min 40 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
@@ -21,7 +21,8 @@ commands: [c2f_train_segmenter --product lunchbox --out runs/s20/lunchbox_lite -
     --resume c2f_pose_ros/models/weights/lunchbox_segnet.pt --out runs/s24/lunchbox_g --budget-min 35
     --lr 2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume c2f_pose_ros/models/weights/lunchbox_segnet.pt
     --out runs/s32seg/lunchbox_ema --budget-min 28 --lr 2e-4 --threads 1 --eval-every-s 600 --ema-decay
-    0.9995]
+    0.9995, c2f_train_segmenter --resume runs/s32seg/lunchbox_ema.pt --out runs/s33seg/lunchbox_ema2 --budget-min
+    90 --lr 2e-4 --threads 1 --eval-every-s 900 --ema-decay 0.9995]
 history:
 - step: 779
   train_time_s: 599.5
@@ -194,3 +195,51 @@ history:
       bottom: 0.9310028473229733}
     silhouette_iou: 0.8378606753348836
     trained_weights_surface_iou: 0.6995179670889271
+- step: 20262
+  train_time_s: 13924.2
+  eval:
+    mean_surface_iou: 0.7386355765446575
+    per_class: {lid: 0.6977451826179386, lid_rim: 0.5951761402256078, long_side: 0.8302800696678067, short_side: 0.6464351109281629,
+      bottom: 0.9235413792837712}
+    silhouette_iou: 0.8379689275246714
+    trained_weights_surface_iou: 0.7681134219953862
+- step: 21255
+  train_time_s: 14823.6
+  eval:
+    mean_surface_iou: 0.7416195923501647
+    per_class: {lid: 0.681342094819372, lid_rim: 0.6026180779242186, long_side: 0.828304066739727, short_side: 0.6767361529786434,
+      bottom: 0.9190975692888629}
+    silhouette_iou: 0.8294471566854038
+    trained_weights_surface_iou: 0.7487341898307504
+- step: 22617
+  train_time_s: 15722.8
+  eval:
+    mean_surface_iou: 0.7550677860309124
+    per_class: {lid: 0.7629620217884926, lid_rim: 0.6181086633945897, long_side: 0.8492702038531837, short_side: 0.6339442252903791,
+      bottom: 0.9110538158279169}
+    silhouette_iou: 0.8675869453254181
+    trained_weights_surface_iou: 0.7508452658961381
+- step: 24275
+  train_time_s: 16622.0
+  eval:
+    mean_surface_iou: 0.767360579954593
+    per_class: {lid: 0.7544753670215671, lid_rim: 0.620755552120731, long_side: 0.8516153170162968, short_side: 0.6963541916845651,
+      bottom: 0.9136024719298045}
+    silhouette_iou: 0.8626502547031148
+    trained_weights_surface_iou: 0.735054366975327
+- step: 25923
+  train_time_s: 17521.5
+  eval:
+    mean_surface_iou: 0.7568350556164262
+    per_class: {lid: 0.7758437092992967, lid_rim: 0.5865828781996447, long_side: 0.7995952735771464, short_side: 0.7048550588613874,
+      bottom: 0.9172983581446555}
+    silhouette_iou: 0.8604223146715586
+    trained_weights_surface_iou: 0.7892854179168987
+- step: 27251
+  train_time_s: 18387.3
+  eval:
+    mean_surface_iou: 0.753329922028242
+    per_class: {lid: 0.7577792205413348, lid_rim: 0.5950272593205522, long_side: 0.7951699572314578, short_side: 0.6959679987263174,
+      bottom: 0.9227051743215474}
+    silhouette_iou: 0.8561839736899896
+    trained_weights_surface_iou: 0.7553879221854618

@@ -10,8 +10,8 @@ train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_de
   fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
   shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 900.0, checkpoint_every_s: 120.0,
   eval_frames: 32, ema_decay: 0.9995}
-step: 37101
-train_time_s: 18825.9
+step: 45571
+train_time_s: 24189.7
 commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/sandwich_lite.pt
     --out runs/s21/sandwich_r --budget-min 45 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
@@ -20,7 +20,9 @@ commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite -
     --out runs/s30seg/sandwich_ft --budget-min 40 --lr 2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
     --resume runs/s30seg/sandwich_ft.pt --out runs/s31seg/sandwich_ft2 --budget-min 70 --lr 2e-4 --threads
     1 --eval-every-s 900, c2f_train_segmenter --resume runs/s31seg/sandwich_ft2.pt --out runs/s32seg/sandwich_ema
-    --budget-min 80 --lr 2e-4 --threads 1 --eval-every-s 900 --ema-decay 0.9995]
+    --budget-min 80 --lr 2e-4 --threads 1 --eval-every-s 900 --ema-decay 0.9995, c2f_train_segmenter --resume
+    runs/s32seg/sandwich_ema.pt --out runs/s33seg/sandwich_ema2 --budget-min 90 --lr 2e-4 --threads 1
+    --eval-every-s 900 --ema-decay 0.9995]
 history:
 - step: 771
   train_time_s: 599.9
@@ -231,3 +233,51 @@ history:
       right: 0.7856608721484107, flap: 0.6149581172716394}
     silhouette_iou: 0.8379421390038704
     trained_weights_surface_iou: 0.7217655870512835
+- step: 38731
+  train_time_s: 19725.8
+  eval:
+    mean_surface_iou: 0.75937351275907
+    per_class: {front: 0.7075220218604437, back: 0.7521263347553059, bottom: 0.835855019367108, left: 0.7791582314170294,
+      right: 0.8002873862429455, flap: 0.6812920829115874}
+    silhouette_iou: 0.8338364580517047
+    trained_weights_surface_iou: 0.7326147339318626
+- step: 39706
+  train_time_s: 20625.1
+  eval:
+    mean_surface_iou: 0.7484974732838768
+    per_class: {front: 0.7087672493100275, back: 0.753017801713846, bottom: 0.854137018272898, left: 0.7713775543945506,
+      right: 0.7917918848302713, flap: 0.6118933311816678}
+    silhouette_iou: 0.8322514142895627
+    trained_weights_surface_iou: 0.7255389979720986
+- step: 41062
+  train_time_s: 21523.6
+  eval:
+    mean_surface_iou: 0.7403377075781017
+    per_class: {front: 0.7142804126772062, back: 0.7493944797849406, bottom: 0.868112632632921, left: 0.7782702536036383,
+      right: 0.7357492150100375, flap: 0.5962192517598671}
+    silhouette_iou: 0.8273222848458222
+    trained_weights_surface_iou: 0.7498083671452855
+- step: 42754
+  train_time_s: 22423.3
+  eval:
+    mean_surface_iou: 0.7660886696567846
+    per_class: {front: 0.8611789876696132, back: 0.7535724091045771, bottom: 0.8281902462646239, left: 0.7742048065457436,
+      right: 0.7346284694851263, flap: 0.644757098871023}
+    silhouette_iou: 0.8435035582831624
+    trained_weights_surface_iou: 0.7467285966705398
+- step: 44321
+  train_time_s: 23322.6
+  eval:
+    mean_surface_iou: 0.7696156755630988
+    per_class: {front: 0.833706638772981, back: 0.7706235541113384, bottom: 0.861275204359673, left: 0.7864274617295189,
+      right: 0.7511322132943754, flap: 0.6145289811107066}
+    silhouette_iou: 0.8519640861836832
+    trained_weights_surface_iou: 0.698382639909891
+- step: 45571
+  train_time_s: 24189.7
+  eval:
+    mean_surface_iou: 0.7776316860677331
+    per_class: {front: 0.8508248187681945, back: 0.7870405151596458, bottom: 0.856554154410694, left: 0.8050637376419522,
+      right: 0.7492265507786228, flap: 0.6170803396472894}
+    silhouette_iou: 0.8569468260827622
+    trained_weights_surface_iou: 0.7645207970606762

@@ -4,8 +4,10 @@ The second pass's class probabilities averaged over variants of its input before
 ``flip`` (the crop mirrored left-right, its probabilities mirrored back with the classes that the product's
 mirror symmetry swaps exchanged: the sandwich's and rice ball's left and right sides, x = 0 being their plane of
 symmetry; the cup soup's and lunchbox's classes map to themselves), ``shift`` (the crop moved by half a network
-pixel in x and y: the four diagonal offsets), ``scale`` (margins 0.15 and 0.25 beside the trained 0.2).
-Held-out surface IoU on ``c2f_bench_segmenter``'s frames (64, seed SEED), the weights in WEIGHTS_DIR.
+pixel in x and y: the four diagonal offsets), ``scale`` (squares of other margins beside the trained 0.2).
+Held-out surface IoU on ``c2f_bench_segmenter``'s frames (64, seed SEED), the weights in WEIGHTS_DIR. Results:
+``tta_shipped*.txt`` (session 32's weights; the times are of a CPU shared with two training runs). The scales
+0.05 / 0.2 / 0.35 are now :data:`~c2f_pose_ros.models.segnet.ROI_MARGIN_OFFSETS`.
 
     PYTHONPATH=. .venv/bin/python docs/eval/segmenter/s33/tta.py [--weights-dir W] [--seed S] [PRODUCTS...]
 """
