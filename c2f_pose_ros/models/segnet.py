@@ -1,8 +1,10 @@
 """SegNet: the surface segmenter (RGB -> surface class ids), and its camera input handling.
 
-Two architectures (``SegNetConfig.architecture``), one network per product (its own class set:
-the products do not share classes, and a small per-product network is both faster and simpler
-to retrain for a new product):
+One network per product, with its own class set: the products do not share classes, and a small
+per-product network is both faster and simpler to retrain for a new product. Measured against one
+network for two products, each with its own output channels, at equal training time
+(``docs/eval/segmenter/s34/joint.py``): the per-product networks scored higher on both products
+(README, segmentation_node). Two architectures (``SegNetConfig.architecture``):
 
 - ``segnet``: SegNet (Badrinarayanan et al., 2017), the paper's, at a size that runs on a 2-core
   CPU: an encoder of conv-BN-ReLU stages each ending in a 2x2 max-pooling that keeps its
