@@ -25,7 +25,7 @@ nets = {"per product (7)": (build_segnet(SegNetConfig("sandwich", 7)), list(rang
         "joint (12)": (build_segnet(SegNetConfig("sandwich+riceball", 12)), list(range(7)))}
 opts = {k: torch.optim.AdamW(n.parameters(), lr=1e-3) for k, (n, _) in nets.items()}
 times = {k: [] for k in nets}
-for i in range(60):
+for _ in range(60):
     idx = rng.choice(len(views), cfg.batch, replace=False)
     x = normalize(np.stack([views[j].rgb for j in idx])).contiguous(memory_format=torch.channels_last)
     y = torch.from_numpy(np.stack([views[j].labels for j in idx]).astype(np.int64))
