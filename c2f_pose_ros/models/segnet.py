@@ -1,8 +1,8 @@
 """SegNet: the surface segmenter (RGB -> surface class ids), and its camera input handling.
 
-One network per product, with its own class set: the products do not share classes, and a small
-per-product network is both faster and simpler to retrain for a new product. Measured against one
-network for two products, each with its own output channels, at equal training time
+One network per product, with its own class set: the products do not share classes, and a product
+is added or retrained without touching the others' weights. Measured against one network for two
+products, each with its own output channels, at equal training time and the same run-time cost
 (``docs/eval/segmenter/s34/joint.py``): the per-product networks scored higher on both products
 (README, segmentation_node). Two architectures (``SegNetConfig.architecture``):
 
