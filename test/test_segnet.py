@@ -426,6 +426,25 @@ def test_a_run_ships_the_averaged_weights_and_resumes_from_the_trained_ones(tmp_
     assert "train_weights" not in load_checkpoint(off)[2]
 
 
+def test_a_resume_goes_on_at_another_input_side_with_the_same_weights(tmp_path):
+    from c2f_pose_ros.models.checkpoint import load_checkpoint
+    from c2f_pose_ros.models.segnet_training import SegTrainConfig, load_segmenter, train_segmenter
+
+    cfg = SegNetConfig(product="riceball", num_classes=6, input_px=32, architecture="segnet", channels=(4, 8))
+    train = SegTrainConfig(batch=2, pool_size=4, eval_frames=1, checkpoint_every_s=100.0, eval_every_s=100.0)
+    quiet = {"log": lambda m: None, "progress": False}
+    ck = train_segmenter("riceball", tmp_path / "seg.pt", budget_s=0.5, train=train, net_cfg=cfg, **quiet)
+    weights, config, _ = load_checkpoint(ck)
+    wider = train_segmenter("riceball", tmp_path / "wide.pt", budget_s=0.0, resume=ck, train=train, input_px=64, **quiet)
+    w2, c2, _ = load_checkpoint(wider)
+    assert c2["segnet"]["input_px"] == 64 and config["segnet"]["input_px"] == 32
+    assert c2["step"] == config["step"] and all(torch.equal(w2[k], weights[k]) for k in weights)
+    seg = Segmenter(load_segmenter(wider))
+    assert seg.segment_input(np.zeros((64, 64, 3), np.uint8)).shape == (64, 64)
+    with pytest.raises(ValueError, match="divisible"):
+        train_segmenter("riceball", tmp_path / "odd.pt", budget_s=0.0, resume=ck, train=train, input_px=66, **quiet)
+
+
 def test_train_cli_refuses_an_average_decay_of_1(tmp_path, capsys):
     from c2f_pose_ros.tools import train_segmenter
 

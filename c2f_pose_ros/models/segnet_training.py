@@ -11,7 +11,7 @@ replaced every step.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -246,13 +246,21 @@ def train_segmenter(
     log=print,
     progress: bool = True,
     command: str | None = None,
+    input_px: int | None = None,
 ) -> Path:
-    """Train (or resume) the segmenter of a product for ``budget_s`` seconds; returns the checkpoint."""
+    """Train (or resume) the segmenter of a product for ``budget_s`` seconds; returns the checkpoint.
+
+    ``input_px``: with ``resume``, go on at another network input side (both architectures are fully
+    convolutional, so the weights carry over; the pool and the checkpoint take the new side).
+    """
     product = load_product(product_name)
     state = RunState()
     if resume is not None:
         weights, config, extra = load_checkpoint(resume)
         net_cfg = SegNetConfig.from_dict(config["segnet"])
+        if input_px is not None and input_px != net_cfg.input_px:
+            log(f"input side {net_cfg.input_px} -> {input_px} px")
+            net_cfg = replace(net_cfg, input_px=input_px)
         train = resumed_config(config.get("train", {}), train)
         state = RunState.from_config(config)
     else:

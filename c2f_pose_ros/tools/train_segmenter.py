@@ -42,7 +42,8 @@ def main(argv=None) -> int:
                     help="the checkpoint holds the moving average of the trained weights over ~1/(1-D) steps (0: the trained weights)")
     ap.add_argument("--eval-every-s", type=float, default=300.0)
     ap.add_argument("--threads", type=int, default=0)
-    ap.add_argument("--input-px", type=int, default=SegNetConfig.input_px, help="network input side (new runs only)")
+    ap.add_argument("--input-px", type=int, default=None,
+                    help=f"network input side (default {SegNetConfig.input_px}; with --resume: go on at this side, the weights carry over)")
     ap.add_argument("--architecture", choices=ARCHITECTURES, default=SegNetConfig.architecture, help="network (new runs only; lite0 starts from ImageNet weights)")
     ap.add_argument("--channels", type=int, nargs="+", default=[], help="segnet: encoder channels per stage; lite0: decoder channels (new runs only; default: the architecture's)")
     args = ap.parse_args(argv)
@@ -62,11 +63,13 @@ def main(argv=None) -> int:
     net_cfg = None
     if args.resume is None:
         p = load_product(product)
-        net_cfg = SegNetConfig(product=p.name, num_classes=p.num_classes, architecture=args.architecture, input_px=args.input_px,
+        net_cfg = SegNetConfig(product=p.name, num_classes=p.num_classes, architecture=args.architecture,
+                              input_px=args.input_px or SegNetConfig.input_px,
                               channels=tuple(args.channels))
     path = train_segmenter(product, out.with_suffix(".pt"), args.budget_min * 60, resume=args.resume, train=train, net_cfg=net_cfg,
                            progress=sys.stderr.isatty(), log=lambda m: print(m, flush=True),
-                           command="c2f_train_segmenter " + " ".join(sys.argv[1:] if argv is None else argv))
+                           command="c2f_train_segmenter " + " ".join(sys.argv[1:] if argv is None else argv),
+                           input_px=args.input_px if args.resume is not None else None)
     print(f"saved {path}")
     return 0
 
