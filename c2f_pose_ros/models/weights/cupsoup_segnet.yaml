@@ -2,23 +2,24 @@ segnet:
   product: cupsoup
   num_classes: 7
   architecture: lite0
-  input_px: 96
+  input_px: 128
   channels: [96, 64, 48, 32, 16]
   convs_per_stage: 2
   roi_margin: 0.2
 train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
   fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
-  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 600.0, checkpoint_every_s: 120.0,
-  eval_frames: 32, ema_decay: 0.9995}
-step: 14736
-train_time_s: 8848.9
+  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 900.0, checkpoint_every_s: 120.0,
+  eval_frames: 32, ema_decay: 0.999}
+step: 18102
+train_time_s: 11536.4
 commands: [c2f_train_segmenter --product cupsoup --out runs/s20/cupsoup_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/cupsoup_lite.pt
     --out runs/s21/cupsoup_r --budget-min 40 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
     --resume c2f_pose_ros/models/weights/cupsoup_segnet.pt --out runs/s23/cupsoup_sh --budget-min 35 --lr
     2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume c2f_pose_ros/models/weights/cupsoup_segnet.pt
     --out runs/s32seg/cupsoup_ema --budget-min 28 --lr 2e-4 --threads 1 --eval-every-s 600 --ema-decay
-    0.9995]
+    0.9995, c2f_train_segmenter --resume runs/s32seg/cupsoup_ema.pt --out runs/s35seg/cupsoup_128 --input-px
+    128 --budget-min 45 --lr 2e-4 --threads 1 --eval-every-s 900 --ema-decay 0.999]
 history:
 - step: 1128
   train_time_s: 599.8
@@ -135,3 +136,27 @@ history:
       back_panel: 0.7760860867184703, lid_mark: 0.7075176544203093}
     silhouette_iou: 0.8525732655764103
     trained_weights_surface_iou: 0.7887981468150346
+- step: 15788
+  train_time_s: 9748.6
+  eval:
+    mean_surface_iou: 0.8261246003629127
+    per_class: {lid: 0.8479281064640877, bottom: 0.9443034475826716, label: 0.8763394001538067, side: 0.7956604737450595,
+      back_panel: 0.7673149806338762, lid_mark: 0.7252011935979745}
+    silhouette_iou: 0.8909485320337572
+    trained_weights_surface_iou: 0.7956075557776904
+- step: 17052
+  train_time_s: 10648.5
+  eval:
+    mean_surface_iou: 0.804328678203419
+    per_class: {lid: 0.848966896854105, bottom: 0.941977649171822, label: 0.8174031505433591, side: 0.717350667518904,
+      back_panel: 0.7759124240959805, lid_mark: 0.724361281036344}
+    silhouette_iou: 0.8527238927755467
+    trained_weights_surface_iou: 0.7998647899209641
+- step: 18102
+  train_time_s: 11536.4
+  eval:
+    mean_surface_iou: 0.8092832847074557
+    per_class: {lid: 0.8508332761813319, bottom: 0.92255315911598, label: 0.9044582649103805, side: 0.7215706704790521,
+      back_panel: 0.7304225797525399, lid_mark: 0.7258617578054503}
+    silhouette_iou: 0.8566213229679617
+    trained_weights_surface_iou: 0.7922820929815303

@@ -2,16 +2,16 @@ segnet:
   product: lunchbox
   num_classes: 6
   architecture: lite0
-  input_px: 96
+  input_px: 128
   channels: [96, 64, 48, 32, 16]
   convs_per_stage: 2
   roi_margin: 0.2
 train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
   fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
   shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 900.0, checkpoint_every_s: 120.0,
-  eval_frames: 32, ema_decay: 0.9995}
-step: 27251
-train_time_s: 18387.3
+  eval_frames: 32, ema_decay: 0.999}
+step: 30647
+train_time_s: 21074.5
 commands: [c2f_train_segmenter --product lunchbox --out runs/s20/lunchbox_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/lunchbox_lite.pt
     --out runs/s21/lunchbox_r --budget-min 40 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
@@ -22,7 +22,9 @@ commands: [c2f_train_segmenter --product lunchbox --out runs/s20/lunchbox_lite -
     --lr 2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume c2f_pose_ros/models/weights/lunchbox_segnet.pt
     --out runs/s32seg/lunchbox_ema --budget-min 28 --lr 2e-4 --threads 1 --eval-every-s 600 --ema-decay
     0.9995, c2f_train_segmenter --resume runs/s32seg/lunchbox_ema.pt --out runs/s33seg/lunchbox_ema2 --budget-min
-    90 --lr 2e-4 --threads 1 --eval-every-s 900 --ema-decay 0.9995]
+    90 --lr 2e-4 --threads 1 --eval-every-s 900 --ema-decay 0.9995, c2f_train_segmenter --resume runs/s33seg/lunchbox_ema2.pt
+    --out runs/s35seg/lunchbox_128 --input-px 128 --budget-min 45 --lr 2e-4 --threads 1 --eval-every-s
+    900 --ema-decay 0.999]
 history:
 - step: 779
   train_time_s: 599.5
@@ -243,3 +245,27 @@ history:
       bottom: 0.9227051743215474}
     silhouette_iou: 0.8561839736899896
     trained_weights_surface_iou: 0.7553879221854618
+- step: 28306
+  train_time_s: 19286.6
+  eval:
+    mean_surface_iou: 0.8123526971342823
+    per_class: {lid: 0.9347403784051709, lid_rim: 0.7158681765389082, long_side: 0.8106717859735912, short_side: 0.6555556311716948,
+      bottom: 0.9449275135820461}
+    silhouette_iou: 0.9232737962859008
+    trained_weights_surface_iou: 0.7803929373459004
+- step: 29571
+  train_time_s: 20186.1
+  eval:
+    mean_surface_iou: 0.8367863109936116
+    per_class: {lid: 0.9289672756913656, lid_rim: 0.7405142933278065, long_side: 0.8476293121956665, short_side: 0.7162988527738736,
+      bottom: 0.9505218209793452}
+    silhouette_iou: 0.9405806906887245
+    trained_weights_surface_iou: 0.8484518047239197
+- step: 30647
+  train_time_s: 21074.5
+  eval:
+    mean_surface_iou: 0.8155835076174153
+    per_class: {lid: 0.7947307543470957, lid_rim: 0.7604663725578464, long_side: 0.85909417063619, short_side: 0.7165749100785437,
+      bottom: 0.9470513304674002}
+    silhouette_iou: 0.8939309457430838
+    trained_weights_surface_iou: 0.7915003511794745

@@ -2,16 +2,16 @@ segnet:
   product: riceball
   num_classes: 6
   architecture: lite0
-  input_px: 96
+  input_px: 128
   channels: [96, 64, 48, 32, 16]
   convs_per_stage: 2
   roi_margin: 0.2
 train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
   fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
   shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 900.0, checkpoint_every_s: 120.0,
-  eval_frames: 32, ema_decay: 0.9995}
-step: 37687
-train_time_s: 17040.5
+  eval_frames: 32, ema_decay: 0.999}
+step: 40803
+train_time_s: 19937.8
 commands: [c2f_train_segmenter --product riceball --out runs/s20/riceball_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/riceball_lite.pt
     --out runs/s21/riceball_r --budget-min 50 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
@@ -19,7 +19,9 @@ commands: [c2f_train_segmenter --product riceball --out runs/s20/riceball_lite -
     40 --lr 2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s30seg/riceball_ft.pt
     --out runs/s31seg/riceball_ft2 --budget-min 70 --lr 2e-4 --threads 1 --eval-every-s 900, c2f_train_segmenter
     --resume runs/s31seg/riceball_ft2.pt --out runs/s32seg/riceball_ema --budget-min 80 --lr 2e-4 --threads
-    1 --eval-every-s 900 --ema-decay 0.9995]
+    1 --eval-every-s 900 --ema-decay 0.9995, c2f_train_segmenter --resume runs/s32seg/riceball_ema.pt
+    --out runs/s35seg/riceball_128 --input-px 128 --budget-min 70 --lr 2e-4 --threads 1 --eval-every-s
+    900 --ema-decay 0.999]
 history:
 - step: 1140
   train_time_s: 599.8
@@ -202,3 +204,27 @@ history:
       right: 0.6241369677136129}
     silhouette_iou: 0.8243767330516236
     trained_weights_surface_iou: 0.7508821991342833
+- step: 38685
+  train_time_s: 17940.1
+  eval:
+    mean_surface_iou: 0.8327568167996772
+    per_class: {front: 0.7666499235142354, back: 0.9758854166666666, bottom: 0.8753564460453249, left: 0.7892541586455403,
+      right: 0.7566381391266184}
+    silhouette_iou: 0.8805616523515307
+    trained_weights_surface_iou: 0.8138173297827829
+- step: 39612
+  train_time_s: 18839.6
+  eval:
+    mean_surface_iou: 0.8347046368295985
+    per_class: {front: 0.7368234189248002, back: 0.9803021726825445, bottom: 0.8843362733057943, left: 0.8034372181581321,
+      right: 0.7686241010767214}
+    silhouette_iou: 0.8725582810806013
+    trained_weights_surface_iou: 0.797165400163952
+- step: 40575
+  train_time_s: 19739.1
+  eval:
+    mean_surface_iou: 0.8160449790480312
+    per_class: {front: 0.7091414013908334, back: 0.9725562350989945, bottom: 0.8738170347003155, left: 0.7912748424624334,
+      right: 0.7334353815875793}
+    silhouette_iou: 0.868014185747004
+    trained_weights_surface_iou: 0.8225614382252646

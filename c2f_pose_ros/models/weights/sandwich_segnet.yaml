@@ -2,16 +2,16 @@ segnet:
   product: sandwich
   num_classes: 7
   architecture: lite0
-  input_px: 96
+  input_px: 128
   channels: [96, 64, 48, 32, 16]
   convs_per_stage: 2
   roi_margin: 0.2
 train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
   fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
   shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 900.0, checkpoint_every_s: 120.0,
-  eval_frames: 32, ema_decay: 0.9995}
-step: 45571
-train_time_s: 24189.7
+  eval_frames: 32, ema_decay: 0.999}
+step: 48688
+train_time_s: 27086.6
 commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/sandwich_lite.pt
     --out runs/s21/sandwich_r --budget-min 45 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
@@ -22,7 +22,9 @@ commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite -
     1 --eval-every-s 900, c2f_train_segmenter --resume runs/s31seg/sandwich_ft2.pt --out runs/s32seg/sandwich_ema
     --budget-min 80 --lr 2e-4 --threads 1 --eval-every-s 900 --ema-decay 0.9995, c2f_train_segmenter --resume
     runs/s32seg/sandwich_ema.pt --out runs/s33seg/sandwich_ema2 --budget-min 90 --lr 2e-4 --threads 1
-    --eval-every-s 900 --ema-decay 0.9995]
+    --eval-every-s 900 --ema-decay 0.9995, c2f_train_segmenter --resume runs/s33seg/sandwich_ema2.pt --out
+    runs/s35seg/sandwich_128 --input-px 128 --budget-min 70 --lr 2e-4 --threads 1 --eval-every-s 900 --ema-decay
+    0.999]
 history:
 - step: 771
   train_time_s: 599.9
@@ -281,3 +283,27 @@ history:
       right: 0.7492265507786228, flap: 0.6170803396472894}
     silhouette_iou: 0.8569468260827622
     trained_weights_surface_iou: 0.7645207970606762
+- step: 46539
+  train_time_s: 25089.4
+  eval:
+    mean_surface_iou: 0.8166323491866309
+    per_class: {front: 0.8702570103974434, back: 0.8200656262063641, bottom: 0.8768688954297178, left: 0.7642902445792207,
+      right: 0.8516073816528483, flap: 0.7167049368541906}
+    silhouette_iou: 0.876700942980664
+    trained_weights_surface_iou: 0.7901419585570834
+- step: 47516
+  train_time_s: 25988.7
+  eval:
+    mean_surface_iou: 0.8215679724862537
+    per_class: {front: 0.8879511993762327, back: 0.8325129214865863, bottom: 0.8710378182405307, left: 0.7725008964500578,
+      right: 0.8472663478921301, flap: 0.7181386514719849}
+    silhouette_iou: 0.8800242290484701
+    trained_weights_surface_iou: 0.8166137759117409
+- step: 48477
+  train_time_s: 26887.7
+  eval:
+    mean_surface_iou: 0.825107845242585
+    per_class: {front: 0.9033615398921332, back: 0.8284356446429544, bottom: 0.8815240159960156, left: 0.7841233523999005,
+      right: 0.8303903444465693, flap: 0.7228121740779369}
+    silhouette_iou: 0.8828139820481844
+    trained_weights_surface_iou: 0.7946466847997163
