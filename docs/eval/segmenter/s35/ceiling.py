@@ -1,11 +1,19 @@
 """Session 35: the resolution ceiling: the true labels seen through an N px square around the true box (area-averaged
-one-hot, as a perfect network's probabilities would be) and resampled back bilinearly -> surface IoU."""
+one-hot, as a perfect network's probabilities would be) and resampled back bilinearly -> surface IoU.
+
+    PYTHONPATH=. python docs/eval/segmenter/s35/ceiling.py PRODUCT [FRAMES]
+"""
+
 import sys
-import numpy as np, cv2
+
+import numpy as np
+
 from c2f_pose_ros.models.segnet import SegmenterInput, product_box
 from c2f_pose_ros.models.segnet_training import heldout_set, surface_iou
 from c2f_pose_ros.products import load_product
-prod = load_product(sys.argv[1]); n = int(sys.argv[2]) if len(sys.argv) > 2 else 32
+
+prod = load_product(sys.argv[1])
+n = int(sys.argv[2]) if len(sys.argv) > 2 else 32
 rgb, lab = heldout_set(prod, n, seed=2024)
 C = prod.num_classes
 for px in (64, 96, 128, 160):
