@@ -61,7 +61,7 @@ class SegNetConfig:
         input_px: side of the square network input. New runs default to 96: on this 2-core CPU
             a step costs about half of one at 128 px, and a run from ImageNet gains IoU faster
             per minute. The shipped weights went on at 128 (``c2f_train_segmenter --resume ...
-            --input-px 128``, session 35): the weights carry over, and 3,100 steps there lifted
+            --input-px 128``, session 35): the weights carry over, and its first ~950 steps there lifted
             the training runs' held-out IoU by 0.03-0.08, where their last 96 px hours had
             flattened. The labels are not the limit (the true labels seen through 96 px and
             resampled back score 0.989 on the sandwich); the network's features at that scale are.
