@@ -59,12 +59,12 @@ class SegNetConfig:
         num_classes: classes including background.
         architecture: ``"lite0"`` (default) or ``"segnet"`` (see the module docstring).
         input_px: side of the square network input. New runs default to 96: on this 2-core CPU
-            a step costs about half of one at 128 px, and a run from ImageNet gains IoU faster
-            per minute. The shipped weights went on at 128 (``c2f_train_segmenter --resume ...
-            --input-px 128``, session 35): the weights carry over, and its first ~950 steps there lifted
-            the training runs' held-out IoU by 0.03-0.08, where their last 96 px hours had
-            flattened. The labels are not the limit (the true labels seen through 96 px and
-            resampled back score 0.989 on the sandwich); the network's features at that scale are.
+            a training step is faster (1.4-1.9 steps/s on one thread against 1.05 at 128 px).
+            The shipped weights went on at 128 (``c2f_train_segmenter --resume ... --input-px
+            128``, session 35): the weights carry over, and the first ~950 steps there lifted the
+            training runs' held-out IoU by 0.03-0.08, where their last 96 px hours had flattened.
+            The labels are not the limit (the true labels seen through 96 px and resampled back
+            score 0.989 on the sandwich); the network's features at that scale are.
         channels: ``segnet``: encoder channels per stage (the decoder mirrors them; default
             16, 32, 64, 96); ``lite0``: decoder channels at strides 16, 8, 4, 2 and 1 (default
             96, 64, 48, 32, 16; the encoder is Lite0's). Empty: the architecture's default.

@@ -251,7 +251,8 @@ def train_segmenter(
     """Train (or resume) the segmenter of a product for ``budget_s`` seconds; returns the checkpoint.
 
     ``input_px``: with ``resume``, go on at another network input side (both architectures are fully
-    convolutional, so the weights carry over; the pool and the checkpoint take the new side).
+    convolutional, so the weights carry over; the pool and the checkpoint take the new side); a new
+    run takes its side from ``net_cfg``.
     """
     product = load_product(product_name)
     state = RunState()

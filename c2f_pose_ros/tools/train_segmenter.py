@@ -69,7 +69,7 @@ def main(argv=None) -> int:
     path = train_segmenter(product, out.with_suffix(".pt"), args.budget_min * 60, resume=args.resume, train=train, net_cfg=net_cfg,
                            progress=sys.stderr.isatty(), log=lambda m: print(m, flush=True),
                            command="c2f_train_segmenter " + " ".join(sys.argv[1:] if argv is None else argv),
-                           input_px=args.input_px if args.resume is not None else None)
+                           input_px=args.input_px)
     print(f"saved {path}")
     return 0
 
