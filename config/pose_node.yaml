@@ -7,7 +7,7 @@ pose_node:
     mode: continuous
     stamp_tolerance_s: 0.02
     min_confidence: 0.6
-    min_silhouette_iou: 0.8
+    min_silhouette_iou: -1.0
     estimate_timeout_s: 30.0
     mask_reliability: best_effort
     qos_depth: 1

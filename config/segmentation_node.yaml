@@ -6,6 +6,7 @@ segmentation_node:
     image_reliability: best_effort
     qos_depth: 1
     overlay_alpha: 0.5
+    first_pass_squares: 3
     roi_passes: 1
     background_weight: 3.0
     roi_margin_offsets: [-0.15, 0.0, 0.15]

@@ -1,5 +1,7 @@
 """The estimator with the shipped sandwich decoder on rendered targets."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 import torch
@@ -7,12 +9,14 @@ import torch
 from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat, quat_to_matrix, rotation_about
 from c2f_pose_ros.core.metrics import per_axis_errors, rotation_error_deg
 from c2f_pose_ros.estimation.estimator import (
+    SILHOUETTE_MIN,
     CoarseToFineEstimator,
     EstimateResult,
     EstimatorConfig,
     _flipped,
     distance_rejection,
     pose_confidence,
+    silhouette_bar,
     silhouette_rejection,
 )
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR
@@ -48,6 +52,21 @@ def test_an_outline_no_view_casts_is_flagged(decoder, scene, native_camera):
     assert not res.failed and 0.9 < res.iou < 1.0 and res.confidence > 0.7, (res.iou, res.reason)
     strict = CoarseToFineEstimator(decoder, EstimatorConfig(**cfg, silhouette_min=0.999)).estimate(mask, native_camera, init=T)
     assert strict.failed and strict.reason.startswith("silhouette IoU") and strict.confidence > 0.7, strict.reason
+
+
+def test_the_silhouette_bar_is_the_products_own_unless_set(decoder, scene, native_camera):
+    """A product's product.yaml ``min_silhouette_iou`` is the estimator's bar by default (SILHOUETTE_MIN where it
+    has none); an explicit ``silhouette_min`` overrides it."""
+    p, T = scene
+    assert silhouette_bar(dataclasses.replace(p, min_silhouette_iou=None)) == SILHOUETTE_MIN
+    strict_product = load_decoder(WEIGHTS, product=dataclasses.replace(p, min_silhouette_iou=0.999))
+    cfg = dict(track_levels=(3,), track_iters=3, codebook_size=0)
+    assert CoarseToFineEstimator(decoder, EstimatorConfig(**cfg)).cfg.silhouette_min == silhouette_bar(p)
+    est = CoarseToFineEstimator(strict_product, EstimatorConfig(**cfg))
+    assert est.cfg.silhouette_min == 0.999
+    res = est.estimate(LabelRenderer(p).render_labels(T, native_camera), native_camera, init=T)
+    assert res.failed and "< 0.999" in res.reason, res.reason
+    assert CoarseToFineEstimator(strict_product, EstimatorConfig(**cfg, silhouette_min=0.5)).cfg.silhouette_min == 0.5
 
 
 def test_a_fit_outside_the_decoders_distances_is_flagged_and_ranked_last(decoder, scene, native_camera):

@@ -139,8 +139,9 @@ def test_on_demand_service_and_bad_input(ros, tmp_path):
         res = future.result()
         assert not res.success and "silhouette IoU" in res.message and "< 0.999" in res.message, res.message
         assert len(client.poses) == 1
-        # A product farther than the decoder was trained for (0.36-0.58 m) is fitted there, but not published.
-        done = params.set_parameters([Parameter("min_silhouette_iou", value=0.8)])
+        # A product farther than the decoder was trained for (0.36-0.58 m) is fitted there, but not published
+        # (the silhouette bar back at the product's own, a negative value).
+        done = params.set_parameters([Parameter("min_silhouette_iou", value=-1.0)])
         assert spin_until(node, done.done, 30, proc) and all(r.successful for r in done.result().results)
         far = LabelRenderer(p).render_labels(make_transform(T[:3, :3], [0.0, 0.01, 0.68]), CAM)
         future = cli.call_async(Trigger.Request())

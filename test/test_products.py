@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 import trimesh
+import yaml
 
 from c2f_pose_ros.products import DATA_DIR, SHIPPED, list_products, load_product
 from c2f_pose_ros.products.builders import BUILDERS
@@ -84,6 +85,18 @@ def test_save_load_roundtrip(tmp_path, product):
     again = load_product_folder(folder)
     np.testing.assert_array_equal(again.face_labels, product.face_labels)
     assert again.metadata() == product.metadata()
+    assert again.min_silhouette_iou == product.min_silhouette_iou
+
+
+def test_a_silhouette_bar_outside_0_1_is_refused(tmp_path):
+    p = load_product("cupsoup")
+    meta = yaml.safe_load((p.save(tmp_path / "cup") / "product.yaml").read_text())
+    assert "min_silhouette_iou" not in meta and load_product_folder(tmp_path / "cup").min_silhouette_iou is None
+    (tmp_path / "cup" / "product.yaml").write_text(yaml.safe_dump({**meta, "min_silhouette_iou": 0.9}))
+    assert load_product_folder(tmp_path / "cup").min_silhouette_iou == 0.9
+    (tmp_path / "cup" / "product.yaml").write_text(yaml.safe_dump({**meta, "min_silhouette_iou": 1.5}))
+    with pytest.raises(ValueError, match="min_silhouette_iou must be in"):
+        load_product_folder(tmp_path / "cup")
 
 
 def test_symmetry_transforms():

@@ -77,6 +77,10 @@ def test_masks_keep_the_header_and_size_and_bad_images_are_dropped(ros, weights_
         for value, ok in ((1.0, True), (0.0, False)):
             done = params.set_parameters([Parameter("background_weight", value=value)])
             assert spin_until(node, done.done, 30, proc) and done.result().results[0].successful is ok
+        # And first_pass_squares, within 1..8 (1: the centred square only).
+        for value, ok in ((1, True), (0, False)):
+            done = params.set_parameters([Parameter("first_pass_squares", value=value)])
+            assert spin_until(node, done.done, 30, proc) and done.result().results[0].successful is ok
         # And roi_margin_offsets, the views of a pass: one view is taken, a negative margin (0.2 - 0.5) refused.
         for value, ok in (([0.0], True), ([0.0, -0.5], False)):
             done = params.set_parameters([Parameter("roi_margin_offsets", value=value)])

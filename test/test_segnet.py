@@ -248,9 +248,9 @@ def test_product_box_takes_the_largest_region():
 class _BrightIsProduct(Segmenter):
     """A segmenter whose 'network' labels bright pixels class 1 (tests the two-pass geometry)."""
 
-    def __init__(self, size: int, roi_passes: int = 1) -> None:
+    def __init__(self, size: int, roi_passes: int = 1, **kwargs) -> None:
         super().__init__(SegNet(SegNetConfig(product="x", num_classes=2, input_px=size, architecture="segnet", channels=(4, 8))),
-                         roi_passes=roi_passes)
+                         roi_passes=roi_passes, **kwargs)
         self.inputs = []
 
     def batch_probs(self, rgb_squares):
@@ -275,12 +275,49 @@ def test_two_passes_land_the_labels_on_the_product():
     # Nothing found in the first pass: no second pass, all background.
     seg.inputs.clear()
     assert seg.segment(np.zeros((480, 640, 3), np.uint8)).max() == 0 and len(seg.inputs) == 1
-    # Up to three passes around the product: one around the first pass's coarse box, one around that
-    # pass's tighter box, which the next would not move, so it stops there.
-    more = _BrightIsProduct(64, roi_passes=3)
+    # Up to three passes around the product: the centred square's probabilities, resampled bilinearly, already box
+    # it within the second pass's box (IoU >= 0.9), so the passes stop after one (the repeats around a loose
+    # box: test_the_second_pass_repeats_around_its_own_box_until_it_stays).
+    more = _BrightIsProduct(64, roi_passes=3, first_pass_squares=1)
     again = more.segment(img)
-    assert len(more.inputs) == 3
+    assert len(more.inputs) == 2
     assert np.logical_and(again == 1, gt).sum() / np.logical_or(again == 1, gt).sum() >= iou - 0.01
+
+
+def test_the_first_pass_squares_cover_the_image_and_find_a_product_at_its_side():
+    """One square is the centred view, blind to the 80 px at each side of a 640 x 480 frame; N >= 2 squares of the
+    short side run from one end of the long side to the other (one batch), so a product there is found and
+    segmented; where squares overlap their probabilities are averaged."""
+    assert [(q.x0, q.y0, q.side) for q in SegmenterInput.across(640, 480, 96, 1)] == [(80, 0, 480)]
+    assert [(q.x0, q.y0, q.side) for q in SegmenterInput.across(640, 480, 96, 2)] == [(0, 0, 480), (160, 0, 480)]
+    assert [(q.x0, q.y0, q.side) for q in SegmenterInput.across(640, 480, 96, 3)] == [(0, 0, 480), (80, 0, 480), (160, 0, 480)]
+    assert [(q.x0, q.y0, q.side) for q in SegmenterInput.across(720, 1280, 96, 2)] == [(0, 0, 720), (0, 560, 720)]
+    assert len(SegmenterInput.across(500, 500, 96, 3)) == 1  # a square image: its one square
+    with pytest.raises(ValueError, match="at least one square"):
+        SegmenterInput.across(640, 480, 96, 0)
+    img = np.zeros((480, 640, 3), np.uint8)
+    img[200:260, 10:60] = 255  # a 50 x 60 px product left of the centred square
+    gt = img.mean(-1) > 128
+    blind = _BrightIsProduct(64, first_pass_squares=1)
+    assert blind.segment(img).max() == 0 and len(blind.inputs) == 1
+    for n in (2, 3):
+        seg = _BrightIsProduct(64, first_pass_squares=n)
+        labels = seg.segment(img)
+        assert seg.inputs[0].shape[0] == n and len(seg.inputs) == 2  # the first pass's squares in one batch, then one pass
+        assert np.logical_and(labels == 1, gt).sum() / np.logical_or(labels == 1, gt).sum() > 0.9
+    # Overlapping squares average: a product seen by only one of two overlapping squares is at p = 0.5 there,
+    # which the argmax's tie leaves background, while one in a square's own part is found.
+    class _LeftSquareOnly(_BrightIsProduct):
+        def batch_probs(self, rgb_squares):
+            p = super().batch_probs(rgb_squares)
+            p[1:] = np.array([1.0, 0.0], np.float32)  # the right square sees only background
+            return p
+    mid = np.zeros((480, 640, 3), np.uint8)
+    mid[200:260, 300:340] = 255
+    assert _LeftSquareOnly(64, first_pass_squares=2).first_pass(mid).max() == 0
+    assert _LeftSquareOnly(64, first_pass_squares=2).first_pass(img)[gt].mean() > 0.9
+    with pytest.raises(ValueError, match="first_pass_squares"):
+        Segmenter(SegNet(SegNetConfig(product="x", num_classes=2, input_px=32, architecture="segnet", channels=(4, 8))), first_pass_squares=0)
 
 
 def test_a_pass_around_the_product_averages_its_views_in_one_batch():
@@ -370,7 +407,7 @@ def test_segmenter_case_and_benchmark_run_on_a_saved_network(tmp_path):
     assert len(row.split()) >= 8 and "no weights" in out.stdout  # sandwich has none there
 
 
-@pytest.mark.parametrize("flag", ["--shapes-prob", "--gamma-prob", "--face-shade-prob"])
+@pytest.mark.parametrize("flag", ["--shapes-prob", "--gamma-prob", "--face-shade-prob", "--full-view-prob"])
 def test_train_cli_refuses_a_probability_outside_0_1(tmp_path, capsys, flag):
     from c2f_pose_ros.tools import train_segmenter
 
@@ -451,3 +488,16 @@ def test_train_cli_refuses_an_average_decay_of_1(tmp_path, capsys):
     with pytest.raises(SystemExit):
         train_segmenter.main(["--product", "sandwich", "--out", str(tmp_path / "s"), "--ema-decay", "1"])
     assert "--ema-decay must be in [0, 1), got 1.0" in capsys.readouterr().err
+
+
+def test_a_resume_keeps_the_saved_data_mix_but_takes_its_own_full_view_share():
+    """A resumed run keeps the checkpoint's rendering mix (shapes, ...) and takes this run's learning rate and share
+    of full views (``--full-view-prob``: a run may turn its frames towards the first pass)."""
+    from dataclasses import asdict
+
+    from c2f_pose_ros.models.segnet_training import SegTrainConfig
+    from c2f_pose_ros.models.training import resumed_config
+
+    saved = asdict(SegTrainConfig(shapes_prob=0.2, full_view_prob=0.3, lr=2e-4))
+    run = resumed_config(saved, SegTrainConfig(shapes_prob=0.5, full_view_prob=0.6, lr=1e-4))
+    assert (run.shapes_prob, run.full_view_prob, run.lr) == (0.2, 0.6, 1e-4)

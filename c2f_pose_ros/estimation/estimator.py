@@ -49,6 +49,7 @@ from c2f_pose_ros.core.sampling import PickingArea
 from c2f_pose_ros.models.decoder import FINER_CROP_BELOW_PX, CropLinearization, PoseDecoder, downsample_labels, rotation_offset
 from c2f_pose_ros.models.precision import use_bf16
 from c2f_pose_ros.models.warp import allocentric, crop_maps, crop_view, grid_at_rays, ray_grid, ray_rotation, sample_crops
+from c2f_pose_ros.products.model import Product
 from c2f_pose_ros.rendering.raycast import one_hot
 
 # The 320 px target's blur with a learned decoder (``EstimatorConfig.target_blur_px`` < 0): sigma from
@@ -77,6 +78,12 @@ EQ1_IGNORE_BG_PROB = 0.0
 # ground-truth masks score 0.94 at least; on the corrupted masks 0.80 turns away one more right sandwich estimate
 # of 25 frames (6 of 25 published instead of 7).
 SILHOUETTE_MIN = 0.80
+
+
+def silhouette_bar(product: Product) -> float:
+    """The silhouette IoU below which an estimate of ``product`` is not trusted: the product's own
+    ``min_silhouette_iou`` (product.yaml) where it has one, else :data:`SILHOUETTE_MIN`."""
+    return SILHOUETTE_MIN if product.min_silhouette_iou is None else float(product.min_silhouette_iou)
 
 
 def silhouette_rejection(iou: float, minimum: float) -> str:
@@ -172,7 +179,8 @@ class EstimatorConfig:
         silhouette_min: results whose silhouette IoU (``iou``: argmax G against the mask at the finest level)
             is lower are flagged as failures too: no view of the product casts that outline, so the mask is
             occluded or mis-segmented, and a fit that matches its faces (the confidence) has bought that
-            with a wrong depth (see :data:`SILHOUETTE_MIN`).
+            with a wrong depth (see :data:`SILHOUETTE_MIN`). Negative (the default): the product's own bar
+            (:func:`silhouette_bar`).
         distance_margin_m: results whose distance from the camera lies more than this outside the decoder's
             ``distance_range_m`` are flagged as failures, and doubted (searched again) and ranked below any
             result inside it (see :data:`DISTANCE_MARGIN_M`; ``inf`` turns the check off).
@@ -433,7 +441,7 @@ class EstimatorConfig:
     patience: int = 3
     min_mask_px: int = 150
     confidence_min: float = 0.6
-    silhouette_min: float = SILHOUETTE_MIN
+    silhouette_min: float = -1.0
     distance_margin_m: float = DISTANCE_MARGIN_M
     retry_face_iou: float = 0.6
     retries: int = 1
@@ -737,6 +745,8 @@ class CoarseToFineEstimator:
 
     def __init__(self, decoder: PoseDecoder, config: EstimatorConfig = EstimatorConfig()) -> None:
         config = config.resolved()
+        if config.silhouette_min < 0:
+            config = replace(config, silhouette_min=silhouette_bar(decoder.product))
         self.G = decoder.eval().with_finer_crop_below(config.finer_crop_below_px, config.coarser_crop_from_px or None)
         for p in self.G.parameters():
             p.requires_grad_(False)

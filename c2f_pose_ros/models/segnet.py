@@ -18,7 +18,8 @@ products, each with its own output channels, at equal training time and the same
   cannot render and learn from fast enough (see the README's segmentation_node section).
 
 Input handling (:class:`SegmenterInput`): any camera image is mapped to the network's square
-input by the same centred square crop + resize as the decoder's square view, or by a square
+input by square crops of its short side + resize (the centred one is the decoder's square view;
+the first pass takes several across the image, :meth:`SegmenterInput.across`), or by a square
 around a detector's region of interest; the crop/resize is applied to the intrinsics exactly
 (:class:`~c2f_pose_ros.core.camera.PinholeCamera`), and the labels are mapped back to the
 camera image (outside the crop: background).
@@ -298,6 +299,18 @@ class SegmenterInput:
         return cls((width - side) // 2, (height - side) // 2, side, size)
 
     @classmethod
+    def across(cls, width: int, height: int, size: int, n: int) -> list[SegmenterInput]:
+        """``n`` squares of the short side's size spread evenly from one end of the long side to the other
+        (covering the whole image when ``n`` >= 2; ``n`` = 1: the centred square, :meth:`centred`)."""
+        if n < 1:
+            raise ValueError(f"the first pass needs at least one square, got {n}")
+        if n == 1 or width == height:
+            return [cls.centred(width, height, size)]
+        side = min(width, height)
+        steps = [round(k * (max(width, height) - side) / (n - 1)) for k in range(n)]
+        return [cls(s, 0, side, size) if width >= height else cls(0, s, side, size) for s in steps]
+
+    @classmethod
     def around_roi(cls, roi: tuple[int, int, int, int], size: int, margin: float = DETECTOR_ROI_MARGIN) -> SegmenterInput:
         """A square around a detector's ``roi = (x, y, w, h)`` (pixels), grown by ``margin`` per side."""
         x, y, w, h = roi
@@ -410,12 +423,27 @@ ROI_MARGIN_OFFSETS = (-0.15, 0.0, 0.15)
 BACKGROUND_WEIGHT = 3.0
 
 
+# The squares the first pass looks through (SegmenterInput.across). One, the centred square of the camera image, is
+# blind to its sides (80 px each of a 640 x 480 frame), where the held-out poses that cut the image's side put the
+# product; N >= 2 squares of the short side from one end of the long side to the other cover it all, at the scale
+# the network learnt its full views at, in one batch. With the 128 px networks the second pass around the true box
+# scores sandwich 0.878 and rice ball 0.914 against 0.813 / 0.825 around the first pass's (64 held-out frames, seed
+# 2024): most of the loss is frames whose first box misses the product. Measured (session 36,
+# docs/eval/segmenter/s36/README.md, candidates.py): held-out surface IoU with 1 -> 3 squares over seeds 2024 / 7
+# and a fresh 11, sandwich 0.811 / 0.826 / 0.844 -> 0.856 / 0.845 / 0.863, rice ball 0.826 / 0.799 / 0.866 -> 0.825
+# / 0.791 / 0.879, cup soup 0.891 / 0.859 / 0.876 -> 0.888 / 0.873 / 0.880, lunchbox 0.853 / 0.864 / 0.798 ->
+# 0.856 / 0.890 / 0.809 (+0.012 on average, the worst -0.008); 2 squares (the two ends) +0.012 on average but down
+# to -0.014 (rice ball) and -0.011 (cup soup). A batch of three costs what the second pass's three views do.
+FIRST_PASS_SQUARES = 3
+
+
 class Segmenter:
     """Runs a trained :class:`SegNet` on camera images, in two passes.
 
     The product covers a few percent of a camera frame, too few pixels to tell its faces apart
     (a network trained on whole frames learnt the silhouette but not the faces: held-out surface
-    IoU 0.08). So the first pass finds the product in the centred square view, and the second
+    IoU 0.08). So the first pass finds the product in square views of the whole image's short side
+    (:data:`FIRST_PASS_SQUARES` of them across it; 1: the centred one), and the second
     segments a square around it (``cfg.roi_margin`` per side) at the full network resolution, in
     several views of other margins whose probabilities it averages (:data:`ROI_MARGIN_OFFSETS`);
     the network is trained on both kinds of view. With ``roi_passes`` > 1 the second pass is
@@ -423,22 +451,28 @@ class Segmenter:
     """
 
     def __init__(self, net: SegNet | LiteSegNet, bf16: bool = True, roi_passes: int = ROI_PASSES,
-                 background_weight: float = BACKGROUND_WEIGHT, margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS) -> None:
+                 background_weight: float = BACKGROUND_WEIGHT, margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS,
+                 first_pass_squares: int = FIRST_PASS_SQUARES) -> None:
         """``background_weight``: p(background)'s weight against the surface classes' (:data:`BACKGROUND_WEIGHT`;
         1: the network's softmax as it is). ``margin_offsets``: the views of a pass around a box, added to the
-        network's ``roi_margin`` per side (:data:`ROI_MARGIN_OFFSETS`; ``(0.0,)``: one view).
+        network's ``roi_margin`` per side (:data:`ROI_MARGIN_OFFSETS`; ``(0.0,)``: one view). ``first_pass_squares``:
+        the squares the first pass looks through (:data:`FIRST_PASS_SQUARES`; 1: the centred one).
 
         Raises:
-            ValueError: ``roi_passes`` < 1, ``background_weight`` <= 0, or no offsets / one that makes a margin negative.
+            ValueError: ``roi_passes`` or ``first_pass_squares`` < 1, ``background_weight`` <= 0, or no offsets / one
+                that makes a margin negative.
         """
         if roi_passes < 1:
             raise ValueError(f"roi_passes must be at least 1, got {roi_passes}")
+        if first_pass_squares < 1:
+            raise ValueError(f"first_pass_squares must be at least 1, got {first_pass_squares}")
         if not background_weight > 0:
             raise ValueError(f"background_weight must be positive, got {background_weight}")
         self.net = net.eval()
         self.cfg = net.cfg
         self.bf16 = use_bf16(bf16 and net.bf16_pays)  # only where the CPU has bf16 instructions and it is faster
         self.roi_passes = int(roi_passes)
+        self.first_pass_squares = int(first_pass_squares)
         self.background_weight = float(background_weight)
         self.margin_offsets = margin_offsets
 
@@ -512,11 +546,9 @@ class Segmenter:
         """
         if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.dtype != np.uint8:
             raise ValueError(f"image must be (H, W, 3) uint8 RGB, got {rgb.shape} {rgb.dtype}")
-        h, w = rgb.shape[:2]
         margin = self.cfg.roi_margin
         if roi is None:
-            inp = SegmenterInput.centred(w, h, self.cfg.input_px)
-            labels = inp.uncrop_labels(self.segment_input(inp.crop(rgb)), w, h)
+            labels = self.first_pass(rgb)
             if margin <= 0 or not refine:
                 return labels
             roi = product_box(labels > 0)
@@ -529,6 +561,21 @@ class Segmenter:
                 break
             roi = box
         return labels
+
+    def first_pass(self, rgb: np.ndarray) -> np.ndarray:
+        """(H, W) labels of the first pass: :attr:`first_pass_squares` squares across the image
+        (:meth:`SegmenterInput.across`) in one batch, their class probabilities averaged where they overlap."""
+        h, w = rgb.shape[:2]
+        squares = SegmenterInput.across(w, h, self.cfg.input_px, self.first_pass_squares)
+        probs = self.batch_probs(np.stack([q.crop(rgb) for q in squares]))
+        acc = np.zeros((h, w, probs.shape[-1]), np.float32)
+        count = np.zeros((h, w), np.float32)
+        for q, p in zip(squares, probs):
+            (rows, cols), up = q.uncrop_probs(p, w, h)
+            acc[rows, cols] += up
+            count[rows, cols] += 1.0
+        acc[..., 0] += count == 0  # outside every square (the centred one's sides): background
+        return acc.argmax(-1).astype(np.uint8)
 
     def _around(self, rgb: np.ndarray, roi: tuple[int, int, int, int]) -> np.ndarray:
         """(H, W) labels of one pass around ``roi``: the squares of every view (:attr:`margin_offsets`), their class

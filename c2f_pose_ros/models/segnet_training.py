@@ -3,7 +3,7 @@
 Frames come from :class:`~c2f_pose_ros.rendering.rgb.RGBSynthesizer` with the *training*
 appearance (texture families, backgrounds, lighting), rendered directly in the two views the
 network sees (:class:`~c2f_pose_ros.models.segnet.Segmenter`): the centred square view of the
-camera (first pass) and a square around the product, its box jittered the way a first pass errs
+camera (first pass; at run time it also looks through squares beside it, at the same scale) and a square around the product, its box jittered the way a first pass errs
 (second pass). The held-out evaluation runs both passes on whole camera frames with the
 *held-out* appearance, which training never renders. A pool of frames is kept and a few are
 replaced every step.
@@ -24,6 +24,7 @@ from c2f_pose_ros.core.metrics import class_ious
 from c2f_pose_ros.models.checkpoint import load_checkpoint, save_checkpoint
 from c2f_pose_ros.models.precision import use_bf16
 from c2f_pose_ros.models.segnet import (
+    FIRST_PASS_SQUARES,
     ROI_MARGIN_OFFSETS,
     LiteSegNet,
     Segmenter,
@@ -43,7 +44,7 @@ class SegTrainConfig:
     """Segmenter training hyper-parameters (saved in the checkpoint's YAML).
 
     ``full_view_prob`` of the frames are the centred square view (the first pass); the rest
-    are squares around the product (the second pass). Each surface shows the product's own
+    are squares around the product (the second pass); each run sets its own, a resume too. Each surface shows the product's own
     design (:func:`~c2f_pose_ros.rendering.textures.product_look`) with ``look_prob``, else a
     random texture of its appearance. ``bf16``: autocast where the CPU has bf16 instructions
     (:func:`~c2f_pose_ros.models.precision.use_bf16`; emulated, it made steps 2.4x slower) and
@@ -182,15 +183,16 @@ def silhouette_iou(pred: np.ndarray, gt: np.ndarray) -> float:
 
 @torch.inference_mode()
 def evaluate_segmenter(net: SegNet | LiteSegNet, product: Product, rgb: np.ndarray, labels: np.ndarray, refine: bool = True,
-                       margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS) -> dict:
+                       margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS, first_pass_squares: int = FIRST_PASS_SQUARES) -> dict:
     """Mean surface IoU, per-class IoU and silhouette IoU of ``net`` on camera frames ``(rgb, labels)``.
 
     Args:
         refine: both passes of :meth:`Segmenter.segment` (False: the first pass only).
         margin_offsets: the views of the second pass (:class:`Segmenter`).
+        first_pass_squares: the squares of the first pass (:class:`Segmenter`).
     """
     net.eval()
-    seg = Segmenter(net, margin_offsets=margin_offsets)
+    seg = Segmenter(net, margin_offsets=margin_offsets, first_pass_squares=first_pass_squares)
     pred = np.stack([seg.segment(x, refine=refine) for x in rgb])
     ious, unions = class_ious(pred, labels, product.num_classes)
     per_class = {product.class_names[c]: float(ious[c - 1]) if unions[c - 1] else None for c in range(1, product.num_classes)}

@@ -57,7 +57,8 @@ class RunState:
         return {"step": self.step, "train_time_s": round(self.elapsed_s, 1), "commands": self.commands, "history": self.history}
 
 
-RESUMED_SETTINGS = ("eval_every_s", "checkpoint_every_s", "lr", "lr_final", "lr_schedule", "workers", "finest_batch", "grow_at", "ema_decay")
+RESUMED_SETTINGS = ("eval_every_s", "checkpoint_every_s", "lr", "lr_final", "lr_schedule", "workers", "finest_batch", "grow_at", "ema_decay",
+                    "full_view_prob")
 
 
 class WeightAverage:

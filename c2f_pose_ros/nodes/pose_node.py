@@ -36,6 +36,7 @@ from c2f_pose_ros.estimation.estimator import (
     CoarseToFineEstimator,
     EstimateResult,
     EstimatorConfig,
+    silhouette_bar,
     silhouette_rejection,
 )
 from c2f_pose_ros.models.decoder_training import GENERATORS, load_generator
@@ -59,7 +60,7 @@ class PoseNodeConfig:
     mode: str = "continuous"
     stamp_tolerance_s: float = 0.02
     min_confidence: float = 0.6
-    min_silhouette_iou: float = SILHOUETTE_MIN
+    min_silhouette_iou: float = -1.0
     estimate_timeout_s: float = 30.0
     mask_reliability: str = "best_effort"
     qos_depth: int = 1
@@ -75,7 +76,8 @@ NODE_SPECS = {
     "stamp_tolerance_s": ParamSpec("Most stamp difference between a mask and its camera_info, s.", (0.0, 10.0)),
     "min_confidence": ParamSpec("Estimates below this confidence are not published as poses.", (0.0, 1.0)),
     "min_silhouette_iou": ParamSpec("Estimates whose outline matches the mask's below this IoU (an occluded or mis-segmented mask) "
-                                    "are not published as poses.", (0.0, 1.0)),
+                                    f"are not published as poses (negative: the product's own bar, its product.yaml min_silhouette_iou, "
+                                    f"else {SILHOUETTE_MIN}).", (-1.0, 1.0)),
     "estimate_timeout_s": ParamSpec("How long ~/estimate waits for a mask and its estimate, s.", (0.1, 600.0)),
     "mask_reliability": ParamSpec("QoS reliability of the surface_mask and camera_info subscriptions.", read_only=True, choices=("best_effort", "reliable")),
     "qos_depth": ParamSpec("QoS history depth of the subscriptions (1: always the newest).", (1, 100), read_only=True),
@@ -286,7 +288,8 @@ class PoseNode(Node):
             return res.reason
         if res.confidence < self.cfg.min_confidence:
             return f"confidence {res.confidence:.2f} < {self.cfg.min_confidence}"
-        if reason := silhouette_rejection(res.iou, self.cfg.min_silhouette_iou):
+        bar = self.cfg.min_silhouette_iou if self.cfg.min_silhouette_iou >= 0 else silhouette_bar(self.product)
+        if reason := silhouette_rejection(res.iou, bar):
             return reason
         if res.ambiguous and self.estimator.cfg.reject_ambiguous:
             return res.reason

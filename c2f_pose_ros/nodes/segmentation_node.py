@@ -3,8 +3,9 @@
 Subscribes ``image`` (sensor_msgs/Image: rgb8, bgr8, rgba8 or bgra8; anything else is rejected
 with a throttled warning); publishes ``surface_mask`` (mono8 class ids at the image's size,
 0 = background, the same header) and ``surface_mask/color`` (rgb8 overlay for RViz/Foxglove).
-The network first sees the centred square crop of the image resized to its input size (the
-decoder's square view), then squares around the product it found there, up to ``roi_passes`` of
+The network first sees the image through ``first_pass_squares`` squares of its short side spread
+across it, resized to its input size (1: the centred square, the decoder's square view), then
+squares around the product it found there, up to ``roi_passes`` of
 them, each seen at the margins ``roi_margin_offsets`` (their probabilities averaged:
 :class:`~c2f_pose_ros.models.segnet.Segmenter`); outside them the mask is background.
 Inference runs on a worker thread and always takes the newest frame.
@@ -24,7 +25,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import Image
 
 from c2f_pose_ros.models.checkpoint import weights_path
-from c2f_pose_ros.models.segnet import BACKGROUND_WEIGHT, ROI_MARGIN_OFFSETS, ROI_PASSES, Segmenter
+from c2f_pose_ros.models.segnet import BACKGROUND_WEIGHT, FIRST_PASS_SQUARES, ROI_MARGIN_OFFSETS, ROI_PASSES, Segmenter
 from c2f_pose_ros.models.segnet_training import TARGET_IOU, load_segmenter, recorded_iou
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import image_from_array, image_to_rgb
@@ -42,6 +43,7 @@ class SegmentationNodeConfig:
     image_reliability: str = "best_effort"
     qos_depth: int = 1
     overlay_alpha: float = 0.5
+    first_pass_squares: int = FIRST_PASS_SQUARES
     roi_passes: int = ROI_PASSES
     background_weight: float = BACKGROUND_WEIGHT
     roi_margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS
@@ -54,6 +56,8 @@ SPECS = {
     "image_reliability": ParamSpec("QoS reliability of the image subscription (sensor data: best_effort).", read_only=True, choices=("best_effort", "reliable")),
     "qos_depth": ParamSpec("QoS history depth of the image subscription (1: the newest).", (1, 100), read_only=True),
     "overlay_alpha": ParamSpec("Opacity of the class colours in surface_mask/color.", (0.0, 1.0)),
+    "first_pass_squares": ParamSpec("Squares of the image's short side the first pass looks through, spread from one end of the long side "
+                                    "to the other in one batch (1: the centred square only, blind to the image's sides).", (1, 8)),
     "roi_passes": ParamSpec("Passes around the product at most per frame, each around the last one's labels, until the box stays put (1: one pass around the first pass's box).", (1, 10)),
     "background_weight": ParamSpec("Weight of p(background) against the surface classes' before the argmax (1: the network's softmax; the "
                                    "shipped weights' training favoured the product, 3 undoes it).", (0.1, 20.0)),
@@ -99,7 +103,8 @@ class SegmentationNode(Node):
                 f"(target {TARGET_IOU}): expect wrong face labels, and pose_node to reject many frames (see README)")
         with self._lock:
             self.product, self.segmenter = p, Segmenter(net, roi_passes=self.cfg.roi_passes, background_weight=self.cfg.background_weight,
-                                                        margin_offsets=self.cfg.roi_margin_offsets)
+                                                        margin_offsets=self.cfg.roi_margin_offsets,
+                                                        first_pass_squares=self.cfg.first_pass_squares)
 
     def _on_params(self, params) -> SetParametersResult:
         for prm in params:
@@ -114,10 +119,11 @@ class SegmentationNode(Node):
                     self._load(prm.value)
                 except (KeyError, FileNotFoundError, ValueError) as exc:
                     return SetParametersResult(successful=False, reason=str(exc))
-        runtime = ("product", "overlay_alpha", "roi_passes", "background_weight", "roi_margin_offsets")
+        runtime = ("product", "overlay_alpha", "first_pass_squares", "roi_passes", "background_weight", "roi_margin_offsets")
         self.cfg = dataclasses.replace(self.cfg, **{p.name: tuple(p.value) if p.name == "roi_margin_offsets" else p.value
                                                    for p in params if p.name in runtime})
         with self._lock:
+            self.segmenter.first_pass_squares = self.cfg.first_pass_squares
             self.segmenter.roi_passes = self.cfg.roi_passes
             self.segmenter.background_weight = self.cfg.background_weight
             self.segmenter.margin_offsets = self.cfg.roi_margin_offsets

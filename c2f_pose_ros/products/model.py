@@ -96,6 +96,11 @@ class Product:
         generator: the pose decoder G(q, t) to use for it: ``"auto"`` (the learned decoder where
             weights exist, else the exact generator), ``"learned"`` or ``"exact"``; pose_node's
             ``generator`` parameter overrides it unless that is ``auto``.
+        min_silhouette_iou: the silhouette IoU (a fit's outline against the mask) below which an estimate
+            of this product is flagged and not published, where it needs a stricter bar than the estimator's
+            default (``estimation.estimator.SILHOUETTE_MIN``): a shape whose partly hidden views a wrong
+            depth can still match (the rice ball's rounded outline). None: the default. The estimator's
+            ``silhouette_min`` and pose_node's ``min_silhouette_iou`` override it when set.
         root: folder the product was loaded from (None when built in memory).
     """
 
@@ -110,6 +115,7 @@ class Product:
     suction: SuctionSpec = field(default_factory=lambda: SuctionSpec(graspable_classes=()))
     description: str = ""
     generator: str = "auto"
+    min_silhouette_iou: float | None = None
     root: Path | None = None
 
     def __post_init__(self) -> None:
@@ -129,6 +135,8 @@ class Product:
                 raise ValueError(f"product {self.name!r}: unknown class id {cid}")
         if self.generator not in ("auto", "learned", "exact"):
             raise ValueError(f"product {self.name!r}: generator must be auto, learned or exact, got {self.generator!r}")
+        if self.min_silhouette_iou is not None and not 0.0 <= self.min_silhouette_iou <= 1.0:
+            raise ValueError(f"product {self.name!r}: min_silhouette_iou must be in [0, 1], got {self.min_silhouette_iou}")
         if self.display_class and self.display_class not in self.resting_classes:
             raise ValueError(f"product {self.name!r}: display_class {self.display_class} is not a resting class {self.resting_classes}")
 
@@ -272,6 +280,7 @@ class Product:
             "resting_classes": list(self.resting_classes),
             **({"display_class": self.display_class} if self.display_class else {}),
             **({"generator": self.generator} if self.generator != "auto" else {}),
+            **({"min_silhouette_iou": self.min_silhouette_iou} if self.min_silhouette_iou is not None else {}),
             "dimensions_m": [round(float(v), 6) for v in self.extents_m],
             "suction": {
                 "graspable_classes": list(self.suction.graspable_classes),
@@ -331,5 +340,6 @@ def load_product_folder(folder: str | Path) -> Product:
         ),
         description=str(meta.get("description", "")),
         generator=str(meta.get("generator", "auto")),
+        min_silhouette_iou=None if meta.get("min_silhouette_iou") is None else float(meta["min_silhouette_iou"]),
         root=folder,
     )

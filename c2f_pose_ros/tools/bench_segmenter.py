@@ -22,7 +22,7 @@ import numpy as np
 import torch
 
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR, weights_path
-from c2f_pose_ros.models.segnet import ROI_MARGIN_OFFSETS, Segmenter
+from c2f_pose_ros.models.segnet import FIRST_PASS_SQUARES, ROI_MARGIN_OFFSETS, Segmenter
 from c2f_pose_ros.models.segnet_training import evaluate_segmenter, heldout_set, load_segmenter
 from c2f_pose_ros.products import SHIPPED, load_product
 
@@ -38,16 +38,18 @@ def median_ms(fn, repeats: int) -> float:
     return float(np.median(times) * 1000)
 
 
-def bench_product(path: Path, frames: int, seed: int, repeats: int = 20, margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS) -> dict:
+def bench_product(path: Path, frames: int, seed: int, repeats: int = 20, margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS,
+                  first_pass_squares: int = FIRST_PASS_SQUARES) -> dict:
     """Scores and timings of the segmenter at ``path`` on ``frames`` held-out camera frames (its second pass's
-    views: ``margin_offsets``)."""
+    views: ``margin_offsets``; its first pass's squares: ``first_pass_squares``)."""
     net = load_segmenter(path)
     product = load_product(net.cfg.product)
     rgb, gt = heldout_set(product, frames, seed)
-    seg = Segmenter(net, margin_offsets=margin_offsets)
-    both = evaluate_segmenter(net, product, rgb, gt, margin_offsets=margin_offsets)
-    first = evaluate_segmenter(net, product, rgb, gt, refine=False)
-    unseen = evaluate_segmenter(net, product, *heldout_set(product, frames, seed, look=False), margin_offsets=margin_offsets)
+    seg = Segmenter(net, margin_offsets=margin_offsets, first_pass_squares=first_pass_squares)
+    both = evaluate_segmenter(net, product, rgb, gt, margin_offsets=margin_offsets, first_pass_squares=first_pass_squares)
+    first = evaluate_segmenter(net, product, rgb, gt, refine=False, first_pass_squares=first_pass_squares)
+    unseen = evaluate_segmenter(net, product, *heldout_set(product, frames, seed, look=False), margin_offsets=margin_offsets,
+                                first_pass_squares=first_pass_squares)
     S = net.cfg.input_px
     square = np.ascontiguousarray(rgb[0, :S, :S])
     return {
@@ -73,11 +75,15 @@ def main(argv=None) -> int:
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--roi-margin-offsets", type=float, nargs="+", default=list(ROI_MARGIN_OFFSETS),
                     help="views of the second pass: the network's margin plus each of these per side (0: one view)")
+    ap.add_argument("--first-pass-squares", type=int, default=FIRST_PASS_SQUARES,
+                    help="squares of the image's short side the first pass looks through (1: the centred one)")
     args = ap.parse_args(argv)
+    if args.first_pass_squares < 1:
+        ap.error(f"--first-pass-squares must be at least 1, got {args.first_pass_squares}")
     torch.set_num_threads(args.threads)
     offsets = tuple(args.roi_margin_offsets)
     print(f"held-out backgrounds/lights/distractors, {args.frames} frames of 640x480 per product, batch 1, {args.threads} threads, "
-          f"second pass margin offsets {offsets}")
+          f"first pass through {args.first_pass_squares} square(s), second pass margin offsets {offsets}")
     print(f"{'product':<10} {'surface IoU':>11} {'silhouette':>10} {'1st pass':>8} {'unseen tex':>10} {'net ms':>7} {'fps':>5} {'frame ms':>8} {'network':>12}  per class")
     for name in args.products:
         path = weights_path(name, "segnet", args.weights_dir)
@@ -85,7 +91,7 @@ def main(argv=None) -> int:
             print(f"{name:<10} no weights at {path}")
             continue
         try:
-            r = bench_product(path, args.frames, args.seed, margin_offsets=offsets)
+            r = bench_product(path, args.frames, args.seed, margin_offsets=offsets, first_pass_squares=args.first_pass_squares)
         except ValueError as exc:
             ap.error(str(exc))
         classes = " ".join(f"{k}={v:.2f}" if v is not None else f"{k}=-" for k, v in r["per_class"].items())

@@ -31,7 +31,7 @@ from c2f_pose_ros.estimation.evaluation import AXES, CASES, PAPER_TABLE3, evalua
 from c2f_pose_ros.estimation.icp import DepthNoise, ICPBaseline
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR, weights_path
 from c2f_pose_ros.models.decoder_training import load_generator
-from c2f_pose_ros.models.segnet import BACKGROUND_WEIGHT, ROI_MARGIN_OFFSETS, Segmenter
+from c2f_pose_ros.models.segnet import BACKGROUND_WEIGHT, FIRST_PASS_SQUARES, ROI_MARGIN_OFFSETS, Segmenter
 from c2f_pose_ros.models.segnet_training import load_segmenter
 from c2f_pose_ros.products import SHIPPED, load_product
 
@@ -108,6 +108,8 @@ def main(argv=None) -> int:
                     help="case segmenter: the segmenter's weight of p(background) (1: the network's softmax as it is)")
     ap.add_argument("--roi-margin-offsets", type=float, nargs="+", default=list(ROI_MARGIN_OFFSETS),
                     help="case segmenter: the views of its second pass (the network's margin plus each of these per side; 0: one view)")
+    ap.add_argument("--first-pass-squares", type=int, default=FIRST_PASS_SQUARES,
+                    help="case segmenter: the squares of the image's short side its first pass looks through (1: the centred one)")
     ap.add_argument("--out", type=Path, default=Path("eval_report"))
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--tracking-frames", type=int, default=0, help="also time tracking mode on a drifting sequence of this many frames")
@@ -116,6 +118,8 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     if not args.background_weight > 0:
         ap.error(f"--background-weight must be positive, got {args.background_weight}")
+    if args.first_pass_squares < 1:
+        ap.error(f"--first-pass-squares must be at least 1, got {args.first_pass_squares}")
     if args.threads:
         torch.set_num_threads(args.threads)
     args.out.mkdir(parents=True, exist_ok=True)
@@ -147,7 +151,7 @@ def main(argv=None) -> int:
                     continue
                 try:
                     segmenter = Segmenter(load_segmenter(seg_path, product=product), background_weight=args.background_weight,
-                                          margin_offsets=tuple(args.roi_margin_offsets))
+                                          margin_offsets=tuple(args.roi_margin_offsets), first_pass_squares=args.first_pass_squares)
                 except ValueError as exc:
                     ap.error(f"--roi-margin-offsets: {exc}")
             depth_noise = DepthNoise() if "icp" in args.presets else None
