@@ -363,6 +363,20 @@ def test_single_level_configs_for_table_iv(decoder, scene, native_camera, tmp_pa
     assert (tmp_path / "riceball_gt_ours_320px.csv").is_file()
 
 
+def test_the_convergence_plot_skips_an_estimate_that_never_ran(decoder, scene, native_camera, tmp_path):
+    """c2f_evaluate plots the first frame whose estimate ran: an empty mask (a segmenter that found nothing)
+    leaves no history, and plotting it writes nothing instead of failing the whole run."""
+    from c2f_pose_ros.tools.evaluate import convergence_plot
+
+    p, T = scene
+    est = CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0, num_starts=2))
+    empty = est.estimate(np.zeros((native_camera.height, native_camera.width), np.uint8), native_camera)
+    assert not empty.has_pose and not convergence_plot(empty, tmp_path / "none.png", "empty")
+    assert not (tmp_path / "none.png").exists()
+    ran = est.estimate(LabelRenderer(p).render_labels(T, native_camera), native_camera, init=T)
+    assert convergence_plot(ran, tmp_path / "ran.png", "ran") and (tmp_path / "ran.png").stat().st_size > 0
+
+
 @pytest.mark.parametrize("generator", ["learned", "exact"])
 def test_the_window_around_the_product_gives_the_full_images_loss_and_gradients(decoder, native_camera, generator):
     """Eq. 1 is computed in a window (G's footprint and the target's foreground): outside it G draws

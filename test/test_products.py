@@ -89,14 +89,15 @@ def test_save_load_roundtrip(tmp_path, product):
 
 
 def test_a_silhouette_bar_outside_0_1_is_refused(tmp_path):
-    p = load_product("cupsoup")
-    meta = yaml.safe_load((p.save(tmp_path / "cup") / "product.yaml").read_text())
-    assert "min_silhouette_iou" not in meta and load_product_folder(tmp_path / "cup").min_silhouette_iou is None
-    (tmp_path / "cup" / "product.yaml").write_text(yaml.safe_dump({**meta, "min_silhouette_iou": 0.9}))
-    assert load_product_folder(tmp_path / "cup").min_silhouette_iou == 0.9
-    (tmp_path / "cup" / "product.yaml").write_text(yaml.safe_dump({**meta, "min_silhouette_iou": 1.5}))
+    assert load_product("riceball").min_silhouette_iou == 0.9  # the shipped bars (builders.SILHOUETTE_BARS)
+    p = load_product("lunchbox")  # none: the estimator's default
+    meta = yaml.safe_load((p.save(tmp_path / "box") / "product.yaml").read_text())
+    assert "min_silhouette_iou" not in meta and load_product_folder(tmp_path / "box").min_silhouette_iou is None
+    (tmp_path / "box" / "product.yaml").write_text(yaml.safe_dump({**meta, "min_silhouette_iou": 0.9}))
+    assert load_product_folder(tmp_path / "box").min_silhouette_iou == 0.9
+    (tmp_path / "box" / "product.yaml").write_text(yaml.safe_dump({**meta, "min_silhouette_iou": 1.5}))
     with pytest.raises(ValueError, match="min_silhouette_iou must be in"):
-        load_product_folder(tmp_path / "cup")
+        load_product_folder(tmp_path / "box")
 
 
 def test_symmetry_transforms():

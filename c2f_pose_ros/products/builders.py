@@ -40,6 +40,16 @@ PRISM_CLASSES = (
 )
 
 
+# Silhouette bars (Product.min_silhouette_iou) of the products that need a stricter one than the estimator's 0.80
+# (SILHOUETTE_MIN): below these, published case (c) estimates on the shipped segmenters' masks were all but only
+# wrong ones. Session 36 (docs/eval/segmenter/s36/README.md, gate.py), 51-frame sets 2024 / 7 / 99 / 11 / 13 with
+# the first pass through one square (session 35's masks) and through three: estimates the bar would turn away,
+# right (within 10 deg and 10 mm) / wrong (over 15 deg or 25 mm), rice ball at 0.90 1 / 11 and 2 / 8, sandwich at
+# 0.86 0 / 6 and 0 / 4, cup soup at 0.84 0 / 4 and 0 / 3. The lunchbox keeps 0.80: any bar above it cost as many
+# right estimates as wrong ones (0.84: 5 / 3 and 6 / 4).
+SILHOUETTE_BARS = {"riceball": 0.90, "sandwich": 0.86, "cupsoup": 0.84}
+
+
 class _MeshBuilder:
     """Accumulates convex pieces as triangles with a per-face role tag."""
 
@@ -155,6 +165,7 @@ def build_sandwich() -> Product:
     mesh, tags = b.mesh()
     return Product(
         name="sandwich",
+        min_silhouette_iou=SILHOUETTE_BARS["sandwich"],
         mesh=mesh,
         face_labels=np.array(tags),
         classes=(*PRISM_CLASSES, SurfaceClass(6, "flap", YELLOW, "plastic")),
@@ -180,6 +191,7 @@ def build_riceball() -> Product:
     mesh, tags = b.mesh()
     return Product(
         name="riceball",
+        min_silhouette_iou=SILHOUETTE_BARS["riceball"],
         mesh=mesh,
         face_labels=np.array(tags),
         classes=PRISM_CLASSES,
@@ -219,6 +231,7 @@ def build_cupsoup() -> Product:
     mesh, tags = b.mesh()
     return Product(
         name="cupsoup",
+        min_silhouette_iou=SILHOUETTE_BARS["cupsoup"],
         mesh=mesh,
         face_labels=np.array(tags),
         classes=(

@@ -36,8 +36,11 @@ from c2f_pose_ros.models.segnet_training import load_segmenter
 from c2f_pose_ros.products import SHIPPED, load_product
 
 
-def convergence_plot(res, out: Path, title: str) -> None:
-    """Loss across levels (the paper's Fig. 8) and the pose transition (Fig. 7) of one EstimateResult."""
+def convergence_plot(res, out: Path, title: str) -> bool:
+    """Loss across levels (the paper's Fig. 8) and the pose transition (Fig. 7) of one EstimateResult; False
+    (nothing written) when it has no history (no estimate ran: e.g. an empty mask)."""
+    if not res.pose_history or not res.loss_history:
+        return False
     import matplotlib
 
     matplotlib.use("Agg")
@@ -58,6 +61,7 @@ def convergence_plot(res, out: Path, title: str) -> None:
     fig.tight_layout()
     fig.savefig(out, dpi=90)
     plt.close(fig)
+    return True
 
 
 def _tracking_row(name: str, G, n: int) -> str:
@@ -168,7 +172,10 @@ def main(argv=None) -> int:
                     rows = evaluate(est, product, frames, camera, keep_histories=True)
                     stem = f"{name}_{case}_{preset}" + ("" if gen == "learned" else f"_{gen}")
                     write_csv(args.out / f"{stem}.csv", rows)
-                    convergence_plot(rows[0]["_result"], args.out / f"{stem}.png", f"{name} {case} {preset} {gen}")
+                    # The first frame whose estimate ran (a segmenter's empty mask has no history).
+                    if not any(convergence_plot(r["_result"], args.out / f"{stem}.png", f"{name} {case} {preset} {gen}, frame {i}")
+                               for i, r in enumerate(rows)):
+                        print(f"{stem}: no frame was estimated, no convergence plot")
                     method = preset if gen == "learned" else f"{preset}, exact G"
                     lines.append(_row(name, case, method, summarize(rows, product.diameter_m)))
                     print(lines[-1], flush=True)

@@ -31,6 +31,7 @@ front_class: 1
 symmetries: []
 resting_classes: [1, 2, 3, 4, 5]
 display_class: 3
+min_silhouette_iou: 0.86
 dimensions_m: [0.17, 0.099, 0.062]
 suction:
   graspable_classes: [1, 2, 3, 4, 5]
