@@ -7,11 +7,11 @@ segnet:
   convs_per_stage: 2
   roi_margin: 0.2
 train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
-  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
-  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 900.0, checkpoint_every_s: 120.0,
+  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.6, look_prob: 0.8,
+  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 1200.0, checkpoint_every_s: 120.0,
   eval_frames: 32, ema_decay: 0.999}
-step: 40803
-train_time_s: 19937.8
+step: 45125
+train_time_s: 24691.0
 commands: [c2f_train_segmenter --product riceball --out runs/s20/riceball_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/riceball_lite.pt
     --out runs/s21/riceball_r --budget-min 50 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
@@ -21,7 +21,8 @@ commands: [c2f_train_segmenter --product riceball --out runs/s20/riceball_lite -
     --resume runs/s31seg/riceball_ft2.pt --out runs/s32seg/riceball_ema --budget-min 80 --lr 2e-4 --threads
     1 --eval-every-s 900 --ema-decay 0.9995, c2f_train_segmenter --resume runs/s32seg/riceball_ema.pt
     --out runs/s35seg/riceball_128 --input-px 128 --budget-min 70 --lr 2e-4 --threads 1 --eval-every-s
-    900 --ema-decay 0.999]
+    900 --ema-decay 0.999, c2f_train_segmenter --resume runs/s35seg/riceball_128.pt --out runs/s36seg/riceball_fv6
+    --budget-min 80 --lr 2e-4 --threads 1 --eval-every-s 1200 --ema-decay 0.999 --full-view-prob 0.6]
 history:
 - step: 1140
   train_time_s: 599.8
@@ -228,3 +229,35 @@ history:
       right: 0.7334353815875793}
     silhouette_iou: 0.868014185747004
     trained_weights_surface_iou: 0.8225614382252646
+- step: 41417
+  train_time_s: 21134.9
+  eval:
+    mean_surface_iou: 0.8119913364256449
+    per_class: {front: 0.7150198767068042, back: 0.9776496535435806, bottom: 0.8786425810288433, left: 0.7926549718891007,
+      right: 0.695989598959896}
+    silhouette_iou: 0.862479904941637
+    trained_weights_surface_iou: 0.7744259825039839
+- step: 42272
+  train_time_s: 22332.5
+  eval:
+    mean_surface_iou: 0.8239789109897245
+    per_class: {front: 0.7102962015691425, back: 0.9710101123498476, bottom: 0.8827739662525496, left: 0.8305395495023573,
+      right: 0.7252747252747253}
+    silhouette_iou: 0.8762816847722508
+    trained_weights_surface_iou: 0.8245003363289204
+- step: 43321
+  train_time_s: 23531.2
+  eval:
+    mean_surface_iou: 0.810601338901237
+    per_class: {front: 0.7275691064376895, back: 0.9712267580762439, bottom: 0.8781802739928363, left: 0.753529160131185,
+      right: 0.72250139586823}
+    silhouette_iou: 0.8703368068891308
+    trained_weights_surface_iou: 0.7996626252463541
+- step: 45125
+  train_time_s: 24691.0
+  eval:
+    mean_surface_iou: 0.8046298373242665
+    per_class: {front: 0.7120316263845188, back: 0.9718720528815789, bottom: 0.8800399127831775, left: 0.7499701378437135,
+      right: 0.709235456728344}
+    silhouette_iou: 0.8611277172184841
+    trained_weights_surface_iou: 0.7974907996968797

@@ -8,10 +8,10 @@ segnet:
   roi_margin: 0.2
 train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
   fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
-  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 900.0, checkpoint_every_s: 120.0,
+  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 1200.0, checkpoint_every_s: 120.0,
   eval_frames: 32, ema_decay: 0.999}
-step: 48688
-train_time_s: 27086.6
+step: 53070
+train_time_s: 31836.0
 commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/sandwich_lite.pt
     --out runs/s21/sandwich_r --budget-min 45 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
@@ -24,7 +24,8 @@ commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite -
     runs/s32seg/sandwich_ema.pt --out runs/s33seg/sandwich_ema2 --budget-min 90 --lr 2e-4 --threads 1
     --eval-every-s 900 --ema-decay 0.9995, c2f_train_segmenter --resume runs/s33seg/sandwich_ema2.pt --out
     runs/s35seg/sandwich_128 --input-px 128 --budget-min 70 --lr 2e-4 --threads 1 --eval-every-s 900 --ema-decay
-    0.999]
+    0.999, c2f_train_segmenter --resume runs/s35seg/sandwich_128.pt --out runs/s36seg/sandwich_more --budget-min
+    80 --lr 2e-4 --threads 1 --eval-every-s 1200 --ema-decay 0.999]
 history:
 - step: 771
   train_time_s: 599.9
@@ -307,3 +308,35 @@ history:
       right: 0.8303903444465693, flap: 0.7228121740779369}
     silhouette_iou: 0.8828139820481844
     trained_weights_surface_iou: 0.7946466847997163
+- step: 49301
+  train_time_s: 28283.7
+  eval:
+    mean_surface_iou: 0.8270839597827401
+    per_class: {front: 0.8934298776950034, back: 0.8379855956594185, bottom: 0.8798401472865952, left: 0.7890962554008641,
+      right: 0.8280216859785267, flap: 0.7341301966760322}
+    silhouette_iou: 0.8837982431034103
+    trained_weights_surface_iou: 0.8018737255984026
+- step: 50180
+  train_time_s: 29481.8
+  eval:
+    mean_surface_iou: 0.8281889207908756
+    per_class: {front: 0.8972150311698263, back: 0.8357594370154104, bottom: 0.88207446613004, left: 0.7851636999364272,
+      right: 0.8318094424268319, flap: 0.7371114480667172}
+    silhouette_iou: 0.8853847634013758
+    trained_weights_surface_iou: 0.8194934900664048
+- step: 51218
+  train_time_s: 30680.0
+  eval:
+    mean_surface_iou: 0.8165763798464075
+    per_class: {front: 0.8208906656749722, back: 0.8337009384204398, bottom: 0.8852805096028658, left: 0.7709139875441845,
+      right: 0.8376830935135658, flap: 0.7509890843224176}
+    silhouette_iou: 0.8714390856785316
+    trained_weights_surface_iou: 0.8263134461364534
+- step: 53070
+  train_time_s: 31836.0
+  eval:
+    mean_surface_iou: 0.8319906812161396
+    per_class: {front: 0.8962616714297285, back: 0.8503445784471739, bottom: 0.8704546442702068, left: 0.7892525714736541,
+      right: 0.8349034963244316, flap: 0.7507271253516425}
+    silhouette_iou: 0.8838799420475856
+    trained_weights_surface_iou: 0.7470139627456808
