@@ -424,7 +424,11 @@ def test_checkpoint_roundtrip_resume_and_export(tmp_path, monkeypatch):
     w, c, _ = load_checkpoint(ck)
     save_checkpoint(tmp_path / "half.pt", w, c, half=True)
     half = load_decoder(tmp_path / "half.pt")
-    torch.testing.assert_close(half(q, t, 3), again(q, t, 3), atol=2e-3, rtol=0)
+    # fp16 weights (11-bit mantissa, ~5e-4 relative each) through the network's layers: a few 1e-3 on the output
+    # (2e-3 was once exceeded by 0.0002 at 2 of 153600 pixels: the run's step count, and so its weights, follow the
+    # time budget), and the same labels.
+    torch.testing.assert_close(half(q, t, 3), again(q, t, 3), atol=5e-3, rtol=0)
+    assert (half(q, t, 3).argmax(1) == again(q, t, 3).argmax(1)).float().mean() > 0.995
 
 
 def test_crop_sides_from_the_finest_and_the_default_per_product():
