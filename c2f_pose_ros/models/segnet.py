@@ -433,7 +433,8 @@ BACKGROUND_WEIGHT = 3.0
 # and a fresh 11, sandwich 0.811 / 0.826 / 0.844 -> 0.856 / 0.845 / 0.863, rice ball 0.826 / 0.799 / 0.866 -> 0.825
 # / 0.791 / 0.879, cup soup 0.891 / 0.859 / 0.876 -> 0.888 / 0.873 / 0.880, lunchbox 0.853 / 0.864 / 0.798 ->
 # 0.856 / 0.890 / 0.809 (+0.012 on average, the worst -0.008); 2 squares (the two ends) +0.012 on average but down
-# to -0.014 (rice ball) and -0.011 (cup soup). A batch of three costs what the second pass's three views do.
+# to -0.014 (rice ball) and -0.011 (cup soup). Cost at 2 threads: the first pass 20.8 -> 40.1 ms, a whole 640 x 480
+# frame 53.1 -> 85.3 ms (first_pass_time.py there).
 FIRST_PASS_SQUARES = 3
 
 
@@ -538,7 +539,7 @@ class Segmenter:
 
         Args:
             roi: optional detector box ``(x, y, w, h)`` in pixels: the second passes start around it
-                instead of after the first pass (the centred view).
+                instead of after the first pass (:meth:`first_pass`).
             refine: run the second passes (False: the first pass's labels, e.g. to measure it).
 
         Raises:
