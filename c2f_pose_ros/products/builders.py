@@ -44,7 +44,7 @@ PRISM_CLASSES = (
 # (SILHOUETTE_MIN): below these, published case (c) estimates on the shipped segmenters' masks were all but only
 # wrong ones. Session 36 (docs/eval/segmenter/s36/README.md, gate.py), 51-frame sets 2024 / 7 / 99 / 11 / 13 with
 # the first pass through one square (session 35's masks) and through three: estimates the bar would turn away,
-# right (within 10 deg and 10 mm) / wrong (over 15 deg or 25 mm), rice ball at 0.90 1 / 11 and 2 / 8, sandwich at
+# right (within 10 deg and 10 mm) / wrong (over 15 deg or 25 mm), rice ball at 0.90 1 / 10 and 2 / 8, sandwich at
 # 0.86 0 / 6 and 0 / 4, cup soup at 0.84 0 / 4 and 0 / 3. The lunchbox keeps 0.80: any bar above it cost as many
 # right estimates as wrong ones (0.84: 5 / 3 and 6 / 4).
 SILHOUETTE_BARS = {"riceball": 0.90, "sandwich": 0.86, "cupsoup": 0.84}
