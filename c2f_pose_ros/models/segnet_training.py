@@ -3,10 +3,10 @@
 Frames come from :class:`~c2f_pose_ros.rendering.rgb.RGBSynthesizer` with the *training*
 appearance (texture families, backgrounds, lighting), rendered directly in the two views the
 network sees (:class:`~c2f_pose_ros.models.segnet.Segmenter`): the centred square view of the
-camera (first pass; at run time it also looks through squares beside it, at the same scale) and a square around the product, its box jittered the way a first pass errs
-(second pass). The held-out evaluation runs both passes on whole camera frames with the
-*held-out* appearance, which training never renders. A pool of frames is kept and a few are
-replaced every step.
+camera (first pass; at run time it also looks through squares beside it, at the same scale) and
+a square around the product, its box jittered the way a first pass errs (second pass). The
+held-out evaluation runs both passes on whole camera frames with the *held-out* appearance,
+which training never renders. A pool of frames is kept and a few are replaced every step.
 """
 
 from __future__ import annotations
@@ -44,9 +44,9 @@ class SegTrainConfig:
     """Segmenter training hyper-parameters (saved in the checkpoint's YAML).
 
     ``full_view_prob`` of the frames are the centred square view (the first pass); the rest
-    are squares around the product (the second pass); each run sets its own, a resume too. Each surface shows the product's own
-    design (:func:`~c2f_pose_ros.rendering.textures.product_look`) with ``look_prob``, else a
-    random texture of its appearance. ``bf16``: autocast where the CPU has bf16 instructions
+    are squares around the product (the second pass); each run sets its own, a resume too. Each
+    surface shows the product's own design (:func:`~c2f_pose_ros.rendering.textures.product_look`)
+    with ``look_prob``, else a random texture of its appearance. ``bf16``: autocast where the CPU has bf16 instructions
     (:func:`~c2f_pose_ros.models.precision.use_bf16`; emulated, it made steps 2.4x slower) and
     the network gains from it (``bf16_pays``: SegNet does, lite0 does not). ``lr`` 1e-3 is
     lite0's (an ImageNet-trained encoder); SegNet from scratch was trained at 2e-3.

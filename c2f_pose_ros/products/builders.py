@@ -41,7 +41,7 @@ PRISM_CLASSES = (
 
 
 # Silhouette bars (Product.min_silhouette_iou) of the products that need a stricter one than the estimator's 0.80
-# (SILHOUETTE_MIN): below these, published case (c) estimates on the shipped segmenters' masks were all but only
+# (SILHOUETTE_MIN): below these, the published case (c) estimates on the shipped segmenters' masks were almost all
 # wrong ones. Session 36 (docs/eval/segmenter/s36/README.md, gate.py), 51-frame sets 2024 / 7 / 99 / 11 / 13 with
 # the first pass through one square (session 35's masks) and through three: estimates the bar would turn away,
 # right (within 10 deg and 10 mm) / wrong (over 15 deg or 25 mm), rice ball at 0.90 1 / 10 and 2 / 8, sandwich at
@@ -165,7 +165,6 @@ def build_sandwich() -> Product:
     mesh, tags = b.mesh()
     return Product(
         name="sandwich",
-        min_silhouette_iou=SILHOUETTE_BARS["sandwich"],
         mesh=mesh,
         face_labels=np.array(tags),
         classes=(*PRISM_CLASSES, SurfaceClass(6, "flap", YELLOW, "plastic")),
@@ -174,6 +173,7 @@ def build_sandwich() -> Product:
         display_class=3,
         suction=SuctionSpec(graspable_classes=(1, 2, 3, 4, 5), edge_margin_m=0.012, mass_kg=0.18),
         description="Triangular sandwich pack (CSP-like), 170 x 85 x 62 mm, film flap on the ridge.",
+        min_silhouette_iou=SILHOUETTE_BARS["sandwich"],
     )
 
 
@@ -191,7 +191,6 @@ def build_riceball() -> Product:
     mesh, tags = b.mesh()
     return Product(
         name="riceball",
-        min_silhouette_iou=SILHOUETTE_BARS["riceball"],
         mesh=mesh,
         face_labels=np.array(tags),
         classes=PRISM_CLASSES,
@@ -200,6 +199,7 @@ def build_riceball() -> Product:
         display_class=3,
         suction=SuctionSpec(graspable_classes=(1, 2), edge_margin_m=0.012, mass_kg=0.11),
         description="Triangular rice ball (onigiri) in film, 100 x 92 x 36 mm with 16 mm corner radius.",
+        min_silhouette_iou=SILHOUETTE_BARS["riceball"],
     )
 
 
@@ -231,7 +231,6 @@ def build_cupsoup() -> Product:
     mesh, tags = b.mesh()
     return Product(
         name="cupsoup",
-        min_silhouette_iou=SILHOUETTE_BARS["cupsoup"],
         mesh=mesh,
         face_labels=np.array(tags),
         classes=(
@@ -247,6 +246,7 @@ def build_cupsoup() -> Product:
         display_class=2,
         suction=SuctionSpec(graspable_classes=(1, 2, 3, 4, 5, 6), edge_margin_m=0.010, mass_kg=0.04),
         description="Cup soup: tapered cup 68/90 mm x 80 mm, foil lid with a printed tab mark, label and back panel.",
+        min_silhouette_iou=SILHOUETTE_BARS["cupsoup"],
     )
 
 
