@@ -384,6 +384,25 @@ def test_training_views_match_their_labels_and_black_out_the_outside():
     assert (full.labels > 0).mean() < 0.1
 
 
+def test_full_views_lie_where_the_first_pass_looks_from_one_end_of_the_image_to_the_other():
+    """Training's full views are squares of the short side anywhere along the long side, as the first pass's
+    squares (:meth:`SegmenterInput.across`) are: the ends too, where a product cut by the image's side shows."""
+    from c2f_pose_ros.models.segnet_training import default_camera, full_view_square
+
+    rng = np.random.default_rng(0)
+    cam = default_camera()
+    squares = [full_view_square(cam, 64, rng) for _ in range(400)]
+    assert {(q.y0, q.side, q.size) for q in squares} == {(0, cam.height, 64)}
+    x0 = np.array([q.x0 for q in squares])
+    assert x0.min() == 0 and x0.max() == cam.width - cam.height  # both end squares of the first pass
+    assert abs(np.median(x0) - (cam.width - cam.height) / 2) < 12  # uniform along the side
+    ends = SegmenterInput.across(cam.width, cam.height, 64, 3)
+    assert {ends[0].x0, ends[-1].x0} == {0, cam.width - cam.height}
+    tall = PinholeCamera(width=300, height=500, fx=400.0, fy=400.0, cx=150.0, cy=250.0)
+    q = [full_view_square(tall, 32, rng) for _ in range(2000)]
+    assert {(v.x0, v.side) for v in q} == {(0, 300)} and min(v.y0 for v in q) == 0 and max(v.y0 for v in q) == 200
+
+
 def test_segmenter_case_and_benchmark_run_on_a_saved_network(tmp_path):
     import shutil
     import subprocess
@@ -407,7 +426,7 @@ def test_segmenter_case_and_benchmark_run_on_a_saved_network(tmp_path):
     assert len(row.split()) >= 8 and "no weights" in out.stdout  # sandwich has none there
 
 
-@pytest.mark.parametrize("flag", ["--shapes-prob", "--gamma-prob", "--face-shade-prob", "--full-view-prob"])
+@pytest.mark.parametrize("flag", ["--shapes-prob", "--gamma-prob", "--face-shade-prob", "--full-view-prob", "--border-prob"])
 def test_train_cli_refuses_a_probability_outside_0_1(tmp_path, capsys, flag):
     from c2f_pose_ros.tools import train_segmenter
 
@@ -490,14 +509,17 @@ def test_train_cli_refuses_an_average_decay_of_1(tmp_path, capsys):
     assert "--ema-decay must be in [0, 1), got 1.0" in capsys.readouterr().err
 
 
-def test_a_resume_keeps_the_saved_data_mix_but_takes_its_own_full_view_share():
-    """A resumed run keeps the checkpoint's rendering mix (shapes, ...) and takes this run's learning rate and share
-    of full views (``--full-view-prob``: a run may turn its frames towards the first pass)."""
+def test_a_resume_keeps_the_saved_data_mix_but_takes_its_own_full_view_and_border_shares():
+    """A resumed run keeps the checkpoint's rendering mix (shapes, ...) and takes this run's learning rate, share
+    of full views (``--full-view-prob``: a run may turn its frames towards the first pass) and of products cut by
+    the image's border (``--border-prob``)."""
     from dataclasses import asdict
 
     from c2f_pose_ros.models.segnet_training import SegTrainConfig
     from c2f_pose_ros.models.training import resumed_config
 
     saved = asdict(SegTrainConfig(shapes_prob=0.2, full_view_prob=0.3, lr=2e-4))
-    run = resumed_config(saved, SegTrainConfig(shapes_prob=0.5, full_view_prob=0.6, lr=1e-4))
-    assert (run.shapes_prob, run.full_view_prob, run.lr) == (0.2, 0.6, 1e-4)
+    run = resumed_config(saved, SegTrainConfig(shapes_prob=0.5, full_view_prob=0.6, border_prob=0.3, lr=1e-4))
+    assert (run.shapes_prob, run.full_view_prob, run.border_prob, run.lr) == (0.2, 0.6, 0.3, 1e-4)
+    saved.pop("border_prob")  # a checkpoint from before session 37
+    assert resumed_config(saved, SegTrainConfig()).border_prob == SegTrainConfig.border_prob

@@ -43,8 +43,11 @@ from c2f_pose_ros.rendering.rgb import RGBConfig, RGBSynthesizer, SyntheticFrame
 class SegTrainConfig:
     """Segmenter training hyper-parameters (saved in the checkpoint's YAML).
 
-    ``full_view_prob`` of the frames are the centred square view (the first pass); the rest
-    are squares around the product (the second pass); each run sets its own, a resume too. Each
+    ``full_view_prob`` of the frames are square views of the image's short side (the first pass's,
+    anywhere along the long side); the rest are squares around the product (the second pass); each
+    run sets its own, a resume too. ``border_prob``: the chance a frame's product is pushed onto the
+    camera image's border, partly out of view (:meth:`~c2f_pose_ros.rendering.rgb.RGBSynthesizer.sample_pose`;
+    the held-out set's is 0.15); each run's own, a resume's too. Each
     surface shows the product's own design (:func:`~c2f_pose_ros.rendering.textures.product_look`)
     with ``look_prob``, else a random texture of its appearance. ``bf16``: autocast where the CPU has bf16 instructions
     (:func:`~c2f_pose_ros.models.precision.use_bf16`; emulated, it made steps 2.4x slower) and
@@ -77,6 +80,7 @@ class SegTrainConfig:
     refresh_per_step: int = 2
     bf16: bool = True
     full_view_prob: float = 0.3
+    border_prob: float = 0.15
     look_prob: float = 0.8
     shapes_prob: float = 0.5
     gamma_prob: float = 0.5
@@ -98,14 +102,15 @@ def training_view(synth: RGBSynthesizer, camera: PinholeCamera, size: int, rng: 
                   border_prob: float = 0.15) -> SyntheticFrame:
     """One ``size`` px frame the network sees of a random pose in ``camera`` (the full camera).
 
-    With ``full_view_prob`` the centred square view; otherwise the square
+    With ``full_view_prob`` a square of the short side anywhere along the long side (where the
+    first pass's squares lie, :meth:`SegmenterInput.across`); otherwise the square
     :meth:`SegmenterInput.around_roi` makes around the product's projected box, with the box
     grown, shrunk and shifted by up to ~20% and a random margin, as a first pass misses it.
     Pixels of the square outside the camera image are black background, as at run time.
     """
     T = synth.sample_pose(camera, rng, border_prob=border_prob)
     if rng.random() < full_view_prob:
-        return synth.render(T, SegmenterInput.centred(camera.width, camera.height, size).camera(camera), rng)
+        return synth.render(T, full_view_square(camera, size, rng).camera(camera), rng)
     hull = synth.product.mesh.convex_hull.vertices
     uv = camera.project(hull @ T[:3, :3].T + T[:3, 3])
     lo = np.clip(np.nanmin(uv, axis=0), 0, [camera.width - 1, camera.height - 1])
@@ -122,6 +127,18 @@ def training_view(synth: RGBSynthesizer, camera: PinholeCamera, size: int, rng: 
     frame.rgb[outside] = 0
     frame.labels[outside] = 0
     return frame
+
+
+def full_view_square(camera: PinholeCamera, size: int, rng: np.random.Generator) -> SegmenterInput:
+    """A square of ``camera``'s short side at a uniformly random place along its long side: a training full view.
+
+    The first pass looks through such squares from one end of the image to the other
+    (:meth:`SegmenterInput.across`). Until session 37 training saw the centred one only, so a product pushed
+    onto the image's left or right border never showed at the first pass's scale, though its end squares see it.
+    """
+    side = min(camera.width, camera.height)
+    at = int(rng.integers(max(camera.width, camera.height) - side + 1))
+    return SegmenterInput(at, 0, side, size) if camera.width >= camera.height else SegmenterInput(0, at, side, size)
 
 
 def render_frames(product: Product, cam: PinholeCamera, n: int, rng: np.random.Generator, config: RGBConfig) -> tuple[np.ndarray, np.ndarray]:
@@ -286,7 +303,7 @@ def train_segmenter(
                                                            face_shade_prob=train.face_shade_prob))
 
     def view() -> SyntheticFrame:
-        return training_view(synth, cam, net_cfg.input_px, rng, train.full_view_prob)
+        return training_view(synth, cam, net_cfg.input_px, rng, train.full_view_prob, train.border_prob)
 
     log(f"rendering a pool of {train.pool_size} training frames")
     pool = [view() for _ in range(train.pool_size)]

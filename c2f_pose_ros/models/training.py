@@ -58,7 +58,7 @@ class RunState:
 
 
 RESUMED_SETTINGS = ("eval_every_s", "checkpoint_every_s", "lr", "lr_final", "lr_schedule", "workers", "finest_batch", "grow_at", "ema_decay",
-                    "full_view_prob")
+                    "full_view_prob", "border_prob")
 
 
 class WeightAverage:

@@ -40,6 +40,8 @@ def main(argv=None) -> int:
                     help="chance the product's surfaces are shaded one by one on a training frame (new runs; a resume keeps the checkpoint's)")
     ap.add_argument("--full-view-prob", type=float, default=SegTrainConfig.full_view_prob,
                     help="share of the frames that are the first pass's full views, the rest squares around the product (each run's own, a resume's too)")
+    ap.add_argument("--border-prob", type=float, default=SegTrainConfig.border_prob,
+                    help="chance a frame's product is cut by the camera image's border (each run's own, a resume's too; the held-out set's 0.15)")
     ap.add_argument("--ema-decay", type=float, default=SegTrainConfig.ema_decay,
                     help="the checkpoint holds the moving average of the trained weights over ~1/(1-D) steps (0: the trained weights)")
     ap.add_argument("--eval-every-s", type=float, default=300.0)
@@ -54,7 +56,7 @@ def main(argv=None) -> int:
         return export(args.export, out)
     if not args.product and args.resume is None:
         ap.error("--product is required unless --resume or --export is given")
-    for flag in ("shapes_prob", "gamma_prob", "face_shade_prob", "full_view_prob"):
+    for flag in ("shapes_prob", "gamma_prob", "face_shade_prob", "full_view_prob", "border_prob"):
         if not 0.0 <= getattr(args, flag) <= 1.0:
             ap.error(f"--{flag.replace('_', '-')} must be in [0, 1], got {getattr(args, flag)}")
     if not 0.0 <= args.ema_decay < 1.0:
@@ -62,7 +64,7 @@ def main(argv=None) -> int:
     product = args.product or load_checkpoint(args.resume)[1]["segnet"]["product"]
     train = SegTrainConfig(batch=args.batch, lr=args.lr, seed=args.seed, eval_every_s=args.eval_every_s, shapes_prob=args.shapes_prob,
                            gamma_prob=args.gamma_prob, face_shade_prob=args.face_shade_prob, ema_decay=args.ema_decay,
-                           full_view_prob=args.full_view_prob)
+                           full_view_prob=args.full_view_prob, border_prob=args.border_prob)
     net_cfg = None
     if args.resume is None:
         p = load_product(product)
