@@ -23,6 +23,7 @@ pose_node:
     estimator.retries: 1
     estimator.flip_retry: true
     estimator.flip_check_ratio: 3.0
+    estimator.flip_nudge_deg: [16.0, 32.0]
     estimator.moment_match: true
     estimator.ambiguity_px_frac: 0.01
     estimator.reject_ambiguous: true

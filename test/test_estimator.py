@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import torch
 
-from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat, quat_to_matrix, rotation_about
+from c2f_pose_ros.core.geometry import make_transform, matrix_to_quat, matrix_to_rotvec, quat_to_matrix, rotation_about
 from c2f_pose_ros.core.metrics import per_axis_errors, rotation_error_deg
 from c2f_pose_ros.estimation.estimator import (
     SILHOUETTE_MIN,
@@ -14,6 +14,7 @@ from c2f_pose_ros.estimation.estimator import (
     EstimateResult,
     EstimatorConfig,
     _flipped,
+    _nudged,
     distance_rejection,
     pose_confidence,
     silhouette_bar,
@@ -142,9 +143,42 @@ def test_the_flip_check_offers_the_truth_for_a_flip_and_nothing_for_the_truth(de
     targets = est._targets(target320)
     assert est._close_flips(T, target320, targets) is None
     q, t = est._close_flips(wrong, target320, targets)
+    assert len(q) % (1 + 4 * len(est.cfg.flip_nudge_deg)) == 0  # each close turn and its nudges
     errors = [rotation_error_deg(make_transform(quat_to_matrix(qi), ti), T) for qi, ti in zip(q, t)]
     assert min(errors) < 1e-6, errors
     assert CoarseToFineEstimator(decoder, EstimatorConfig(codebook_size=0, flip_check_ratio=0))._close_flips(wrong, target320, targets) is None
+
+
+def test_the_nudged_turns_reach_a_flip_about_an_axis_off_the_object_axes():
+    """A mask's face flip is seldom a turn about an object axis exactly: a 180 deg turn about an axis 7 deg off y
+    lies 14 deg from the exact y turn, and one of the turn's nudges (the default +-16 / +-32 deg about x and z) within
+    2.5 deg.
+    Every start keeps the centre of mass where the result had it."""
+    rng = np.random.default_rng(4)
+    com = np.array([0.0, -0.02, 0.01])
+    R = quat_to_matrix(rng.normal(size=4))  # normalised there
+    T = make_transform(R, np.array([0.02, -0.01, 0.55]))
+    tilted = rotation_about([np.sin(np.radians(7.0)), np.cos(np.radians(7.0)), 0.0], np.pi)
+    truth = make_transform(R @ tilted, T[:3, 3] + R @ com - R @ tilted @ com)
+    q_turns, _ = _flipped(T, com, angles_deg=(180.0,))
+    exact = [rotation_error_deg(make_transform(quat_to_matrix(q), np.zeros(3)), truth) for q in q_turns]
+    assert 13.5 < min(exact) < 14.5
+    assert EstimatorConfig.flip_nudge_deg == (16.0, 32.0)
+    q, t = _nudged(T, q_turns[1:2], com, EstimatorConfig.flip_nudge_deg)
+    assert q.shape == (9, 4) and t.shape == (9, 3)
+    np.testing.assert_allclose(q[0], q_turns[1])
+    centre = R @ com + T[:3, 3]
+    for qi, ti in zip(q, t):
+        np.testing.assert_allclose(quat_to_matrix(qi) @ com + ti, centre, atol=1e-9)
+    errors = [rotation_error_deg(make_transform(quat_to_matrix(qi), ti), truth) for qi, ti in zip(q, t)]
+    assert min(errors) < 2.5, errors
+    # The nudges turn about the axes across the turn's, not about its own (y): each lies 16 or 32 deg from the turn.
+    assert sorted(round(e) for e in (rotation_error_deg(make_transform(quat_to_matrix(qi), ti), make_transform(quat_to_matrix(q[0]), t[0]))
+                                     for qi, ti in zip(q[1:], t[1:]))) == [16] * 4 + [32] * 4
+    R_turn = quat_to_matrix(q[0])
+    for qi in q[1:]:
+        assert abs(matrix_to_rotvec(R_turn.T @ quat_to_matrix(qi))[1]) < 1e-9
+    assert len(_nudged(T, q_turns, com, ())[0]) == 3  # no nudges: the turns alone
 
 
 @pytest.mark.parametrize("linearized", [False, True])

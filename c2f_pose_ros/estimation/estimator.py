@@ -36,6 +36,7 @@ from c2f_pose_ros.core.geometry import (
     geodesic_angle,
     make_transform,
     matrix_to_quat,
+    matrix_to_rotvec,
     quat_multiply,
     quat_normalize,
     quat_to_matrix,
@@ -222,6 +223,17 @@ class EstimatorConfig:
             rice ball and cup soup ground-truth frames the lowest ratio of a right result's turns was 2.1x for the
             sandwich (one frame more under 3x than at 80 px, whose searched turns only cost time), 4.8, 5.8 and
             3.9x for the others; the sandwich's two close turns, 1.1 and 1.9x at 80 px, were 0.9 and 1.0x.
+        flip_nudge_deg: each close turn is searched from itself and from itself turned by +- each of these angles
+            (deg) about the two object axes across its own (:func:`_nudged`; (): the turn alone). A mask's face flip
+            is seldom a turn about an object axis exactly: the sandwich's ground-truth frame 14 (seed 2024, bf16 on
+            a Zen 4) was published 179.5 deg off at confidence 0.96, the truth a 180 deg turn about an axis 7 deg off
+            the object's y; from the exact y turn (14 deg from it) the retry settled 13-18 deg off at a loss above
+            the flip's, so the flip was kept. With (16, 32) it ends 4.7 deg off at 0.62x the flip's loss. Session 37
+            (``docs/eval/segmenter/s37/flip_nudge*.txt``, 25 frames a set, bf16): that frame alone changes over the
+            sandwich's ground truth of seeds 2024 / 7 / 99, the rice ball's and lunchbox's of 2024 and the sandwich's
+            and rice ball's corrupted masks (published mean rotation error 8.57 -> 0.97 deg on the sandwich's 2024);
+            (8, 16) left it 10.8 deg off and (12, 24) flipped. It costs time only where a close turn is searched
+            (then 9 starts instead of 1).
         moment_match: before each level after the first, every hypothesis's depth and image position
             are corrected in closed form so that G's silhouette has the mask's area (area ~ 1 / z^2)
             and centroid; kept where Eq. 1 improves (ours). The fine levels' small translation steps
@@ -448,6 +460,7 @@ class EstimatorConfig:
     flip_retry: bool = True
     flip_check_ratio: float = 3.0
     flip_check_level: int = 1
+    flip_nudge_deg: tuple[float, ...] = (16.0, 32.0)
     moment_match: bool = True
     runner_up_ratio: float = 1.5
     ambiguity_px_frac: float = 0.01
@@ -719,6 +732,27 @@ def _flipped(T_cam_obj: np.ndarray, centre_obj: np.ndarray, angles_deg=(180.0, 1
     q = np.array([matrix_to_quat(R @ Rf) for Rf in flips])
     t_new = np.array([t + R @ centre_obj - R @ Rf @ centre_obj for Rf in flips])
     return q, t_new
+
+
+def _nudged(T_cam_obj: np.ndarray, q_turns: np.ndarray, centre_obj: np.ndarray, nudge_deg: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """``(K (1 + 4 N), 4)`` quaternions and ``(K (1 + 4 N), 3)`` translations: each of the K turns of ``T_cam_obj``
+    (:func:`_flipped`) and the turn nudged by +-each of the N ``nudge_deg`` about the two object axes across its own,
+    about ``centre_obj`` as the turn is. A face flip the mask shows is seldom a turn about an object axis
+    exactly: where it is one about an axis a few degrees off, the search from the exact turn settles in a
+    neighbouring basin (:attr:`EstimatorConfig.flip_nudge_deg`)."""
+    R = T_cam_obj[:3, :3]
+    c_cam = T_cam_obj[:3, 3] + R @ centre_obj  # the centre's place, which every start keeps
+    qs = []
+    for q in q_turns:
+        R_turn = quat_to_matrix(np.asarray(q, np.float64))
+        axis = np.abs(matrix_to_rotvec(R.T @ R_turn))
+        qs.append(q)
+        for k in np.argsort(axis)[:2]:  # the two object axes across the turn's
+            for a in nudge_deg:
+                for sign in (1.0, -1.0):
+                    qs.append(matrix_to_quat(R_turn @ rotation_about(np.eye(3)[k], sign * np.radians(a))))
+    ts = [c_cam - quat_to_matrix(np.asarray(q, np.float64)) @ centre_obj for q in qs]
+    return np.array(qs), np.array(ts)
 
 
 class _Codebook(NamedTuple):
@@ -1067,7 +1101,9 @@ class CoarseToFineEstimator:
                 pred = self.G(q, t, lv, window).float()
         loss = eq1_loss(pred, tgt, self.cfg.eq1_ignore_bg_prob)
         close = (loss[1:] < self.cfg.flip_check_ratio * loss[0]).numpy()
-        return (q_flip[close], t_flip[close]) if close.any() else None
+        if not close.any():
+            return None
+        return _nudged(T_cam_obj, q_flip[close], self._centre_obj, self.cfg.flip_nudge_deg)
 
     @torch.no_grad()
     def _check_ambiguity(self, res: EstimateResult, targets: dict[int, Target], target320: np.ndarray) -> None:

@@ -97,6 +97,8 @@ ESTIMATOR_SPECS = {
     "flip_retry": ParamSpec("A result still flagged is searched again from itself turned 180/120/90 deg about each object axis.", read_only=True),
     "flip_check_ratio": ParamSpec("A result not doubted is still searched from its 180 deg turns that score below this multiple "
                                   "of its own Eq. 1 at 40 px (flip_check_level; scored through the codebook's linearisations, no network), from that level up (0: off).", (0.0, 100.0), read_only=True),
+    "flip_nudge_deg": ParamSpec("Each close turn is also searched from itself turned by +- each of these angles (deg) about the "
+                                "two object axes across its own (a face flip about an axis a few degrees off an object axis).", read_only=True),
     "target_blur_px": ParamSpec("Sigma in pixels of the Gaussian blur of the 320 px level's one-hot mask before Eq. 1 "
                                 "(a segmenter's outline is a few pixels noisy; 0: hard labels; negative: with a learned decoder "
                                 "1-2 px by the mask's outline roughness, 0 with the exact generator).", (-1.0, 10.0), read_only=True),
