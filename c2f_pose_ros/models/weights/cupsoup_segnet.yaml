@@ -7,11 +7,11 @@ segnet:
   convs_per_stage: 2
   roi_margin: 0.2
 train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
-  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
-  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 900.0, checkpoint_every_s: 120.0,
-  eval_frames: 32, ema_decay: 0.999}
-step: 18102
-train_time_s: 11536.4
+  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.4, border_prob: 0.3,
+  look_prob: 0.8, shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 1500.0,
+  checkpoint_every_s: 120.0, eval_frames: 32, ema_decay: 0.999}
+step: 25326
+train_time_s: 17496.6
 commands: [c2f_train_segmenter --product cupsoup --out runs/s20/cupsoup_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/cupsoup_lite.pt
     --out runs/s21/cupsoup_r --budget-min 40 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
@@ -19,7 +19,9 @@ commands: [c2f_train_segmenter --product cupsoup --out runs/s20/cupsoup_lite --a
     2e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume c2f_pose_ros/models/weights/cupsoup_segnet.pt
     --out runs/s32seg/cupsoup_ema --budget-min 28 --lr 2e-4 --threads 1 --eval-every-s 600 --ema-decay
     0.9995, c2f_train_segmenter --resume runs/s32seg/cupsoup_ema.pt --out runs/s35seg/cupsoup_128 --input-px
-    128 --budget-min 45 --lr 2e-4 --threads 1 --eval-every-s 900 --ema-decay 0.999]
+    128 --budget-min 45 --lr 2e-4 --threads 1 --eval-every-s 900 --ema-decay 0.999, c2f_train_segmenter
+    --resume c2f_pose_ros/models/weights/cupsoup_segnet.pt --out runs/s37seg/cupsoup_bv --budget-min 100
+    --lr 2e-4 --threads 1 --eval-every-s 1500 --ema-decay 0.999 --full-view-prob 0.4 --border-prob 0.3]
 history:
 - step: 1128
   train_time_s: 599.8
@@ -160,3 +162,35 @@ history:
       back_panel: 0.7304225797525399, lid_mark: 0.7258617578054503}
     silhouette_iou: 0.8566213229679617
     trained_weights_surface_iou: 0.7922820929815303
+- step: 20035
+  train_time_s: 13035.3
+  eval:
+    mean_surface_iou: 0.8387954346738818
+    per_class: {lid: 0.843060022897018, bottom: 0.9148242344883158, label: 0.9216854944902627, side: 0.7826675145979072,
+      back_panel: 0.8574131696240854, lid_mark: 0.7131221719457014}
+    silhouette_iou: 0.8909852888904177
+    trained_weights_surface_iou: 0.8150681191253715
+- step: 21485
+  train_time_s: 14534.1
+  eval:
+    mean_surface_iou: 0.8386306667239523
+    per_class: {lid: 0.8041157591702365, bottom: 0.9122182231483236, label: 0.9116499537971867, side: 0.8181256361785663,
+      back_panel: 0.8675584860204146, lid_mark: 0.7181159420289855}
+    silhouette_iou: 0.8912406089248598
+    trained_weights_surface_iou: 0.8330841761409865
+- step: 23209
+  train_time_s: 16032.9
+  eval:
+    mean_surface_iou: 0.852534683092815
+    per_class: {lid: 0.8015794533717896, bottom: 0.9270628345094697, label: 0.9065854366115462, side: 0.893823853162341,
+      back_panel: 0.8708819057273188, lid_mark: 0.7152746151744239}
+    silhouette_iou: 0.9145065912144764
+    trained_weights_surface_iou: 0.8379258023111639
+- step: 25326
+  train_time_s: 17496.6
+  eval:
+    mean_surface_iou: 0.8466633239346041
+    per_class: {lid: 0.80030993718972, bottom: 0.9229860228716645, label: 0.9159245361323903, side: 0.8707699089801104,
+      back_panel: 0.8518986293428299, lid_mark: 0.7180909090909091}
+    silhouette_iou: 0.9113464161348636
+    trained_weights_surface_iou: 0.831531471184004

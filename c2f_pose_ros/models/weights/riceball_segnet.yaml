@@ -7,11 +7,11 @@ segnet:
   convs_per_stage: 2
   roi_margin: 0.2
 train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
-  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.6, look_prob: 0.8,
-  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 1200.0, checkpoint_every_s: 120.0,
-  eval_frames: 32, ema_decay: 0.999}
-step: 45125
-train_time_s: 24691.0
+  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.6, border_prob: 0.3,
+  look_prob: 0.8, shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 1500.0,
+  checkpoint_every_s: 120.0, eval_frames: 32, ema_decay: 0.999}
+step: 52461
+train_time_s: 30653.3
 commands: [c2f_train_segmenter --product riceball --out runs/s20/riceball_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/riceball_lite.pt
     --out runs/s21/riceball_r --budget-min 50 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
@@ -22,7 +22,10 @@ commands: [c2f_train_segmenter --product riceball --out runs/s20/riceball_lite -
     1 --eval-every-s 900 --ema-decay 0.9995, c2f_train_segmenter --resume runs/s32seg/riceball_ema.pt
     --out runs/s35seg/riceball_128 --input-px 128 --budget-min 70 --lr 2e-4 --threads 1 --eval-every-s
     900 --ema-decay 0.999, c2f_train_segmenter --resume runs/s35seg/riceball_128.pt --out runs/s36seg/riceball_fv6
-    --budget-min 80 --lr 2e-4 --threads 1 --eval-every-s 1200 --ema-decay 0.999 --full-view-prob 0.6]
+    --budget-min 80 --lr 2e-4 --threads 1 --eval-every-s 1200 --ema-decay 0.999 --full-view-prob 0.6,
+  c2f_train_segmenter --resume c2f_pose_ros/models/weights/riceball_segnet.pt --out runs/s37seg/riceball_bv
+    --budget-min 100 --lr 2e-4 --threads 1 --eval-every-s 1500 --ema-decay 0.999 --full-view-prob 0.6
+    --border-prob 0.3]
 history:
 - step: 1140
   train_time_s: 599.8
@@ -261,3 +264,35 @@ history:
       right: 0.709235456728344}
     silhouette_iou: 0.8611277172184841
     trained_weights_surface_iou: 0.7974907996968797
+- step: 47088
+  train_time_s: 26189.7
+  eval:
+    mean_surface_iou: 0.8164697736946842
+    per_class: {front: 0.7419851538620642, back: 0.9725361673425975, bottom: 0.8926497244109052, left: 0.7081548854254051,
+      right: 0.7670229374324486}
+    silhouette_iou: 0.887138410143497
+    trained_weights_surface_iou: 0.7592264140906675
+- step: 48555
+  train_time_s: 27688.2
+  eval:
+    mean_surface_iou: 0.8141358711903617
+    per_class: {front: 0.7396065032447431, back: 0.9757698745132728, bottom: 0.8788170055452865, left: 0.7392283993194464,
+      right: 0.7372575733290592}
+    silhouette_iou: 0.8806588148693412
+    trained_weights_surface_iou: 0.8155468024412977
+- step: 50310
+  train_time_s: 29186.6
+  eval:
+    mean_surface_iou: 0.8201670819823708
+    per_class: {front: 0.746277395726898, back: 0.9729692360871068, bottom: 0.8882644628099173, left: 0.7344890097439384,
+      right: 0.7588353055439931}
+    silhouette_iou: 0.8913772022629222
+    trained_weights_surface_iou: 0.8179118336247921
+- step: 52461
+  train_time_s: 30653.3
+  eval:
+    mean_surface_iou: 0.8193338573872613
+    per_class: {front: 0.7518156311699707, back: 0.9650910276988576, bottom: 0.8708861687312175, left: 0.7366995680297231,
+      right: 0.7721768913065378}
+    silhouette_iou: 0.8982672150217075
+    trained_weights_surface_iou: 0.8144176514432664
