@@ -7,11 +7,11 @@ segnet:
   convs_per_stage: 2
   roi_margin: 0.2
 train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
-  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
-  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 900.0, checkpoint_every_s: 120.0,
-  eval_frames: 32, ema_decay: 0.999}
-step: 30647
-train_time_s: 21074.5
+  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, border_prob: 0.3,
+  look_prob: 0.8, shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 1500.0,
+  checkpoint_every_s: 120.0, eval_frames: 32, ema_decay: 0.999}
+step: 38666
+train_time_s: 27044.9
 commands: [c2f_train_segmenter --product lunchbox --out runs/s20/lunchbox_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/lunchbox_lite.pt
     --out runs/s21/lunchbox_r --budget-min 40 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
@@ -24,7 +24,9 @@ commands: [c2f_train_segmenter --product lunchbox --out runs/s20/lunchbox_lite -
     0.9995, c2f_train_segmenter --resume runs/s32seg/lunchbox_ema.pt --out runs/s33seg/lunchbox_ema2 --budget-min
     90 --lr 2e-4 --threads 1 --eval-every-s 900 --ema-decay 0.9995, c2f_train_segmenter --resume runs/s33seg/lunchbox_ema2.pt
     --out runs/s35seg/lunchbox_128 --input-px 128 --budget-min 45 --lr 2e-4 --threads 1 --eval-every-s
-    900 --ema-decay 0.999]
+    900 --ema-decay 0.999, c2f_train_segmenter --resume c2f_pose_ros/models/weights/lunchbox_segnet.pt
+    --out runs/s38seg/lunchbox_bv --budget-min 100 --lr 2e-4 --threads 1 --eval-every-s 1500 --ema-decay
+    0.999 --border-prob 0.3 --full-view-prob 0.3]
 history:
 - step: 779
   train_time_s: 599.5
@@ -269,3 +271,35 @@ history:
       bottom: 0.9470513304674002}
     silhouette_iou: 0.8939309457430838
     trained_weights_surface_iou: 0.7915003511794745
+- step: 32763
+  train_time_s: 22573.2
+  eval:
+    mean_surface_iou: 0.8334296116688155
+    per_class: {lid: 0.9367324171948553, lid_rim: 0.7313112173724926, long_side: 0.8537639114131508, short_side: 0.700398646218,
+      bottom: 0.9449418661455788}
+    silhouette_iou: 0.9474905562496804
+    trained_weights_surface_iou: 0.8197979687462593
+- step: 34741
+  train_time_s: 24071.7
+  eval:
+    mean_surface_iou: 0.8092351571977623
+    per_class: {lid: 0.8608244535971205, lid_rim: 0.7392062306142317, long_side: 0.8899381410313383, short_side: 0.755024232159485,
+      bottom: 0.801182728586636}
+    silhouette_iou: 0.8658929709461926
+    trained_weights_surface_iou: 0.8048384038675799
+- step: 36617
+  train_time_s: 25570.5
+  eval:
+    mean_surface_iou: 0.8618797988550503
+    per_class: {lid: 0.9382845741665848, lid_rim: 0.76971200762533, long_side: 0.8886906158812251, short_side: 0.761928447601144,
+      bottom: 0.9507833490009675}
+    silhouette_iou: 0.9473653825354649
+    trained_weights_surface_iou: 0.8505618038625894
+- step: 38666
+  train_time_s: 27044.9
+  eval:
+    mean_surface_iou: 0.8638734969210032
+    per_class: {lid: 0.9429990199610504, lid_rim: 0.7672142027542724, long_side: 0.8965663058186739, short_side: 0.7608611369172585,
+      bottom: 0.9517268191537614}
+    silhouette_iou: 0.9483096132866361
+    trained_weights_surface_iou: 0.8630917849996834

@@ -7,11 +7,11 @@ segnet:
   convs_per_stage: 2
   roi_margin: 0.2
 train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_decay: 0.0001, dice_weight: 0.5,
-  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, look_prob: 0.8,
-  shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 1200.0, checkpoint_every_s: 120.0,
-  eval_frames: 32, ema_decay: 0.999}
-step: 53070
-train_time_s: 31836.0
+  fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, border_prob: 0.3,
+  look_prob: 0.8, shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 1500.0,
+  checkpoint_every_s: 120.0, eval_frames: 32, ema_decay: 0.999}
+step: 61379
+train_time_s: 37806.9
 commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/sandwich_lite.pt
     --out runs/s21/sandwich_r --budget-min 45 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
@@ -25,7 +25,9 @@ commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite -
     --eval-every-s 900 --ema-decay 0.9995, c2f_train_segmenter --resume runs/s33seg/sandwich_ema2.pt --out
     runs/s35seg/sandwich_128 --input-px 128 --budget-min 70 --lr 2e-4 --threads 1 --eval-every-s 900 --ema-decay
     0.999, c2f_train_segmenter --resume runs/s35seg/sandwich_128.pt --out runs/s36seg/sandwich_more --budget-min
-    80 --lr 2e-4 --threads 1 --eval-every-s 1200 --ema-decay 0.999]
+    80 --lr 2e-4 --threads 1 --eval-every-s 1200 --ema-decay 0.999, c2f_train_segmenter --resume c2f_pose_ros/models/weights/sandwich_segnet.pt
+    --out runs/s38seg/sandwich_bv --budget-min 100 --lr 2e-4 --threads 1 --eval-every-s 1500 --ema-decay
+    0.999 --border-prob 0.3 --full-view-prob 0.3]
 history:
 - step: 771
   train_time_s: 599.9
@@ -340,3 +342,35 @@ history:
       right: 0.8349034963244316, flap: 0.7507271253516425}
     silhouette_iou: 0.8838799420475856
     trained_weights_surface_iou: 0.7470139627456808
+- step: 55217
+  train_time_s: 33334.5
+  eval:
+    mean_surface_iou: 0.832293806185889
+    per_class: {front: 0.9025157603252224, back: 0.8519396370368293, bottom: 0.8941477525589675, left: 0.7868096198298333,
+      right: 0.8324309922199723, flap: 0.7259190751445087}
+    silhouette_iou: 0.8828654831335512
+    trained_weights_surface_iou: 0.7951207240248414
+- step: 57233
+  train_time_s: 34833.4
+  eval:
+    mean_surface_iou: 0.835359592655713
+    per_class: {front: 0.9022558153161071, back: 0.8553890238934697, bottom: 0.889772046699742, left: 0.7519008436621185,
+      right: 0.8698016085790885, flap: 0.7430382177837527}
+    silhouette_iou: 0.882657063111918
+    trained_weights_surface_iou: 0.8201799635900539
+- step: 59258
+  train_time_s: 36331.9
+  eval:
+    mean_surface_iou: 0.8494082202380874
+    per_class: {front: 0.91232202496045, back: 0.8564889495526051, bottom: 0.8890166932106411, left: 0.7917382806745303,
+      right: 0.9024681613584488, flap: 0.7444152116718489}
+    silhouette_iou: 0.9030663481889581
+    trained_weights_surface_iou: 0.8414631514093087
+- step: 61379
+  train_time_s: 37806.9
+  eval:
+    mean_surface_iou: 0.8468638366882271
+    per_class: {front: 0.8959288990825688, back: 0.8602638316820661, bottom: 0.8809035812672177, left: 0.7975892052798559,
+      right: 0.901639168285797, flap: 0.7448583345318568}
+    silhouette_iou: 0.9058745113581093
+    trained_weights_surface_iou: 0.8333124478505151
