@@ -10,4 +10,5 @@ segmentation_node:
     roi_passes: 1
     background_weight: 3.0
     roi_margin_offsets: [-0.15, 0.0, 0.15]
+    mirror: true
     torch_threads: 0

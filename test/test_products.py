@@ -107,6 +107,31 @@ def test_symmetry_transforms():
     assert load_product("sandwich").symmetry_transforms().shape == (1, 4, 4)
 
 
+@pytest.mark.parametrize("name, mirrored", [("sandwich", False), ("riceball", False), ("cupsoup", True), ("lunchbox", True)])
+def test_which_products_are_their_own_mirror_image_class_for_class(name, mirrored):
+    """The segmenter's mirror rests on this: where it holds, the label image of the mirrored pose is the label
+    image mirrored (a camera with its principal point at the image's centre: u -> W - 1 - u is X -> -X)."""
+    from scipy.spatial.transform import Rotation
+
+    from c2f_pose_ros.core.camera import PinholeCamera
+    from c2f_pose_ros.rendering.raycast import LabelRenderer
+
+    p = load_product(name)
+    assert p.mirror_keeps_classes is mirrored
+    if not mirrored:
+        return
+    cam = PinholeCamera(96, 96, 160.0, 160.0, 47.5, 47.5)
+    renderer, M = LabelRenderer(p), np.diag([-1.0, 1.0, 1.0])
+    for seed in range(4):
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = Rotation.random(random_state=seed).as_matrix(), [0.02, -0.01, 0.4]
+        T_mirrored = T.copy()
+        T_mirrored[:3, :3], T_mirrored[:3, 3] = M @ T[:3, :3] @ M, M @ T[:3, 3]  # the object's own x mirror
+        a, b = renderer.render_labels(T, cam)[:, ::-1], renderer.render_labels(T_mirrored, cam)
+        shown = (a > 0) | (b > 0)
+        assert shown.sum() > 500 and (a == b)[shown].mean() > 0.93  # the cup soup's print: one 5 deg facet off
+
+
 def test_auto_labels_on_a_noisy_box_find_its_six_faces(rng):
     box = trimesh.creation.box(extents=(0.2, 0.1, 0.05))
     box = box.subdivide().subdivide()

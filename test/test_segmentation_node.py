@@ -24,11 +24,12 @@ def ros():
 
 @pytest.fixture
 def weights_dir(tmp_path):
-    """A small (untrained) SegNet for the sandwich: this test checks the node's I/O, not accuracy."""
+    """Small (untrained) SegNets for the sandwich and cup soup: this test checks the node's I/O, not accuracy."""
     torch.manual_seed(0)
-    p = load_product("sandwich")
-    cfg = SegNetConfig(product="sandwich", num_classes=p.num_classes, input_px=64, architecture="segnet", channels=(8, 16))
-    save_checkpoint(tmp_path / "sandwich_segnet.pt", SegNet(cfg).state_dict(), {"segnet": cfg.to_dict()}, half=True)
+    for name in ("sandwich", "cupsoup"):
+        p = load_product(name)
+        cfg = SegNetConfig(product=name, num_classes=p.num_classes, input_px=64, architecture="segnet", channels=(8, 16))
+        save_checkpoint(tmp_path / f"{name}_segnet.pt", SegNet(cfg).state_dict(), {"segnet": cfg.to_dict()}, half=True)
     return tmp_path
 
 
@@ -90,6 +91,14 @@ def test_masks_keep_the_header_and_size_and_bad_images_are_dropped(ros, weights_
         pub.publish(_img("rgb8", sec=4))
         assert spin_until(node, lambda: len(masks) >= 4, 30, proc), stop_node(proc)
         assert masks[-1].header.stamp.sec == 4
+        # The cup soup, its own mirror image, is segmented with each view and its mirror (mirror, on by
+        # default), then without; the product and mirror change at run time.
+        for k, change in enumerate(([Parameter("product", value="cupsoup")], [Parameter("mirror", value=False)]), 5):
+            done = params.set_parameters(change)
+            assert spin_until(node, done.done, 30, proc) and done.result().results[0].successful
+            pub.publish(_img("rgb8", sec=k))
+            assert spin_until(node, lambda k=k: len(masks) >= k, 30, proc), stop_node(proc)
+            assert masks[-1].header.stamp.sec == k and max(masks[-1].data) < 7
         assert proc.poll() is None
     finally:
         node.destroy_publisher(pub)

@@ -184,6 +184,25 @@ def test_the_background_weight_moves_a_boundary_in_doubt_by_its_log():
         Segmenter(_Ramp(cfg), background_weight=0.0)
 
 
+def test_the_mirror_averages_each_view_with_its_mirror_image():
+    """With ``mirror`` the probabilities are the network's averaged with those of the mirror image flipped back,
+    so a mirrored input gets the mirrored probabilities (the network alone does not), they stay a distribution,
+    and the views of a batch stay apart."""
+    torch.manual_seed(0)
+    net = SegNet(SegNetConfig(product="x", num_classes=4, input_px=32, architecture="segnet", channels=(4, 8)))
+    plain, mirrored = Segmenter(net, bf16=False, background_weight=1.0), Segmenter(net, bf16=False, background_weight=1.0, mirror=True)
+    rng = np.random.default_rng(0)
+    x, y = rng.integers(0, 256, (2, 32, 32, 3), dtype=np.uint8)
+    p, p_flipped = plain.input_probs(x), plain.input_probs(np.ascontiguousarray(x[:, ::-1]))
+    assert np.abs(p_flipped - p[:, ::-1]).max() > 1e-3  # the network itself is no mirror
+    q = mirrored.input_probs(x)
+    np.testing.assert_allclose(q, 0.5 * (p + p_flipped[:, ::-1]), atol=1e-6)
+    np.testing.assert_allclose(mirrored.input_probs(np.ascontiguousarray(x[:, ::-1])), q[:, ::-1], atol=1e-6)
+    np.testing.assert_allclose(q.sum(-1), 1.0, atol=1e-6)
+    np.testing.assert_allclose(mirrored.batch_probs(np.stack([x, y])), np.stack([q, mirrored.input_probs(y)]), atol=1e-6)
+    assert not Segmenter(net).mirror
+
+
 @pytest.mark.parametrize("arch", SMALL)
 def test_tiny_training_lowers_the_loss_and_checkpoints_roundtrip(tmp_path, arch):
     from c2f_pose_ros.models.checkpoint import save_checkpoint
@@ -414,16 +433,19 @@ def test_segmenter_case_and_benchmark_run_on_a_saved_network(tmp_path):
     p = load_product("riceball")
     cfg = SegNetConfig(product="riceball", num_classes=p.num_classes, input_px=64, architecture="segnet", channels=(8, 16, 16))
     save_checkpoint(tmp_path / "riceball_segnet.pt", SegNet(cfg).state_dict(), {"segnet": cfg.to_dict()}, half=True)
+    cup = replace(cfg, product="cupsoup", num_classes=load_product("cupsoup").num_classes)
+    save_checkpoint(tmp_path / "cupsoup_segnet.pt", SegNet(cup).state_dict(), {"segnet": cup.to_dict()}, half=True)
     cam = PinholeCamera.realsense_d435_color()
     frames = make_test_set(p, cam, n=2, case="segmenter", segmenter=Segmenter(SegNet(cfg)))
     assert [f.mask.shape for f in frames] == [(480, 640)] * 2 and all(f.mask.dtype == np.uint8 for f in frames)
     with pytest.raises(ValueError, match="needs a segmenter"):
         make_test_set(p, cam, n=2, case="segmenter")
-    out = subprocess.run([shutil.which("c2f_bench_segmenter"), "--products", "riceball", "sandwich", "--weights-dir", str(tmp_path), "--frames", "2"],
-                         capture_output=True, text=True, timeout=300)
+    out = subprocess.run([shutil.which("c2f_bench_segmenter"), "--products", "riceball", "sandwich", "cupsoup", "--weights-dir", str(tmp_path),
+                          "--frames", "2"], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr
-    row = next(line for line in out.stdout.splitlines() if line.startswith("riceball"))
-    assert len(row.split()) >= 8 and "no weights" in out.stdout  # sandwich has none there
+    rows = {line.split()[0]: line.split() for line in out.stdout.splitlines() if line.split() and line.split()[0] in ("riceball", "cupsoup")}
+    assert len(rows["riceball"]) >= 12 and "no weights" in out.stdout  # sandwich has none there
+    assert rows["riceball"][11] == "no" and rows["cupsoup"][11] == "yes"  # the mirror where the product is its own mirror image
 
 
 @pytest.mark.parametrize("flag", ["--shapes-prob", "--gamma-prob", "--face-shade-prob", "--full-view-prob", "--border-prob"])

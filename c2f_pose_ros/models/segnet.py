@@ -448,16 +448,24 @@ class Segmenter:
     segments a square around it (``cfg.roi_margin`` per side) at the full network resolution, in
     several views of other margins whose probabilities it averages (:data:`ROI_MARGIN_OFFSETS`);
     the network is trained on both kinds of view. With ``roi_passes`` > 1 the second pass is
-    repeated around its own labels' box until that box stays put (:data:`ROI_PASSES`).
+    repeated around its own labels' box until that box stays put (:data:`ROI_PASSES`). With ``mirror``
+    every view is averaged with its left-right mirror image (for products that are their own mirror image).
     """
 
     def __init__(self, net: SegNet | LiteSegNet, bf16: bool = True, roi_passes: int = ROI_PASSES,
                  background_weight: float = BACKGROUND_WEIGHT, margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS,
-                 first_pass_squares: int = FIRST_PASS_SQUARES) -> None:
+                 first_pass_squares: int = FIRST_PASS_SQUARES, mirror: bool = False) -> None:
         """``background_weight``: p(background)'s weight against the surface classes' (:data:`BACKGROUND_WEIGHT`;
         1: the network's softmax as it is). ``margin_offsets``: the views of a pass around a box, added to the
         network's ``roi_margin`` per side (:data:`ROI_MARGIN_OFFSETS`; ``(0.0,)``: one view). ``first_pass_squares``:
-        the squares the first pass looks through (:data:`FIRST_PASS_SQUARES`; 1: the centred one).
+        the squares the first pass looks through (:data:`FIRST_PASS_SQUARES`; 1: the centred one). ``mirror``:
+        average every view's probabilities with those of its left-right mirror image, flipped back (one batch of
+        twice the views; :meth:`batch_probs`). Sound only for a product that is its own mirror image class for
+        class (:attr:`~c2f_pose_ros.products.model.Product.mirror_keeps_classes`): the mirror image of a view is
+        then a view of the product with the same labels, and the scene keeps its up and down (gravity, the
+        lights, the shelf), as training's views do. On the benchmark's frames (session 39,
+        ``docs/eval/segmenter/s39``) it raised the cup soup's surface IoU 0.895 -> 0.904 and the lunchbox's
+        0.866 -> 0.894; an up-down mirror and a half turn lowered the lunchbox's.
 
         Raises:
             ValueError: ``roi_passes`` or ``first_pass_squares`` < 1, ``background_weight`` <= 0, or no offsets / one
@@ -476,6 +484,7 @@ class Segmenter:
         self.first_pass_squares = int(first_pass_squares)
         self.background_weight = float(background_weight)
         self.margin_offsets = margin_offsets
+        self.mirror = bool(mirror)
 
     @property
     def margin_offsets(self) -> tuple[float, ...]:
@@ -522,13 +531,19 @@ class Segmenter:
     @torch.inference_mode()
     def batch_probs(self, rgb_squares: np.ndarray) -> np.ndarray:
         """(B, S, S, C) float32 class probabilities (as :meth:`input_probs`) of (B, S, S, 3) uint8 network inputs in
-        one batch through the network."""
+        one batch through the network (with ``mirror``: the inputs and their mirror images, each pair averaged)."""
+        B = len(rgb_squares)
+        if self.mirror:
+            rgb_squares = np.concatenate([rgb_squares, rgb_squares[:, :, ::-1]])
         x = normalize(rgb_squares).contiguous(memory_format=torch.channels_last)
         with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.bf16):
             logits = self.net(x)
         logits = logits.float()
         logits[:, 0] += math.log(self.background_weight)  # softmax(z + log w e_0) = w p_0, p_c renormalised
-        return np.ascontiguousarray(torch.softmax(logits, 1).permute(0, 2, 3, 1).numpy())
+        probs = torch.softmax(logits, 1)
+        if self.mirror:
+            probs = 0.5 * (probs[:B] + probs[B:].flip(3))  # (B, C, S, S): the mirror's flipped back along x
+        return np.ascontiguousarray(probs.permute(0, 2, 3, 1).numpy())
 
     def segment_input(self, rgb_square: np.ndarray) -> np.ndarray:
         """(S, S) uint8 labels of a network-sized RGB image (S, S, 3) uint8 (the argmax of :meth:`input_probs`)."""

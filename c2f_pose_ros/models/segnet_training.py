@@ -200,16 +200,19 @@ def silhouette_iou(pred: np.ndarray, gt: np.ndarray) -> float:
 
 @torch.inference_mode()
 def evaluate_segmenter(net: SegNet | LiteSegNet, product: Product, rgb: np.ndarray, labels: np.ndarray, refine: bool = True,
-                       margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS, first_pass_squares: int = FIRST_PASS_SQUARES) -> dict:
+                       margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS, first_pass_squares: int = FIRST_PASS_SQUARES,
+                       mirror: bool = True) -> dict:
     """Mean surface IoU, per-class IoU and silhouette IoU of ``net`` on camera frames ``(rgb, labels)``.
 
     Args:
         refine: both passes of :meth:`Segmenter.segment` (False: the first pass only).
         margin_offsets: the views of the second pass (:class:`Segmenter`).
         first_pass_squares: the squares of the first pass (:class:`Segmenter`).
+        mirror: average each view with its mirror image where the product is its own mirror image
+            (:attr:`~c2f_pose_ros.products.model.Product.mirror_keeps_classes`), as the nodes do.
     """
     net.eval()
-    seg = Segmenter(net, margin_offsets=margin_offsets, first_pass_squares=first_pass_squares)
+    seg = Segmenter(net, margin_offsets=margin_offsets, first_pass_squares=first_pass_squares, mirror=mirror and product.mirror_keeps_classes)
     pred = np.stack([seg.segment(x, refine=refine) for x in rgb])
     ious, unions = class_ious(pred, labels, product.num_classes)
     per_class = {product.class_names[c]: float(ious[c - 1]) if unions[c - 1] else None for c in range(1, product.num_classes)}

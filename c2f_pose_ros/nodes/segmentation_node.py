@@ -7,7 +7,9 @@ The network first sees the image through ``first_pass_squares`` squares of its s
 across it, resized to its input size (1: the centred square, the decoder's square view), then
 squares around the product it found there, up to ``roi_passes`` of
 them, each seen at the margins ``roi_margin_offsets`` (their probabilities averaged:
-:class:`~c2f_pose_ros.models.segnet.Segmenter`); outside them the mask is background.
+:class:`~c2f_pose_ros.models.segnet.Segmenter`); outside them the mask is background. With ``mirror``, every
+view is averaged with its mirror image where the product is its own mirror image class for class (the cup
+soup and lunchbox).
 Inference runs on a worker thread and always takes the newest frame.
 """
 
@@ -47,6 +49,7 @@ class SegmentationNodeConfig:
     roi_passes: int = ROI_PASSES
     background_weight: float = BACKGROUND_WEIGHT
     roi_margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS
+    mirror: bool = True
     torch_threads: int = 0
 
 
@@ -63,6 +66,8 @@ SPECS = {
                                    "shipped weights' training favoured the product, 3 undoes it).", (0.1, 20.0)),
     "roi_margin_offsets": ParamSpec("Views of each pass around the product: its square grown by the network's margin plus each of these per "
                                     "side, their class probabilities averaged ([0.0]: one view; none may make the margin negative)."),
+    "mirror": ParamSpec("Average every view with its left-right mirror image where the product is its own mirror image class for class "
+                        "(the cup soup and lunchbox; twice the network's work; ignored for the sandwich and rice ball)."),
     "torch_threads": ParamSpec("CPU threads for inference (0: torch's default).", (0, 256), read_only=True),
 }
 
@@ -104,7 +109,8 @@ class SegmentationNode(Node):
         with self._lock:
             self.product, self.segmenter = p, Segmenter(net, roi_passes=self.cfg.roi_passes, background_weight=self.cfg.background_weight,
                                                         margin_offsets=self.cfg.roi_margin_offsets,
-                                                        first_pass_squares=self.cfg.first_pass_squares)
+                                                        first_pass_squares=self.cfg.first_pass_squares,
+                                                        mirror=self.cfg.mirror and p.mirror_keeps_classes)
 
     def _on_params(self, params) -> SetParametersResult:
         for prm in params:
@@ -119,7 +125,7 @@ class SegmentationNode(Node):
                     self._load(prm.value)
                 except (KeyError, FileNotFoundError, ValueError) as exc:
                     return SetParametersResult(successful=False, reason=str(exc))
-        runtime = ("product", "overlay_alpha", "first_pass_squares", "roi_passes", "background_weight", "roi_margin_offsets")
+        runtime = ("product", "overlay_alpha", "first_pass_squares", "roi_passes", "background_weight", "roi_margin_offsets", "mirror")
         self.cfg = dataclasses.replace(self.cfg, **{p.name: tuple(p.value) if p.name == "roi_margin_offsets" else p.value
                                                    for p in params if p.name in runtime})
         with self._lock:
@@ -127,6 +133,7 @@ class SegmentationNode(Node):
             self.segmenter.roi_passes = self.cfg.roi_passes
             self.segmenter.background_weight = self.cfg.background_weight
             self.segmenter.margin_offsets = self.cfg.roi_margin_offsets
+            self.segmenter.mirror = self.cfg.mirror and self.product.mirror_keeps_classes
         return SetParametersResult(successful=True)
 
     def _on_image(self, msg: Image) -> None:

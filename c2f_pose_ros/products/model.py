@@ -27,6 +27,11 @@ MESH_FILE = "mesh.ply"
 LABELS_FILE = "face_labels.txt"
 META_FILE = "product.yaml"
 APPEARANCES = ("label", "film", "foil", "paper", "plastic", "any")
+# Share of the surface a reflection must map onto the surface (within MIRROR_TOLERANCE_M) and into the same
+# class for Product.mirror_keeps_classes: the cup soup's printed sectors are one 5 deg facet off symmetric
+# (0.977), the sandwich's and rice ball's mirrors swap their left and right faces (at most 0.70).
+MIRROR_CLASS_AGREEMENT = 0.95
+MIRROR_TOLERANCE_M = 5e-4
 
 
 @dataclass(frozen=True)
@@ -246,6 +251,26 @@ class Product:
             extra, _ = trimesh.sample.sample_surface(self.mesh, n - len(pts), seed=seed)
             pts = np.concatenate([pts, extra])
         return np.asarray(pts)
+
+    @cached_property
+    def mirror_keeps_classes(self) -> bool:
+        """Whether the product is its own mirror image class for class: the reflection through one of the
+        object frame's coordinate planes maps :data:`MIRROR_CLASS_AGREEMENT` of 2000 surface points onto the
+        surface and into their own class. Then the mirror image of a view of the product is a view of it
+        (in another pose) with the same labels, and the segmenter averages each view with its mirror
+        (:class:`~c2f_pose_ros.models.segnet.Segmenter`'s ``mirror``). True for the cup soup and lunchbox;
+        the sandwich's and rice ball's mirrors swap their left and right faces, which carry different prints.
+        """
+        points, faces = trimesh.sample.sample_surface(self.mesh, 2000, seed=0)
+        query = trimesh.proximity.ProximityQuery(self.mesh)
+        for axis in range(3):
+            mirrored = points.copy()
+            mirrored[:, axis] *= -1.0
+            _, dist, tri = query.on_surface(mirrored)
+            kept = (dist < MIRROR_TOLERANCE_M) & (self.face_labels[tri] == self.face_labels[faces])
+            if kept.mean() >= MIRROR_CLASS_AGREEMENT:
+                return True
+        return False
 
     def symmetry_transforms(self, continuous_step_deg: float | None = None) -> np.ndarray:
         """(K, 4, 4) object-frame symmetry transforms, identity first.

@@ -114,6 +114,8 @@ def main(argv=None) -> int:
                     help="case segmenter: the views of its second pass (the network's margin plus each of these per side; 0: one view)")
     ap.add_argument("--first-pass-squares", type=int, default=FIRST_PASS_SQUARES,
                     help="case segmenter: the squares of the image's short side its first pass looks through (1: the centred one)")
+    ap.add_argument("--no-mirror", dest="mirror", action="store_false",
+                    help="case segmenter: do not average its views with their mirror images (by default it does where the product allows)")
     ap.add_argument("--out", type=Path, default=Path("eval_report"))
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--tracking-frames", type=int, default=0, help="also time tracking mode on a drifting sequence of this many frames")
@@ -155,7 +157,8 @@ def main(argv=None) -> int:
                     continue
                 try:
                     segmenter = Segmenter(load_segmenter(seg_path, product=product), background_weight=args.background_weight,
-                                          margin_offsets=tuple(args.roi_margin_offsets), first_pass_squares=args.first_pass_squares)
+                                          margin_offsets=tuple(args.roi_margin_offsets), first_pass_squares=args.first_pass_squares,
+                                          mirror=args.mirror and product.mirror_keeps_classes)
                 except ValueError as exc:
                     ap.error(f"--roi-margin-offsets: {exc}")
             depth_noise = DepthNoise() if "icp" in args.presets else None
