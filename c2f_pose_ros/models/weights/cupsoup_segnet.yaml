@@ -10,8 +10,8 @@ train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_de
   fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.4, border_prob: 0.3,
   look_prob: 0.8, shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 1500.0,
   checkpoint_every_s: 120.0, eval_frames: 32, ema_decay: 0.999}
-step: 25326
-train_time_s: 17496.6
+step: 33125
+train_time_s: 23460.0
 commands: [c2f_train_segmenter --product cupsoup --out runs/s20/cupsoup_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/cupsoup_lite.pt
     --out runs/s21/cupsoup_r --budget-min 40 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
@@ -21,7 +21,9 @@ commands: [c2f_train_segmenter --product cupsoup --out runs/s20/cupsoup_lite --a
     0.9995, c2f_train_segmenter --resume runs/s32seg/cupsoup_ema.pt --out runs/s35seg/cupsoup_128 --input-px
     128 --budget-min 45 --lr 2e-4 --threads 1 --eval-every-s 900 --ema-decay 0.999, c2f_train_segmenter
     --resume c2f_pose_ros/models/weights/cupsoup_segnet.pt --out runs/s37seg/cupsoup_bv --budget-min 100
-    --lr 2e-4 --threads 1 --eval-every-s 1500 --ema-decay 0.999 --full-view-prob 0.4 --border-prob 0.3]
+    --lr 2e-4 --threads 1 --eval-every-s 1500 --ema-decay 0.999 --full-view-prob 0.4 --border-prob 0.3,
+  c2f_train_segmenter --resume runs/s37seg/cupsoup_bv.pt --out runs/s39seg/cupsoup_bv --budget-min 100
+    --lr 2e-4 --threads 1 --eval-every-s 1500 --ema-decay 0.999 --border-prob 0.3 --full-view-prob 0.4]
 history:
 - step: 1128
   train_time_s: 599.8
@@ -194,3 +196,35 @@ history:
       back_panel: 0.8518986293428299, lid_mark: 0.7180909090909091}
     silhouette_iou: 0.9113464161348636
     trained_weights_surface_iou: 0.831531471184004
+- step: 27215
+  train_time_s: 18995.7
+  eval:
+    mean_surface_iou: 0.8492860477688531
+    per_class: {lid: 0.805045084610845, bottom: 0.913922259698589, label: 0.9081476701535117, side: 0.8641946845981429,
+      back_panel: 0.884781269254467, lid_mark: 0.7196253182975627}
+    silhouette_iou: 0.9044015738783181
+    trained_weights_surface_iou: 0.807173423544418
+- step: 29327
+  train_time_s: 20494.9
+  eval:
+    mean_surface_iou: 0.8535726653158839
+    per_class: {lid: 0.803834120100999, bottom: 0.9275217996348641, label: 0.9275442573589215, side: 0.8977475438643201,
+      back_panel: 0.8482019730561154, lid_mark: 0.7165862978800837}
+    silhouette_iou: 0.908898286196557
+    trained_weights_surface_iou: 0.8263634290065666
+- step: 30908
+  train_time_s: 21993.1
+  eval:
+    mean_surface_iou: 0.881288950625136
+    per_class: {lid: 0.8353316275268933, bottom: 0.930592345195593, label: 0.9470258735662843, side: 0.9165724405694435,
+      back_panel: 0.8528001023257797, lid_mark: 0.8054113145668216}
+    silhouette_iou: 0.9276107110078715
+    trained_weights_surface_iou: 0.8626438169601447
+- step: 33125
+  train_time_s: 23460.0
+  eval:
+    mean_surface_iou: 0.8507996661721982
+    per_class: {lid: 0.7715517808075097, bottom: 0.9305582222904907, label: 0.9235791686047513, side: 0.9004187560012803,
+      back_panel: 0.8436688962505011, lid_mark: 0.7350211730786558}
+    silhouette_iou: 0.9010700062941547
+    trained_weights_surface_iou: 0.8705737872791041
