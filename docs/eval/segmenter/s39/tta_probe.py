@@ -4,13 +4,14 @@ A transform is only sound where the transformed image is still an image of the p
 classes: an in-plane rotation of a square view (``r90``, ``r180``, ``r270``) is the camera turned about its
 axis, so it is for every product; a mirror (``h``: left-right, ``v``: up-down) is where the product has a
 mirror symmetry that keeps every class (cup soup and lunchbox; not the sandwich and rice ball, whose left and
-right faces carry different designs, so that neither swapping them nor keeping them is right:
-``mirror_probe.py``). The probe patches ``Segmenter.batch_probs`` to run the batch and its copies in one batch
+right faces carry different designs, so that neither swapping them, ``hswap``, nor keeping them, ``h``, is
+right). The probe patches ``Segmenter.batch_probs`` to run the batch and its copies in one batch
 and average the probabilities, each copy's mapped back, and scores the benchmark's frames both ways.
 
     PYTHONPATH=. .venv/bin/python docs/eval/segmenter/s39/tta_probe.py PRODUCT TRANSFORMS [FRAMES] [SEED] [WEIGHTS_DIR]
 
-TRANSFORMS: comma-separated, e.g. ``h`` or ``r180`` or ``h,v,r180``.
+TRANSFORMS: comma-separated, e.g. ``h`` or ``r180`` or ``h,v,r180``; ``hswap``: the left-right mirror with the
+classes it exchanges swapped back (the sandwich's and rice ball's left and right faces, 4 and 5).
 """
 
 from __future__ import annotations
@@ -34,6 +35,8 @@ TRANSFORMS = {
     "r180": (lambda a: a[:, ::-1, ::-1], lambda a: a[:, ::-1, ::-1]),
     "r270": (lambda a: np.rot90(a, -1, (1, 2)), lambda a: np.rot90(a, 1, (1, 2))),
 }
+# The classes a left-right mirror exchanges (a prism's left and right faces).
+MIRROR_SWAPS = {"sandwich": (4, 5), "riceball": (4, 5)}
 
 
 def main() -> None:
@@ -46,6 +49,11 @@ def main() -> None:
     net = load_segmenter(weights_path(name, "segnet", wdir))
     rgb, gt = heldout_set(product, frames, seed)
     plain = Segmenter.batch_probs
+    if "hswap" in names:
+        perm = np.arange(product.num_classes)
+        a, b = MIRROR_SWAPS[name]
+        perm[[a, b]] = perm[[b, a]]
+        TRANSFORMS["hswap"] = (TRANSFORMS["h"][0], lambda p: p[:, :, ::-1][..., perm])
     tf = [TRANSFORMS[n] for n in names]
 
     def averaged(self, squares: np.ndarray) -> np.ndarray:
