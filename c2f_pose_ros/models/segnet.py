@@ -464,8 +464,8 @@ class Segmenter:
         class (:attr:`~c2f_pose_ros.products.model.Product.mirror_keeps_classes`): the mirror image of a view is
         then a view of the product with the same labels, and the scene keeps its up and down (gravity, the
         lights, the shelf), as training's views do. On the benchmark's frames (session 39,
-        ``docs/eval/segmenter/s39``) it raised the cup soup's surface IoU 0.895 -> 0.904 and the lunchbox's
-        0.866 -> 0.894; an up-down mirror and a half turn lowered the lunchbox's.
+        ``docs/eval/segmenter/s39``) it raised the cup soup's surface IoU 0.902 -> 0.914 and the lunchbox's
+        0.866 -> 0.894 (higher on all five sets of each); an up-down mirror and a half turn lowered the lunchbox's.
 
         Raises:
             ValueError: ``roi_passes`` or ``first_pass_squares`` < 1, ``background_weight`` <= 0, or no offsets / one
