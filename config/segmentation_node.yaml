@@ -11,4 +11,5 @@ segmentation_node:
     background_weight: 3.0
     roi_margin_offsets: [-0.15, 0.0, 0.15]
     mirror: true
+    turns: true
     torch_threads: 0

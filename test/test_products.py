@@ -86,6 +86,18 @@ def test_save_load_roundtrip(tmp_path, product):
     np.testing.assert_array_equal(again.face_labels, product.face_labels)
     assert again.metadata() == product.metadata()
     assert again.min_silhouette_iou == product.min_silhouette_iou
+    assert again.segmenter_turns is product.segmenter_turns
+
+
+def test_segmenter_turns_are_read_from_product_yaml(tmp_path):
+    assert [load_product(n).segmenter_turns for n in ("sandwich", "riceball", "cupsoup", "lunchbox")] == [True, True, False, False]
+    meta = yaml.safe_load((load_product("lunchbox").save(tmp_path / "box") / "product.yaml").read_text())
+    assert "segmenter_turns" not in meta
+    (tmp_path / "box" / "product.yaml").write_text(yaml.safe_dump({**meta, "segmenter_turns": True}))
+    assert load_product_folder(tmp_path / "box").segmenter_turns is True
+    (tmp_path / "box" / "product.yaml").write_text(yaml.safe_dump({**meta, "segmenter_turns": "yes please"}))
+    with pytest.raises(ValueError, match="segmenter_turns must be true or false"):
+        load_product_folder(tmp_path / "box")
 
 
 def test_a_silhouette_bar_outside_0_1_is_refused(tmp_path):

@@ -91,9 +91,11 @@ def test_masks_keep_the_header_and_size_and_bad_images_are_dropped(ros, weights_
         pub.publish(_img("rgb8", sec=4))
         assert spin_until(node, lambda: len(masks) >= 4, 30, proc), stop_node(proc)
         assert masks[-1].header.stamp.sec == 4
-        # The cup soup, its own mirror image, is segmented with each view and its mirror (mirror, on by
-        # default), then without; the product and mirror change at run time.
-        for k, change in enumerate(([Parameter("product", value="cupsoup")], [Parameter("mirror", value=False)]), 5):
+        # The sandwich's views so far were averaged with their quarter turns (turns, on by default, and its
+        # product.yaml's segmenter_turns); then without. The cup soup, its own mirror image, is segmented with each
+        # view and its mirror (mirror, on by default), then without; product, turns and mirror change at run time.
+        changes = ([Parameter("turns", value=False)], [Parameter("product", value="cupsoup")], [Parameter("mirror", value=False)])
+        for k, change in enumerate(changes, 5):
             done = params.set_parameters(change)
             assert spin_until(node, done.done, 30, proc) and done.result().results[0].successful
             pub.publish(_img("rgb8", sec=k))

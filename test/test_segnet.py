@@ -203,6 +203,28 @@ def test_the_mirror_averages_each_view_with_its_mirror_image():
     assert not Segmenter(net).mirror
 
 
+def test_turns_average_each_view_with_its_quarter_turns():
+    """With ``turns`` the probabilities are the mean of the view's and of its three turns' turned back, so a
+    turned input gets the turned probabilities (the network alone does not), they stay a distribution, batch views
+    stay apart, and with the mirror on top the mirror image is a fifth view."""
+    torch.manual_seed(0)
+    net = SegNet(SegNetConfig(product="x", num_classes=4, input_px=32, architecture="segnet", channels=(4, 8)))
+    plain, turned = Segmenter(net, bf16=False, background_weight=1.0), Segmenter(net, bf16=False, background_weight=1.0, turns=True)
+    rng = np.random.default_rng(1)
+    x, y = rng.integers(0, 256, (2, 32, 32, 3), dtype=np.uint8)
+    p = [plain.input_probs(np.ascontiguousarray(np.rot90(x, k))) for k in range(4)]
+    assert np.abs(p[1] - np.rot90(p[0])).max() > 1e-3  # the network itself does not turn with its input
+    q = turned.input_probs(x)
+    np.testing.assert_allclose(q, np.mean([np.rot90(p[k], -k) for k in range(4)], 0), atol=1e-6)
+    np.testing.assert_allclose(turned.input_probs(np.ascontiguousarray(np.rot90(x))), np.rot90(q), atol=1e-6)
+    np.testing.assert_allclose(q.sum(-1), 1.0, atol=1e-6)
+    np.testing.assert_allclose(turned.batch_probs(np.stack([x, y])), np.stack([q, turned.input_probs(y)]), atol=1e-6)
+    both = Segmenter(net, bf16=False, background_weight=1.0, mirror=True, turns=True)
+    m = plain.input_probs(np.ascontiguousarray(x[:, ::-1]))[:, ::-1]
+    r = both.input_probs(x)
+    np.testing.assert_allclose(r, (4 * q + m) / 5, atol=1e-6)
+    assert not Segmenter(net).turns
+
 @pytest.mark.parametrize("arch", SMALL)
 def test_tiny_training_lowers_the_loss_and_checkpoints_roundtrip(tmp_path, arch):
     from c2f_pose_ros.models.checkpoint import save_checkpoint
@@ -444,8 +466,9 @@ def test_segmenter_case_and_benchmark_run_on_a_saved_network(tmp_path):
                           "--frames", "2"], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr
     rows = {line.split()[0]: line.split() for line in out.stdout.splitlines() if line.split() and line.split()[0] in ("riceball", "cupsoup")}
-    assert len(rows["riceball"]) >= 12 and "no weights" in out.stdout  # sandwich has none there
+    assert len(rows["riceball"]) >= 13 and "no weights" in out.stdout  # sandwich has none there
     assert rows["riceball"][11] == "no" and rows["cupsoup"][11] == "yes"  # the mirror where the product is its own mirror image
+    assert rows["riceball"][12] == "yes" and rows["cupsoup"][12] == "no"  # the turns where its product.yaml says
 
 
 @pytest.mark.parametrize("flag", ["--shapes-prob", "--gamma-prob", "--face-shade-prob", "--full-view-prob", "--border-prob"])

@@ -438,6 +438,12 @@ BACKGROUND_WEIGHT = 3.0
 FIRST_PASS_SQUARES = 3
 
 
+def product_views(product, mirror: bool = True, turns: bool = True) -> dict[str, bool]:
+    """:class:`Segmenter`'s ``mirror`` and ``turns`` for ``product`` (a :class:`~c2f_pose_ros.products.model.Product`):
+    each where asked for and the product has it (``mirror_keeps_classes``, ``segmenter_turns``)."""
+    return {"mirror": bool(mirror and product.mirror_keeps_classes), "turns": bool(turns and product.segmenter_turns)}
+
+
 class Segmenter:
     """Runs a trained :class:`SegNet` on camera images, in two passes.
 
@@ -449,12 +455,13 @@ class Segmenter:
     several views of other margins whose probabilities it averages (:data:`ROI_MARGIN_OFFSETS`);
     the network is trained on both kinds of view. With ``roi_passes`` > 1 the second pass is
     repeated around its own labels' box until that box stays put (:data:`ROI_PASSES`). With ``mirror``
-    every view is averaged with its left-right mirror image (for products that are their own mirror image).
+    every view is averaged with its left-right mirror image (for products that are their own mirror image),
+    with ``turns`` with its quarter turns (:func:`product_views` picks both for a product).
     """
 
     def __init__(self, net: SegNet | LiteSegNet, bf16: bool = True, roi_passes: int = ROI_PASSES,
                  background_weight: float = BACKGROUND_WEIGHT, margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS,
-                 first_pass_squares: int = FIRST_PASS_SQUARES, mirror: bool = False) -> None:
+                 first_pass_squares: int = FIRST_PASS_SQUARES, mirror: bool = False, turns: bool = False) -> None:
         """``background_weight``: p(background)'s weight against the surface classes' (:data:`BACKGROUND_WEIGHT`;
         1: the network's softmax as it is). ``margin_offsets``: the views of a pass around a box, added to the
         network's ``roi_margin`` per side (:data:`ROI_MARGIN_OFFSETS`; ``(0.0,)``: one view). ``first_pass_squares``:
@@ -466,6 +473,10 @@ class Segmenter:
         lights, the shelf), as training's views do. On the benchmark's frames (session 39,
         ``docs/eval/segmenter/s39``) it raised the cup soup's surface IoU 0.902 -> 0.914 and the lunchbox's
         0.866 -> 0.894 (higher on all five sets of each); an up-down mirror and a half turn lowered the lunchbox's.
+        ``turns``: average every view's probabilities with those of the view turned a quarter, a half and three
+        quarters about its centre, turned back (four times the views in one batch; with ``mirror`` too, five). A
+        turned view is what the camera sees rolled about its optical axis, so it is sound for every product; it
+        pays where the network has learnt its faces in any roll (:attr:`~c2f_pose_ros.products.model.Product.segmenter_turns`).
 
         Raises:
             ValueError: ``roi_passes`` or ``first_pass_squares`` < 1, ``background_weight`` <= 0, or no offsets / one
@@ -485,6 +496,7 @@ class Segmenter:
         self.background_weight = float(background_weight)
         self.margin_offsets = margin_offsets
         self.mirror = bool(mirror)
+        self.turns = bool(turns)
 
     @property
     def margin_offsets(self) -> tuple[float, ...]:
@@ -531,19 +543,34 @@ class Segmenter:
     @torch.inference_mode()
     def batch_probs(self, rgb_squares: np.ndarray) -> np.ndarray:
         """(B, S, S, C) float32 class probabilities (as :meth:`input_probs`) of (B, S, S, 3) uint8 network inputs in
-        one batch through the network (with ``mirror``: the inputs and their mirror images, each pair averaged)."""
+        one batch through the network (with ``mirror`` and ``turns``: with the inputs' mirror images and turns,
+        each view's probabilities mapped back and averaged)."""
         B = len(rgb_squares)
-        if self.mirror:
-            rgb_squares = np.concatenate([rgb_squares, rgb_squares[:, :, ::-1]])
-        x = normalize(rgb_squares).contiguous(memory_format=torch.channels_last)
+        views = self._views()
+        x = np.concatenate([rgb_squares] + [forward(rgb_squares) for forward, _ in views]) if views else rgb_squares
+        x = normalize(x).contiguous(memory_format=torch.channels_last)
         with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.bf16):
             logits = self.net(x)
         logits = logits.float()
         logits[:, 0] += math.log(self.background_weight)  # softmax(z + log w e_0) = w p_0, p_c renormalised
         probs = torch.softmax(logits, 1)
-        if self.mirror:
-            probs = 0.5 * (probs[:B] + probs[B:].flip(3))  # (B, C, S, S): the mirror's flipped back along x
+        if views:  # (B, C, S, S) each: every view's probabilities mapped back onto the input's pixels
+            acc = probs[:B].clone()
+            for i, (_, back) in enumerate(views, 1):
+                acc += back(probs[i * B : (i + 1) * B])
+            probs = acc / (len(views) + 1)
         return np.ascontiguousarray(probs.permute(0, 2, 3, 1).numpy())
+
+    def _views(self) -> list[tuple]:
+        """The extra views of :meth:`batch_probs`: ``(forward on (B, S, S, 3) images, back on (B, C, S, S)
+        probabilities)`` per view, the input itself not among them."""
+        views = []
+        if self.mirror:
+            views.append((lambda a: a[:, :, ::-1], lambda p: p.flip(3)))
+        if self.turns:
+            for k in (1, 2, 3):  # np.rot90 over (rows, cols) and torch.rot90 over (H, W) turn the same way
+                views.append((lambda a, k=k: np.rot90(a, k, (1, 2)), lambda p, k=k: torch.rot90(p, -k, (2, 3))))
+        return views
 
     def segment_input(self, rgb_square: np.ndarray) -> np.ndarray:
         """(S, S) uint8 labels of a network-sized RGB image (S, S, 3) uint8 (the argmax of :meth:`input_probs`)."""

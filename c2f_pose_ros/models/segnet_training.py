@@ -33,6 +33,7 @@ from c2f_pose_ros.models.segnet import (
     SegNetConfig,
     build_segnet,
     normalize,
+    product_views,
 )
 from c2f_pose_ros.models.training import LoopConfig, RunState, WeightAverage, resumed_config, run_budgeted
 from c2f_pose_ros.products import SHIPPED, Product, load_product
@@ -201,7 +202,7 @@ def silhouette_iou(pred: np.ndarray, gt: np.ndarray) -> float:
 @torch.inference_mode()
 def evaluate_segmenter(net: SegNet | LiteSegNet, product: Product, rgb: np.ndarray, labels: np.ndarray, refine: bool = True,
                        margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS, first_pass_squares: int = FIRST_PASS_SQUARES,
-                       mirror: bool = True) -> dict:
+                       mirror: bool = True, turns: bool = True) -> dict:
     """Mean surface IoU, per-class IoU and silhouette IoU of ``net`` on camera frames ``(rgb, labels)``.
 
     Args:
@@ -210,9 +211,11 @@ def evaluate_segmenter(net: SegNet | LiteSegNet, product: Product, rgb: np.ndarr
         first_pass_squares: the squares of the first pass (:class:`Segmenter`).
         mirror: average each view with its mirror image where the product is its own mirror image
             (:attr:`~c2f_pose_ros.products.model.Product.mirror_keeps_classes`), as the nodes do.
+        turns: average each view with its quarter turns where the product's segmenter does
+            (:attr:`~c2f_pose_ros.products.model.Product.segmenter_turns`), as the nodes do.
     """
     net.eval()
-    seg = Segmenter(net, margin_offsets=margin_offsets, first_pass_squares=first_pass_squares, mirror=mirror and product.mirror_keeps_classes)
+    seg = Segmenter(net, margin_offsets=margin_offsets, first_pass_squares=first_pass_squares, **product_views(product, mirror, turns))
     pred = np.stack([seg.segment(x, refine=refine) for x in rgb])
     ious, unions = class_ious(pred, labels, product.num_classes)
     per_class = {product.class_names[c]: float(ious[c - 1]) if unions[c - 1] else None for c in range(1, product.num_classes)}

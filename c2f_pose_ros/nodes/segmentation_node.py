@@ -9,7 +9,8 @@ squares around the product it found there, up to ``roi_passes`` of
 them, each seen at the margins ``roi_margin_offsets`` (their probabilities averaged:
 :class:`~c2f_pose_ros.models.segnet.Segmenter`); outside them the mask is background. With ``mirror``, every
 view is averaged with its mirror image where the product is its own mirror image class for class (the cup
-soup and lunchbox).
+soup and lunchbox); with ``turns``, with its quarter turns where the product's segmenter gains from them (the
+rice ball and sandwich).
 Inference runs on a worker thread and always takes the newest frame.
 """
 
@@ -27,7 +28,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import Image
 
 from c2f_pose_ros.models.checkpoint import weights_path
-from c2f_pose_ros.models.segnet import BACKGROUND_WEIGHT, FIRST_PASS_SQUARES, ROI_MARGIN_OFFSETS, ROI_PASSES, Segmenter
+from c2f_pose_ros.models.segnet import BACKGROUND_WEIGHT, FIRST_PASS_SQUARES, ROI_MARGIN_OFFSETS, ROI_PASSES, Segmenter, product_views
 from c2f_pose_ros.models.segnet_training import TARGET_IOU, load_segmenter, recorded_iou
 from c2f_pose_ros.products import load_product
 from c2f_pose_ros.ros.conversions import image_from_array, image_to_rgb
@@ -50,6 +51,7 @@ class SegmentationNodeConfig:
     background_weight: float = BACKGROUND_WEIGHT
     roi_margin_offsets: tuple[float, ...] = ROI_MARGIN_OFFSETS
     mirror: bool = True
+    turns: bool = True
     torch_threads: int = 0
 
 
@@ -68,6 +70,8 @@ SPECS = {
                                     "side, their class probabilities averaged ([0.0]: one view; none may make the margin negative)."),
     "mirror": ParamSpec("Average every view with its left-right mirror image where the product is its own mirror image class for class "
                         "(the cup soup and lunchbox; twice the network's work; ignored for the sandwich and rice ball)."),
+    "turns": ParamSpec("Average every view with its quarter, half and three-quarter turns where the product's segmenter gains from "
+                       "them (its product.yaml segmenter_turns: the rice ball and sandwich; four times the network's work)."),
     "torch_threads": ParamSpec("CPU threads for inference (0: torch's default).", (0, 256), read_only=True),
 }
 
@@ -110,7 +114,7 @@ class SegmentationNode(Node):
             self.product, self.segmenter = p, Segmenter(net, roi_passes=self.cfg.roi_passes, background_weight=self.cfg.background_weight,
                                                         margin_offsets=self.cfg.roi_margin_offsets,
                                                         first_pass_squares=self.cfg.first_pass_squares,
-                                                        mirror=self.cfg.mirror and p.mirror_keeps_classes)
+                                                        **product_views(p, self.cfg.mirror, self.cfg.turns))
 
     def _on_params(self, params) -> SetParametersResult:
         for prm in params:
@@ -125,7 +129,7 @@ class SegmentationNode(Node):
                     self._load(prm.value)
                 except (KeyError, FileNotFoundError, ValueError) as exc:
                     return SetParametersResult(successful=False, reason=str(exc))
-        runtime = ("product", "overlay_alpha", "first_pass_squares", "roi_passes", "background_weight", "roi_margin_offsets", "mirror")
+        runtime = ("product", "overlay_alpha", "first_pass_squares", "roi_passes", "background_weight", "roi_margin_offsets", "mirror", "turns")
         self.cfg = dataclasses.replace(self.cfg, **{p.name: tuple(p.value) if p.name == "roi_margin_offsets" else p.value
                                                    for p in params if p.name in runtime})
         with self._lock:
@@ -133,7 +137,8 @@ class SegmentationNode(Node):
             self.segmenter.roi_passes = self.cfg.roi_passes
             self.segmenter.background_weight = self.cfg.background_weight
             self.segmenter.margin_offsets = self.cfg.roi_margin_offsets
-            self.segmenter.mirror = self.cfg.mirror and self.product.mirror_keeps_classes
+            views = product_views(self.product, self.cfg.mirror, self.cfg.turns)
+            self.segmenter.mirror, self.segmenter.turns = views["mirror"], views["turns"]
         return SetParametersResult(successful=True)
 
     def _on_image(self, msg: Image) -> None:

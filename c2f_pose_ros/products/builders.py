@@ -49,6 +49,14 @@ PRISM_CLASSES = (
 # right estimates as wrong ones (0.84: 5 / 3 and 6 / 4).
 SILHOUETTE_BARS = {"riceball": 0.90, "sandwich": 0.86, "cupsoup": 0.84}
 
+# Products whose segmenter averages each view with its quarter turns (Product.segmenter_turns). Session 40
+# (docs/eval/segmenter/s40/README.md, turns_probe*.txt), the shipped networks on the benchmark's 64 held-out frames,
+# seeds 2024 / 7 / 11 / 13 / 99, without -> with: rice ball 0.862 / 0.882 / 0.886 / 0.911 / 0.865 -> 0.870 / 0.881 /
+# 0.906 / 0.923 / 0.889 (+0.013), sandwich 0.883 / 0.870 / 0.896 / 0.877 / 0.861 -> 0.886 / 0.879 / 0.902 / 0.884 /
+# 0.888 (+0.010, five of five). On top of the mirror the lunchbox's moved 0.894 / 0.893 / 0.848 / 0.864 / 0.905 ->
+# 0.877 / 0.900 / 0.852 / 0.871 / 0.915 (+0.002 at 2.5 times the network time, the benchmark's set -0.017): not kept.
+SEGMENTER_TURNS = ("riceball", "sandwich")
+
 
 class _MeshBuilder:
     """Accumulates convex pieces as triangles with a per-face role tag."""
@@ -174,6 +182,7 @@ def build_sandwich() -> Product:
         suction=SuctionSpec(graspable_classes=(1, 2, 3, 4, 5), edge_margin_m=0.012, mass_kg=0.18),
         description="Triangular sandwich pack (CSP-like), 170 x 85 x 62 mm, film flap on the ridge.",
         min_silhouette_iou=SILHOUETTE_BARS["sandwich"],
+        segmenter_turns="sandwich" in SEGMENTER_TURNS,
     )
 
 
@@ -200,6 +209,7 @@ def build_riceball() -> Product:
         suction=SuctionSpec(graspable_classes=(1, 2), edge_margin_m=0.012, mass_kg=0.11),
         description="Triangular rice ball (onigiri) in film, 100 x 92 x 36 mm with 16 mm corner radius.",
         min_silhouette_iou=SILHOUETTE_BARS["riceball"],
+        segmenter_turns="riceball" in SEGMENTER_TURNS,
     )
 
 

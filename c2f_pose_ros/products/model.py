@@ -106,6 +106,9 @@ class Product:
             default (``estimation.estimator.SILHOUETTE_MIN``): a shape whose partly hidden views a wrong
             depth can still match (the rice ball's rounded outline). None: the default. The estimator's
             ``silhouette_min`` and pose_node's ``min_silhouette_iou`` override it when set.
+        segmenter_turns: the segmenter averages each of its views with the view's quarter turns
+            (:class:`~c2f_pose_ros.models.segnet.Segmenter`'s ``turns``): sound for any product, set where
+            it was measured to raise the shipped network's held-out IoU (``builders.SEGMENTER_TURNS``).
         root: folder the product was loaded from (None when built in memory).
     """
 
@@ -121,6 +124,7 @@ class Product:
     description: str = ""
     generator: str = "auto"
     min_silhouette_iou: float | None = None
+    segmenter_turns: bool = False
     root: Path | None = None
 
     def __post_init__(self) -> None:
@@ -142,6 +146,8 @@ class Product:
             raise ValueError(f"product {self.name!r}: generator must be auto, learned or exact, got {self.generator!r}")
         if self.min_silhouette_iou is not None and not 0.0 <= self.min_silhouette_iou <= 1.0:
             raise ValueError(f"product {self.name!r}: min_silhouette_iou must be in [0, 1], got {self.min_silhouette_iou}")
+        if not isinstance(self.segmenter_turns, bool):
+            raise ValueError(f"product {self.name!r}: segmenter_turns must be true or false, got {self.segmenter_turns!r}")
         if self.display_class and self.display_class not in self.resting_classes:
             raise ValueError(f"product {self.name!r}: display_class {self.display_class} is not a resting class {self.resting_classes}")
 
@@ -306,6 +312,7 @@ class Product:
             **({"display_class": self.display_class} if self.display_class else {}),
             **({"generator": self.generator} if self.generator != "auto" else {}),
             **({"min_silhouette_iou": self.min_silhouette_iou} if self.min_silhouette_iou is not None else {}),
+            **({"segmenter_turns": True} if self.segmenter_turns else {}),
             "dimensions_m": [round(float(v), 6) for v in self.extents_m],
             "suction": {
                 "graspable_classes": list(self.suction.graspable_classes),
@@ -366,5 +373,6 @@ def load_product_folder(folder: str | Path) -> Product:
         description=str(meta.get("description", "")),
         generator=str(meta.get("generator", "auto")),
         min_silhouette_iou=None if meta.get("min_silhouette_iou") is None else float(meta["min_silhouette_iou"]),
+        segmenter_turns=meta.get("segmenter_turns", False),
         root=folder,
     )

@@ -31,7 +31,7 @@ from c2f_pose_ros.estimation.evaluation import AXES, CASES, PAPER_TABLE3, evalua
 from c2f_pose_ros.estimation.icp import DepthNoise, ICPBaseline
 from c2f_pose_ros.models.checkpoint import WEIGHTS_DIR, weights_path
 from c2f_pose_ros.models.decoder_training import load_generator
-from c2f_pose_ros.models.segnet import BACKGROUND_WEIGHT, FIRST_PASS_SQUARES, ROI_MARGIN_OFFSETS, Segmenter
+from c2f_pose_ros.models.segnet import BACKGROUND_WEIGHT, FIRST_PASS_SQUARES, ROI_MARGIN_OFFSETS, Segmenter, product_views
 from c2f_pose_ros.models.segnet_training import load_segmenter
 from c2f_pose_ros.products import SHIPPED, load_product
 
@@ -116,6 +116,8 @@ def main(argv=None) -> int:
                     help="case segmenter: the squares of the image's short side its first pass looks through (1: the centred one)")
     ap.add_argument("--no-mirror", dest="mirror", action="store_false",
                     help="case segmenter: do not average its views with their mirror images (by default it does where the product allows)")
+    ap.add_argument("--no-turns", dest="turns", action="store_false",
+                    help="case segmenter: do not average its views with their quarter turns (by default it does where the product's segmenter_turns says)")
     ap.add_argument("--out", type=Path, default=Path("eval_report"))
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--tracking-frames", type=int, default=0, help="also time tracking mode on a drifting sequence of this many frames")
@@ -158,7 +160,7 @@ def main(argv=None) -> int:
                 try:
                     segmenter = Segmenter(load_segmenter(seg_path, product=product), background_weight=args.background_weight,
                                           margin_offsets=tuple(args.roi_margin_offsets), first_pass_squares=args.first_pass_squares,
-                                          mirror=args.mirror and product.mirror_keeps_classes)
+                                          **product_views(product, args.mirror, args.turns))
                 except ValueError as exc:
                     ap.error(f"--roi-margin-offsets: {exc}")
             depth_noise = DepthNoise() if "icp" in args.presets else None

@@ -28,6 +28,7 @@ symmetries: []
 resting_classes: [1, 2, 3]
 display_class: 3
 min_silhouette_iou: 0.9
+segmenter_turns: true
 dimensions_m: [0.1, 0.092, 0.036]
 suction:
   graspable_classes: [1, 2]

@@ -32,6 +32,7 @@ symmetries: []
 resting_classes: [1, 2, 3, 4, 5]
 display_class: 3
 min_silhouette_iou: 0.86
+segmenter_turns: true
 dimensions_m: [0.17, 0.099, 0.062]
 suction:
   graspable_classes: [1, 2, 3, 4, 5]

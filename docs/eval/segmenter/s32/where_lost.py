@@ -39,7 +39,7 @@ def shares(pred: np.ndarray, gt: np.ndarray, C: int) -> tuple[float, np.ndarray]
 
 
 def main() -> None:
-    torch.set_num_threads(2)
+    torch.set_num_threads(1)
     name = sys.argv[1]
     frames = int(sys.argv[2]) if len(sys.argv) > 2 else 64
     seed = int(sys.argv[3]) if len(sys.argv) > 3 else 2024
