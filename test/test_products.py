@@ -90,7 +90,7 @@ def test_save_load_roundtrip(tmp_path, product):
 
 
 def test_segmenter_turns_are_read_from_product_yaml(tmp_path):
-    assert [load_product(n).segmenter_turns for n in ("sandwich", "riceball", "cupsoup", "lunchbox")] == [True, True, False, False]
+    assert [load_product(n).segmenter_turns for n in ("sandwich", "riceball", "cupsoup", "lunchbox")] == [True, True, True, False]
     meta = yaml.safe_load((load_product("lunchbox").save(tmp_path / "box") / "product.yaml").read_text())
     assert "segmenter_turns" not in meta
     (tmp_path / "box" / "product.yaml").write_text(yaml.safe_dump({**meta, "segmenter_turns": True}))

@@ -457,18 +457,20 @@ def test_segmenter_case_and_benchmark_run_on_a_saved_network(tmp_path):
     save_checkpoint(tmp_path / "riceball_segnet.pt", SegNet(cfg).state_dict(), {"segnet": cfg.to_dict()}, half=True)
     cup = replace(cfg, product="cupsoup", num_classes=load_product("cupsoup").num_classes)
     save_checkpoint(tmp_path / "cupsoup_segnet.pt", SegNet(cup).state_dict(), {"segnet": cup.to_dict()}, half=True)
+    box = replace(cfg, product="lunchbox", num_classes=load_product("lunchbox").num_classes)
+    save_checkpoint(tmp_path / "lunchbox_segnet.pt", SegNet(box).state_dict(), {"segnet": box.to_dict()}, half=True)
     cam = PinholeCamera.realsense_d435_color()
     frames = make_test_set(p, cam, n=2, case="segmenter", segmenter=Segmenter(SegNet(cfg)))
     assert [f.mask.shape for f in frames] == [(480, 640)] * 2 and all(f.mask.dtype == np.uint8 for f in frames)
     with pytest.raises(ValueError, match="needs a segmenter"):
         make_test_set(p, cam, n=2, case="segmenter")
-    out = subprocess.run([shutil.which("c2f_bench_segmenter"), "--products", "riceball", "sandwich", "cupsoup", "--weights-dir", str(tmp_path),
+    out = subprocess.run([shutil.which("c2f_bench_segmenter"), "--products", "riceball", "sandwich", "cupsoup", "lunchbox", "--weights-dir", str(tmp_path),
                           "--frames", "2"], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr
-    rows = {line.split()[0]: line.split() for line in out.stdout.splitlines() if line.split() and line.split()[0] in ("riceball", "cupsoup")}
+    rows = {line.split()[0]: line.split() for line in out.stdout.splitlines() if line.split() and line.split()[0] in ("riceball", "cupsoup", "lunchbox")}
     assert len(rows["riceball"]) >= 13 and "no weights" in out.stdout  # sandwich has none there
-    assert rows["riceball"][11] == "no" and rows["cupsoup"][11] == "yes"  # the mirror where the product is its own mirror image
-    assert rows["riceball"][12] == "yes" and rows["cupsoup"][12] == "no"  # the turns where its product.yaml says
+    assert [rows[p][11] for p in ("riceball", "cupsoup", "lunchbox")] == ["no", "yes", "yes"]  # the mirror where the product is its own mirror image
+    assert [rows[p][12] for p in ("riceball", "cupsoup", "lunchbox")] == ["yes", "yes", "no"]  # the turns where its product.yaml says
 
 
 @pytest.mark.parametrize("flag", ["--shapes-prob", "--gamma-prob", "--face-shade-prob", "--full-view-prob", "--border-prob"])

@@ -10,7 +10,7 @@ them, each seen at the margins ``roi_margin_offsets`` (their probabilities avera
 :class:`~c2f_pose_ros.models.segnet.Segmenter`); outside them the mask is background. With ``mirror``, every
 view is averaged with its mirror image where the product is its own mirror image class for class (the cup
 soup and lunchbox); with ``turns``, with its quarter turns where the product's segmenter gains from them (the
-rice ball and sandwich).
+rice ball, sandwich and cup soup).
 Inference runs on a worker thread and always takes the newest frame.
 """
 
@@ -71,7 +71,7 @@ SPECS = {
     "mirror": ParamSpec("Average every view with its left-right mirror image where the product is its own mirror image class for class "
                         "(the cup soup and lunchbox; twice the network's work; ignored for the sandwich and rice ball)."),
     "turns": ParamSpec("Average every view with its quarter, half and three-quarter turns where the product's segmenter gains from "
-                       "them (its product.yaml segmenter_turns: the rice ball and sandwich; four times the network's work)."),
+                       "them (its product.yaml segmenter_turns: the rice ball, sandwich and cup soup; four times the network's work, five with the mirror)."),
     "torch_threads": ParamSpec("CPU threads for inference (0: torch's default).", (0, 256), read_only=True),
 }
 

@@ -53,9 +53,10 @@ SILHOUETTE_BARS = {"riceball": 0.90, "sandwich": 0.86, "cupsoup": 0.84}
 # (docs/eval/segmenter/s40/README.md, turns_probe*.txt), the shipped networks on the benchmark's 64 held-out frames,
 # seeds 2024 / 7 / 11 / 13 / 99, without -> with: rice ball 0.862 / 0.882 / 0.886 / 0.911 / 0.865 -> 0.870 / 0.881 /
 # 0.906 / 0.923 / 0.889 (+0.013), sandwich 0.883 / 0.870 / 0.896 / 0.877 / 0.861 -> 0.886 / 0.879 / 0.902 / 0.884 /
-# 0.888 (+0.010, five of five). On top of the mirror the lunchbox's moved 0.894 / 0.893 / 0.848 / 0.864 / 0.905 ->
+# 0.888 (+0.010, five of five); on top of the mirror, cup soup 0.914 / 0.915 / 0.892 / 0.894 / 0.928 -> 0.920 / 0.915 /
+# 0.897 / 0.922 / 0.943 (+0.011, none lower), while the lunchbox's moved 0.894 / 0.893 / 0.848 / 0.864 / 0.905 ->
 # 0.877 / 0.900 / 0.852 / 0.871 / 0.915 (+0.002 at 2.5 times the network time, the benchmark's set -0.017): not kept.
-SEGMENTER_TURNS = ("riceball", "sandwich")
+SEGMENTER_TURNS = ("riceball", "sandwich", "cupsoup")
 
 
 class _MeshBuilder:
@@ -257,6 +258,7 @@ def build_cupsoup() -> Product:
         suction=SuctionSpec(graspable_classes=(1, 2, 3, 4, 5, 6), edge_margin_m=0.010, mass_kg=0.04),
         description="Cup soup: tapered cup 68/90 mm x 80 mm, foil lid with a printed tab mark, label and back panel.",
         min_silhouette_iou=SILHOUETTE_BARS["cupsoup"],
+        segmenter_turns="cupsoup" in SEGMENTER_TURNS,
     )
 
 

@@ -33,6 +33,7 @@ symmetries: []
 resting_classes: [2, 1]
 display_class: 2
 min_silhouette_iou: 0.84
+segmenter_turns: true
 dimensions_m: [0.093911, 0.083, 0.093911]
 suction:
   graspable_classes: [1, 2, 3, 4, 5, 6]
