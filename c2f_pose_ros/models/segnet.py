@@ -475,8 +475,10 @@ class Segmenter:
         0.866 -> 0.894 (higher on all five sets of each); an up-down mirror and a half turn lowered the lunchbox's.
         ``turns``: average every view's probabilities with those of the view turned a quarter, a half and three
         quarters about its centre, turned back (four times the views in one batch; with ``mirror`` too, five). A
-        turned view is what the camera sees rolled about its optical axis, so it is sound for every product; it
-        pays where the network has learnt its faces in any roll (:attr:`~c2f_pose_ros.products.model.Product.segmenter_turns`).
+        turned view is what the camera sees rolled about its optical axis, so it is sound for every product, but
+        training's cameras are never rolled and whether it pays was measured per network (session 40: +0.010 to
+        +0.013 over five sets for the rice ball, sandwich and cup soup, +0.002 for the lunchbox;
+        :attr:`~c2f_pose_ros.products.model.Product.segmenter_turns`).
 
         Raises:
             ValueError: ``roi_passes`` or ``first_pass_squares`` < 1, ``background_weight`` <= 0, or no offsets / one
