@@ -471,6 +471,10 @@ def test_segmenter_case_and_benchmark_run_on_a_saved_network(tmp_path):
     assert len(rows["riceball"]) >= 13 and "no weights" in out.stdout  # sandwich has none there
     assert [rows[p][11] for p in ("riceball", "cupsoup", "lunchbox")] == ["no", "yes", "yes"]  # the mirror where the product is its own mirror image
     assert [rows[p][12] for p in ("riceball", "cupsoup", "lunchbox")] == ["yes", "yes", "no"]  # the turns where its product.yaml says
+    off = subprocess.run([shutil.which("c2f_bench_segmenter"), "--products", "cupsoup", "--weights-dir", str(tmp_path), "--frames", "1",
+                          "--no-mirror", "--no-turns"], capture_output=True, text=True, timeout=300)
+    assert off.returncode == 0, off.stderr
+    assert [line.split()[11:13] for line in off.stdout.splitlines() if line.startswith("cupsoup")] == [["no", "no"]]
 
 
 @pytest.mark.parametrize("flag", ["--shapes-prob", "--gamma-prob", "--face-shade-prob", "--full-view-prob", "--border-prob"])
