@@ -10,8 +10,8 @@ train: {batch: 16, lr: 0.0002, lr_final: 5.0e-05, lr_schedule: cosine, weight_de
   fg_weight: 5.0, pool_size: 384, refresh_per_step: 2, bf16: true, full_view_prob: 0.3, border_prob: 0.3,
   look_prob: 0.8, shapes_prob: 0.5, gamma_prob: 0.5, face_shade_prob: 0.0, seed: 0, eval_every_s: 1500.0,
   checkpoint_every_s: 120.0, eval_frames: 32, ema_decay: 0.999}
-step: 61379
-train_time_s: 37806.9
+step: 68535
+train_time_s: 43769.8
 commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite --architecture lite0 --budget-min
     45 --seed 0 --threads 1 --eval-every-s 600, c2f_train_segmenter --resume runs/s20/sandwich_lite.pt
     --out runs/s21/sandwich_r --budget-min 45 --lr 3e-4 --threads 1 --eval-every-s 600, c2f_train_segmenter
@@ -27,6 +27,8 @@ commands: [c2f_train_segmenter --product sandwich --out runs/s20/sandwich_lite -
     0.999, c2f_train_segmenter --resume runs/s35seg/sandwich_128.pt --out runs/s36seg/sandwich_more --budget-min
     80 --lr 2e-4 --threads 1 --eval-every-s 1200 --ema-decay 0.999, c2f_train_segmenter --resume c2f_pose_ros/models/weights/sandwich_segnet.pt
     --out runs/s38seg/sandwich_bv --budget-min 100 --lr 2e-4 --threads 1 --eval-every-s 1500 --ema-decay
+    0.999 --border-prob 0.3 --full-view-prob 0.3, c2f_train_segmenter --product sandwich --resume runs/s38seg/sandwich_bv.pt
+    --out runs/s40seg/sandwich_bv --budget-min 100 --lr 2e-4 --threads 1 --eval-every-s 1500 --ema-decay
     0.999 --border-prob 0.3 --full-view-prob 0.3]
 history:
 - step: 771
@@ -374,3 +376,35 @@ history:
       right: 0.901639168285797, flap: 0.7448583345318568}
     silhouette_iou: 0.9058745113581093
     trained_weights_surface_iou: 0.8333124478505151
+- step: 62834
+  train_time_s: 39304.4
+  eval:
+    mean_surface_iou: 0.8332668121796721
+    per_class: {front: 0.9187109018064245, back: 0.8542259414225941, bottom: 0.7973130300183894, left: 0.8026084379013931,
+      right: 0.8724464535572058, flap: 0.7542961083720262}
+    silhouette_iou: 0.8688627829048133
+    trained_weights_surface_iou: 0.8298737971801128
+- step: 64336
+  train_time_s: 40802.2
+  eval:
+    mean_surface_iou: 0.8371795701394967
+    per_class: {front: 0.9202325281577066, back: 0.8660129800803529, bottom: 0.7990590951919632, left: 0.7903404940816265,
+      right: 0.9004115049477291, flap: 0.7470208183776023}
+    silhouette_iou: 0.8726991501703756
+    trained_weights_surface_iou: 0.8226816405405178
+- step: 66361
+  train_time_s: 42300.2
+  eval:
+    mean_surface_iou: 0.8447258766269757
+    per_class: {front: 0.9221101992966002, back: 0.8599844427158573, bottom: 0.8640174911966749, left: 0.789285536964401,
+      right: 0.8843480767383018, flap: 0.7486095128500192}
+    silhouette_iou: 0.8905871622482794
+    trained_weights_surface_iou: 0.8464553754603094
+- step: 68535
+  train_time_s: 43769.8
+  eval:
+    mean_surface_iou: 0.853326008572806
+    per_class: {front: 0.9209831021970667, back: 0.8541615179723755, bottom: 0.8814834641922437, left: 0.8315627057678889,
+      right: 0.8907162143413624, flap: 0.7410490469658989}
+    silhouette_iou: 0.9061202343340181
+    trained_weights_surface_iou: 0.8527277714688587
